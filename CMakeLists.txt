@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(benchlog VERSION 0.1.0 DESCRIPTION "Toolkit and validator for OMPL benchmark logs" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BENCHLOG_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(BENCHLOG_BUILD_TESTS "Build the test suite" ON)
+option(BENCHLOG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BENCHLOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BENCHLOG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+include(GNUInstallDirs)
+include(cmake/dependencies.cmake)
+include(cmake/warnings.cmake)
+
+add_subdirectory(libformat)
+add_subdirectory(converters)
+add_subdirectory(tools)
+
+if(BENCHLOG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BENCHLOG_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(BENCHLOG_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+
+include(cmake/install.cmake)

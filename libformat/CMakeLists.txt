@@ -1,0 +1,23 @@
+# benchlog::format: grammar, data model, streaming parser, validator, writer.
+add_library(benchlog_format
+  src/diagnostic.cpp
+  src/dialect.cpp
+  src/document.cpp
+  src/parser.cpp
+  src/validator.cpp
+  src/value.cpp
+  src/writer.cpp
+)
+add_library(benchlog::format ALIAS benchlog_format)
+set_target_properties(benchlog_format PROPERTIES OUTPUT_NAME benchlog_format EXPORT_NAME format)
+target_include_directories(benchlog_format PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src)
+target_compile_features(benchlog_format PUBLIC cxx_std_17)
+# PEGTL and fmt are implementation details: no public header includes them.
+# PEGTL is header-only, so installed consumers need fmt but not PEGTL.
+target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> fmt::fmt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
+
+install(TARGETS benchlog_format EXPORT benchlog-targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,62 @@
+// Value syntax per declared type (spec/format.md, "Values"). One source of truth
+// used by the validator, the database writer and the converters.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace benchlog {
+
+// What a declared type word means.
+enum class value_kind {
+   boolean,   // BOOLEAN
+   integer,   // INTEGER, INT, BIGINT
+   real,      // REAL, DOUBLE
+   enum_index,// ENUM
+   text,      // STRING, TEXT, VARCHAR(n)
+   unknown,   // anything else, including an untyped property
+};
+
+value_kind kind_of_type( std::string_view type_word ) noexcept;
+// True for the whitelist: BOOLEAN INTEGER REAL ENUM DOUBLE STRING TEXT INT BIGINT VARCHAR(n).
+bool is_known_type( std::string_view type_word ) noexcept;
+
+// A cell read as its type.
+struct typed_value {
+   enum class tag {
+      missing,    // empty cell
+      nan,        // nan, -nan, NaN, ...
+      pos_inf,    // inf, Infinity, ...
+      neg_inf,    // -inf
+      boolean,
+      integer,
+      real,
+      text,       // a text-typed cell, or any cell of an unknown type
+      invalid,    // not of its type
+   };
+   tag t = tag::missing;
+   bool b = false;
+   std::int64_t i = 0;
+   double r = 0.0;
+   std::string_view s;             // the original text
+   bool nonstandard = false;       // spelled other than OMPL writes it: true/false, -nan, NaN, -inf, Infinity
+   bool comma_decimal = false;     // "0,5" read as 0.5 (OMPL 1.2-1.4.1 under a comma locale)
+   bool sentinel = false;          // 1.79769e+308 (DBL_MAX used for "no value")
+};
+
+typed_value interpret( std::string_view text, value_kind kind ) noexcept;
+
+// Exact number syntax checks, without conversion (fast paths for validation).
+bool is_integer_text( std::string_view text ) noexcept;   // [+-]?[0-9]+
+bool is_real_text( std::string_view text ) noexcept;      // decimal float, nan, inf and their spellings
+
+std::optional< std::int64_t > parse_int64( std::string_view text ) noexcept;
+std::optional< std::uint64_t > parse_uint64( std::string_view text ) noexcept;
+// Decimal floats plus nan/inf spellings; no comma decimals.
+std::optional< double > parse_double( std::string_view text ) noexcept;
+
+// Formats a double with the shortest text that reads back to the same value.
+std::string_view format_shortest( double v, char ( &buffer )[ 32 ] ) noexcept;
+
+}  // namespace benchlog

@@ -1,0 +1,169 @@
+#include "benchlog/writer.hpp"
+
+#include <ostream>
+#include <sstream>
+
+namespace benchlog {
+
+namespace {
+
+class line_writer {
+public:
+   line_writer( std::ostream& out, const document& doc, const write_options& options )
+      : m_out( out ), m_eol( options.keep_layout && doc.lines.crlf ? "\r\n" : "\n" ) {}
+
+   std::ostream& out() { return m_out; }
+   void end() { m_out << m_eol; }
+   void line( const std::string& a ) { m_out << a << m_eol; }
+   void line( const std::string& a, const char* b ) { m_out << a << b << m_eol; }
+   void count( const count_line& c ) { m_out << c.count << ' ' << c.words << m_eol; }
+   void block( const multi_line_block& b ) { m_out << "<<<|" << m_eol << b.text << "|>>>" << m_eol; }
+   void property( const property_decl& p )
+   {
+      m_out << p.name;
+      if( !p.type.empty() ) {
+         m_out << ' ' << p.type;
+      }
+      m_out << m_eol;
+   }
+   const char* eol() const { return m_eol; }
+
+private:
+   std::ostream& m_out;
+   const char* m_eol;
+};
+
+void write_preamble( line_writer& w, const preamble& pre )
+{
+   auto& out = w.out();
+   if( pre.library ) {
+      out << pre.library->value << " version";
+      if( pre.version ) {
+         out << ' ' << pre.version->value;
+      }
+      w.end();
+   }
+   for( const auto& m : pre.metadata ) {
+      w.line( m.text );
+   }
+   out << "Experiment " << pre.experiment.value;
+   w.end();
+   if( pre.experiment_property_count ) {
+      w.count( *pre.experiment_property_count );
+   }
+   for( const auto& p : pre.experiment_properties ) {
+      out << p.name;
+      if( !p.type.empty() ) {
+         out << ' ' << p.type;
+      }
+      out << " = " << p.value;
+      w.end();
+   }
+   out << "Running on " << pre.hostname.value;
+   w.end();
+   out << "Starting at " << pre.date.value;
+   w.end();
+   if( pre.goal_name ) {
+      out << "Goal name " << pre.goal_name->value;
+      w.end();
+   }
+   if( pre.start_name ) {
+      out << "Start name " << pre.start_name->value;
+      w.end();
+   }
+   if( pre.setup ) {
+      w.block( *pre.setup );
+   }
+   if( pre.cpuinfo ) {
+      w.block( *pre.cpuinfo );
+   }
+   if( pre.seed ) {
+      w.line( pre.seed->value, " is the random seed" );
+   }
+   w.line( pre.time_limit.value, " seconds per run" );
+   if( pre.memory_limit ) {
+      w.line( pre.memory_limit->value, " MB per run" );
+   }
+   if( pre.run_count ) {
+      w.line( pre.run_count->value, " runs per planner" );
+   }
+   w.line( pre.total_time.value, " seconds spent to collect the data" );
+   if( pre.enum_count ) {
+      w.count( *pre.enum_count );
+   }
+   for( const auto& e : pre.enums ) {
+      out << e.name;
+      for( const auto& v : e.values ) {
+         out << '|' << v;
+      }
+      w.end();
+   }
+   w.count( pre.planner_count );
+}
+
+void write_planner( line_writer& w, const planner& p, const write_options& options )
+{
+   auto& out = w.out();
+   w.line( p.header.name.value );
+   w.count( p.header.common_count );
+   for( const auto& c : p.header.common ) {
+      out << c.name << " = " << c.value;
+      w.end();
+   }
+   w.count( p.header.property_count );
+   for( const auto& prop : p.header.properties ) {
+      w.property( prop );
+   }
+   w.count( p.header.run_count );
+   for( const auto& r : p.runs ) {
+      const bool trailing = r.trailing_separator || !options.keep_layout;
+      for( std::size_t k = 0; k < r.values.size(); ++k ) {
+         out << r.values[ k ];
+         if( trailing || k + 1 < r.values.size() ) {
+            out << "; ";
+         }
+      }
+      w.end();
+   }
+   if( p.progress ) {
+      w.count( p.progress->header.property_count );
+      for( const auto& prop : p.progress->header.properties ) {
+         w.property( prop );
+      }
+      w.count( p.progress->header.run_count );
+      for( const auto& r : p.progress->runs ) {
+         for( const auto& sample : r.samples ) {
+            for( const auto& v : sample ) {
+               out << v << ',';
+            }
+            out << ';';
+         }
+         w.end();
+      }
+   }
+   out << '.';
+}
+
+}  // namespace
+
+void write_log( const document& doc, std::ostream& out, const write_options& options )
+{
+   line_writer w( out, doc, options );
+   write_preamble( w, doc.pre );
+   for( std::size_t k = 0; k < doc.planners.size(); ++k ) {
+      write_planner( w, doc.planners[ k ], options );
+      const bool last = k + 1 == doc.planners.size();
+      if( !last || doc.lines.final_newline || !options.keep_layout ) {
+         w.end();
+      }
+   }
+}
+
+std::string to_log_string( const document& doc, const write_options& options )
+{
+   std::ostringstream out;
+   write_log( doc, out, options );
+   return out.str();
+}
+
+}  // namespace benchlog

@@ -1,0 +1,26 @@
+# GoogleTest suites, one directory per component. benchlog_add_test() gives every
+# suite the paths it needs as compile definitions.
+set(BENCHLOG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the clone (corpus, notes)")
+
+function(benchlog_add_test name)
+  cmake_parse_arguments(arg "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main benchlog_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE
+    BENCHLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BENCHLOG_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    BENCHLOG_SHARED_DIR="${BENCHLOG_SHARED_DIR}"
+    BENCHLOG_EXE="$<TARGET_FILE:benchlog>")
+  add_dependencies(${name} benchlog)
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS "${arg_LABELS}")
+endfunction()
+
+foreach(part IN ITEMS format cli database convert migrate produce report postgres robustness)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,19 @@
+# The `benchlog` command line. Subcommands are the files in commands/: each
+# registers itself, so the object library keeps them all (a static library would
+# let the linker drop them).
+file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_library(benchlog_cli OBJECT command.cpp output.cpp ${benchlog_command_sources})
+target_include_directories(benchlog_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE benchlog_warnings)
+# Libraries of converters/ that exist are linked in; a command uses only what it needs.
+foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::postgres benchlog::json benchlog::csv benchlog::migrate benchlog::report)
+  if(TARGET ${lib})
+    target_link_libraries(benchlog_cli PUBLIC ${lib})
+  endif()
+endforeach()
+
+add_executable(benchlog main.cpp)
+target_link_libraries(benchlog PRIVATE benchlog_cli benchlog_warnings)
+install(TARGETS benchlog EXPORT benchlog-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

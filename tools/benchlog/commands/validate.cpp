@@ -1,0 +1,82 @@
+// benchlog validate [--strict] [--format text|json] [--dialect NAME] LOG...
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "benchlog/validator.hpp"
+#include "command.hpp"
+
+namespace benchlog::cli {
+
+namespace {
+
+int run_validate( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
+{
+   CLI::App app( "Check benchmark logs against the format (spec/format.md) and report every problem.", "benchlog validate" );
+   std::vector< std::string > files;
+   bool strict = false;
+   bool quiet = false;
+   std::string format = "text";
+   std::string dialect_name;
+   app.add_option( "LOG", files, "log files ('-' for standard input)" )->required();
+   app.add_flag( "--strict", strict, "treat warnings as errors" );
+   app.add_option( "--format", format, "output format" )->check( CLI::IsMember( { "text", "json" } ) );
+   app.add_option( "--dialect", dialect_name, "skip detection: ompl, moveit-legacy-setup, moveit-legacy, moveit-legacy-start, moveit, moveit2, robowflex, moveit-benchmark-suite" );
+   app.add_flag( "-q,--quiet", quiet, "print errors only, no warnings and no summary" );
+   if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
+      return status;
+   }
+   validate_options options;
+   options.strict = strict;
+   if( !dialect_name.empty() ) {
+      options.force_dialect = dialect_from_string( dialect_name );
+      if( !options.force_dialect || *options.force_dialect == dialect::unknown ) {
+         err << "benchlog validate: error: unknown dialect '" << dialect_name << "'\n";
+         return exit_usage;
+      }
+   }
+
+   std::size_t invalid = 0;
+   std::size_t errors = 0;
+   std::size_t warnings = 0;
+   nlohmann::ordered_json json_files = nlohmann::ordered_json::array();
+   std::string json_diagnostics;
+   for( const auto& file : files ) {
+      const validation_report report = validate_file( file, options );
+      invalid += report.valid() ? 0 : 1;
+      errors += report.errors;
+      warnings += report.warnings;
+      if( format == "json" ) {
+         json_files.push_back( { { "file", report.file }, { "valid", report.valid() }, { "dialect", to_string( report.detected ) }, { "errors", report.errors }, { "warnings", report.warnings }, { "dropped", report.dropped }, { "planners", report.planners }, { "runs", report.runs } } );
+         for( const auto& d : report.diagnostics ) {
+            json_diagnostics += json_diagnostics.empty() ? "" : ",";
+            json_diagnostics += format_json_object( d );
+         }
+         continue;
+      }
+      for( const auto& d : report.diagnostics ) {
+         if( !quiet || d.is_error() ) {
+            err << format_text( d );
+         }
+      }
+      if( report.dropped > 0 ) {
+         err << report.file << ": note: " << report.dropped << " more diagnostics not shown\n";
+      }
+      if( !quiet ) {
+         out << report.file << ": " << ( report.valid() ? "valid" : "invalid" ) << " (" << to_string( report.detected ) << ", " << report.planners << " planners, " << report.runs << " runs, " << report.errors << " errors, " << report.warnings << " warnings)\n";
+      }
+   }
+   if( format == "json" ) {
+      out << "{\"valid\":" << ( invalid == 0 ? "true" : "false" ) << ",\"files\":" << json_files.dump() << ",\"diagnostics\":[" << json_diagnostics << "]}\n";
+   }
+   else if( !quiet && files.size() > 1 ) {
+      out << files.size() << " logs: " << files.size() - invalid << " valid, " << invalid << " invalid; " << errors << " errors, " << warnings << " warnings\n";
+   }
+   return invalid == 0 ? exit_ok : exit_invalid;
+}
+
+}  // namespace
+
+BENCHLOG_COMMAND( "validate", "check logs against the format and report every problem", run_validate );
+
+}  // namespace benchlog::cli
