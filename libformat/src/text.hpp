@@ -37,25 +37,20 @@ inline bool split_run_row( std::string_view row, std::vector< std::string_view >
    else if( row.back() == ';' ) {
       row.remove_suffix( 1 );   // "v1; v2;" with the final space trimmed
    }
-   const char* p = row.data();
-   const char* const end = p + row.size();
-   const char* cell = p;
-   while( p < end ) {
-      const void* semi = std::memchr( p, ';', std::size_t( end - p ) );
-      if( semi == nullptr ) {
-         break;
-      }
-      const char* s = static_cast< const char* >( semi );
-      if( s + 1 < end && s[ 1 ] == ' ' ) {
-         cells.emplace_back( cell, std::size_t( s - cell ) );
-         cell = s + 2;
-         p = cell;
-      }
-      else {
-         p = s + 1;   // a ";" inside a value
+   // A plain loop: cells are a few bytes long, too short for memchr to pay off.
+   const char* const begin = row.data();
+   const std::size_t n = row.size();
+   std::size_t cell = 0;
+   for( std::size_t k = 0; k + 1 < n; ++k ) {
+      if( begin[ k ] == ';' && begin[ k + 1 ] == ' ' ) {
+         cells.emplace_back( begin + cell, k - cell );
+         cell = k + 2;
+         ++k;
       }
    }
-   cells.emplace_back( cell, std::size_t( end - cell ) );
+   const char* const end = begin + n;
+   const char* const cell_begin = begin + cell;
+   cells.emplace_back( cell_begin, std::size_t( end - cell_begin ) );
    return trailing;
 }
 

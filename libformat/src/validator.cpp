@@ -74,6 +74,10 @@ cell_check check_cell( std::string_view t, value_kind kind, std::size_t enum_siz
          }
          return cell_check::bad;
       case value_kind::real: {
+         if( is_real_text( t ) && !( t[ 0 ] == 'n' || t[ 0 ] == 'i' || t[ 0 ] == '-' || t[ 0 ] == '+' || t[ 0 ] == 'N' || t[ 0 ] == 'I' ) ) {
+            // A plain decimal; only DBL_MAX needs a second look.
+            return t.compare( 0, 5, "1.797" ) == 0 && interpret( t, value_kind::real ).sentinel ? cell_check::sentinel : cell_check::ok;
+         }
          const typed_value v = interpret( t, value_kind::real );
          if( v.t == typed_value::tag::invalid ) {
             return cell_check::bad;

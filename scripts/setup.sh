@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine:
+#   scripts/setup.sh demo   install what is missing, build, then benchmark OMPL planners,
+#                           validate the log, merge it into benchlog-demo/benchmark.db and summarise
+#   scripts/setup.sh test   install what is missing, build, run the whole test suite (ctest)
+# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and
+# a second test run under AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+
+mode="${1:-demo}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$root/build}"
+jobs="${JOBS:-$(nproc)}"
+
+# Debian packages, and why: see README.md "Dependencies".
+packages=(
+  cmake g++ make pkg-config git ca-certificates python3
+  tao-pegtl-dev libsqlite3-dev sqlite3 nlohmann-json3-dev libfmt-dev libcli11-dev
+  libompl-dev ompl-demos
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libpq-dev postgresql
+  clang libclang-rt-14-dev
+  python3-jsonschema chromium
+)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]} == 0)); then
+    return
+  fi
+  echo "setup: installing ${missing[*]}" >&2
+  local sudo=()
+  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+configure_and_build() {
+  local dir="$1"; shift
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
+
+werror=()
+if [[ "${CI:-}" == "true" ]]; then werror=(-DBENCHLOG_WERROR=ON); fi
+
+install_missing
+case "$mode" in
+  demo)
+    configure_and_build "$build" -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF
+    out="$root/benchlog-demo"
+    mkdir -p "$out"
+    echo "== benchmarking OMPL planners (benchlog-produce, default problem)" >&2
+    "$build/bin/benchlog-produce" -o "$out/benchmark.log"
+    echo "== validating $out/benchmark.log" >&2
+    "$build/bin/benchlog" validate "$out/benchmark.log"
+    echo "== merging into $out/benchmark.db" >&2
+    "$build/bin/benchlog" merge -d "$out/benchmark.db" "$out/benchmark.log"
+    echo "== summary" >&2
+    "$build/bin/benchlog" info "$out/benchmark.db"
+    if "$build/bin/benchlog" report "$out/benchmark.db" -o "$out/report.html" 2>/dev/null; then
+      echo "report: $out/report.html" >&2
+    fi
+    ;;
+  test)
+    configure_and_build "$build" "${werror[@]}"
+    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
+    if [[ "${CI:-}" == "true" ]]; then
+      echo "== the test suite again under AddressSanitizer + UndefinedBehaviorSanitizer" >&2
+      configure_and_build "$root/build-sanitize" "${werror[@]}" -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF
+      (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+        ctest --output-on-failure -j "$jobs" --timeout 900 -LE no_sanitize)
+    fi
+    ;;
+  *)
+    echo "usage: scripts/setup.sh demo|test" >&2
+    exit 2
+    ;;
+esac
