@@ -1,0 +1,184 @@
+// The SQLite implementation of storage::backend.
+#include <sqlite3.h>
+
+#include <string>
+
+#include "benchlog/sqlite.hpp"
+#include "detail.hpp"
+
+namespace benchlog::sqlite {
+
+namespace {
+
+class statement_impl : public storage::statement {
+public:
+   statement_impl( sqlite3* db, const std::string& sql ) : m_db( db )
+   {
+      const int rc = sqlite3_prepare_v3( db, sql.data(), int( sql.size() ), SQLITE_PREPARE_PERSISTENT, &m_stmt, nullptr );
+      if( rc != SQLITE_OK ) {
+         detail::fail( db, rc, "while preparing: " + sql.substr( 0, 200 ) );
+      }
+   }
+   ~statement_impl() override { sqlite3_finalize( m_stmt ); }
+
+   void bind_null( int index ) override { check( sqlite3_bind_null( m_stmt, index ) ); }
+   void bind_int( int index, std::int64_t value ) override { check( sqlite3_bind_int64( m_stmt, index, value ) ); }
+   void bind_double( int index, double value ) override { check( sqlite3_bind_double( m_stmt, index, value ) ); }
+   void bind_text( int index, std::string_view value ) override
+   {
+      // Static: the writer keeps the text alive until step() returns.
+      check( sqlite3_bind_text( m_stmt, index, value.empty() ? "" : value.data(), int( value.size() ), SQLITE_STATIC ) );
+   }
+   bool step() override
+   {
+      const int rc = sqlite3_step( m_stmt );
+      if( rc == SQLITE_ROW ) {
+         return true;
+      }
+      if( rc == SQLITE_DONE ) {
+         return false;
+      }
+      const std::string doing = std::string( "while running: " ) + sqlite3_sql( m_stmt );
+      sqlite3_reset( m_stmt );
+      detail::fail( m_db, rc, doing.substr( 0, 300 ) );
+   }
+   void reset() override { sqlite3_reset( m_stmt ); }
+   bool column_is_null( int index ) override { return sqlite3_column_type( m_stmt, index ) == SQLITE_NULL; }
+   std::int64_t column_int( int index ) override { return sqlite3_column_int64( m_stmt, index ); }
+   std::string column_text( int index ) override
+   {
+      const auto* p = sqlite3_column_text( m_stmt, index );
+      return p == nullptr ? std::string() : std::string( reinterpret_cast< const char* >( p ), std::size_t( sqlite3_column_bytes( m_stmt, index ) ) );
+   }
+
+private:
+   void check( int rc )
+   {
+      if( rc != SQLITE_OK ) {
+         detail::fail( m_db, rc, "while binding a value" );
+      }
+   }
+   sqlite3* m_db;
+   sqlite3_stmt* m_stmt = nullptr;
+};
+
+// Declared types come from storage::safe_type(); refuse anything else all the same.
+bool plain_type( const std::string& type )
+{
+   for( char c : type ) {
+      if( !( ( c >= 'A' && c <= 'Z' ) || ( c >= 'a' && c <= 'z' ) || ( c >= '0' && c <= '9' ) || c == '(' || c == ')' ) ) {
+         return false;
+      }
+   }
+   return true;
+}
+
+}  // namespace
+
+backend::backend( connection& c ) : m_db( c.get() ) {}
+
+backend::~backend()
+{
+   if( m_in_transaction ) {
+      rollback();
+   }
+}
+
+std::string backend::placeholder( int index ) const
+{
+   return "?" + std::to_string( index );
+}
+
+void backend::begin()
+{
+   // IMMEDIATE takes the write lock now, waiting up to the busy timeout; a
+   // deferred transaction would fail with SQLITE_BUSY at its first write.
+   detail::exec( m_db, "BEGIN IMMEDIATE" );
+   m_in_transaction = true;
+   m_next.clear();
+}
+
+void backend::commit()
+{
+   detail::exec( m_db, "COMMIT" );
+   m_in_transaction = false;
+   m_next.clear();
+}
+
+void backend::rollback() noexcept
+{
+   if( sqlite3_get_autocommit( m_db ) == 0 ) {
+      sqlite3_exec( m_db, "ROLLBACK", nullptr, nullptr, nullptr );
+   }
+   m_in_transaction = false;
+   m_next.clear();
+}
+
+std::unique_ptr< storage::statement > backend::prepare( const std::string& sql )
+{
+   return std::make_unique< statement_impl >( m_db, sql );
+}
+
+void backend::execute( const std::string& sql )
+{
+   detail::exec( m_db, sql );
+}
+
+void backend::ensure_schema()
+{
+   create_schema( m_db );
+}
+
+std::vector< storage::column_info > backend::table_columns( storage::table t )
+{
+   std::vector< storage::column_info > out;
+   detail::stmt s( m_db, "SELECT name, type FROM pragma_table_info(?1)" );
+   s.bind_text( 1, storage::table_name( t ) );
+   while( s.step() ) {
+      out.push_back( storage::column_info{ s.column_text( 0 ), s.column_text( 1 ) } );
+   }
+   return out;
+}
+
+void backend::add_column( storage::table t, const std::string& column, const std::string& declared_type )
+{
+   if( !plain_type( declared_type ) ) {
+      throw error( "refusing the column type '" + declared_type + "'", SQLITE_MISUSE );
+   }
+   std::string sql = "ALTER TABLE " + storage::quote_identifier( storage::table_name( t ) ) + " ADD COLUMN " + storage::quote_identifier( column );
+   if( !declared_type.empty() ) {
+      sql += ' ';
+      sql += declared_type;
+   }
+   detail::exec( m_db, sql );
+}
+
+std::int64_t backend::next_id( storage::table t )
+{
+   auto it = m_next.find( t );
+   if( it == m_next.end() ) {
+      // What AUTOINCREMENT would choose: above the largest id ever used and the
+      // largest present. Inserting ids explicitly keeps sqlite_sequence current.
+      const std::string name = storage::table_name( t );
+      detail::stmt s( m_db, "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = ?1), 0), coalesce((SELECT max(id) FROM " + storage::quote_identifier( name ) + "), 0))" );
+      s.bind_text( 1, name );
+      s.step();
+      it = m_next.emplace( t, s.column_int( 0 ) + 1 ).first;
+   }
+   return it->second++;
+}
+
+void backend::update_views()
+{
+   begin();
+   try {
+      create_views( m_db );
+      commit();
+   }
+   catch( ... ) {
+      rollback();
+      throw;
+   }
+}
+
+}  // namespace benchlog::sqlite

@@ -1,0 +1,171 @@
+// The connection settings, the layout (spec/database.md) and the reference's views.
+#include <sqlite3.h>
+
+#include <string>
+
+#include "benchlog/sqlite.hpp"
+#include "detail.hpp"
+
+namespace benchlog::sqlite {
+
+namespace {
+
+// ompl_benchmark_statistics' own DDL, byte for byte: SQLite keeps the text in
+// sqlite_master, and tools compare it.
+constexpr const char* reference_tables =
+   "CREATE TABLE IF NOT EXISTS experiments\n"
+   "        (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(512),\n"
+   "        totaltime REAL, timelimit REAL, memorylimit REAL, runcount INTEGER,\n"
+   "        version VARCHAR(128), hostname VARCHAR(1024), cpuinfo TEXT,\n"
+   "        date DATETIME, seed VARCHAR(24), setup TEXT);\n"
+   "        CREATE TABLE IF NOT EXISTS plannerConfigs\n"
+   "        (id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
+   "        name VARCHAR(512) NOT NULL, settings TEXT);\n"
+   "        CREATE TABLE IF NOT EXISTS enums\n"
+   "        (name VARCHAR(512), value INTEGER, description TEXT,\n"
+   "        PRIMARY KEY (name, value));\n"
+   "        CREATE TABLE IF NOT EXISTS runs\n"
+   "        (id INTEGER PRIMARY KEY AUTOINCREMENT, experimentid INTEGER, plannerid INTEGER,\n"
+   "        FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,\n"
+   "        FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);\n"
+   "        CREATE TABLE IF NOT EXISTS progress\n"
+   "        (runid INTEGER, time REAL, PRIMARY KEY (runid, time),\n"
+   "        FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE)";
+
+// Layout 1: the content hashes of merged logs. Deleting an experiment forgets its
+// log, so that the log can be merged again.
+constexpr const char* logs_table =
+   "CREATE TABLE IF NOT EXISTS benchlog_logs\n"
+   "        (hash TEXT PRIMARY KEY, file TEXT, merged_at TEXT, experimentid INTEGER,\n"
+   "        FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE)";
+
+// The reference's view SQL (computeViews), including its line breaks and indentation.
+constexpr const char* select_moveit =
+   "SELECT plannerid, plannerConfigs.name AS plannerName, experimentid,\n"
+   "            solved, total_time\n"
+   "            FROM plannerConfigs INNER JOIN experiments INNER JOIN runs\n"
+   "            ON plannerConfigs.id=runs.plannerid AND experiments.id=runs.experimentid";
+constexpr const char* select_simplified =
+   "SELECT plannerid, plannerConfigs.name AS plannerName, experimentid,\n"
+   "            solved, time + simplification_time AS total_time\n"
+   "            FROM plannerConfigs INNER JOIN experiments INNER JOIN runs\n"
+   "            ON plannerConfigs.id=runs.plannerid AND experiments.id=runs.experimentid";
+constexpr const char* select_time =
+   "SELECT plannerid, plannerConfigs.name AS plannerName, experimentid,\n"
+   "            solved, time AS total_time\n"
+   "            FROM plannerConfigs INNER JOIN experiments INNER JOIN runs\n"
+   "            ON plannerConfigs.id=runs.plannerid AND experiments.id=runs.experimentid";
+
+std::string per_experiment_view( const std::string& s0 )
+{
+   const std::string s1 = "SELECT plannerid, plannerName, experimentid, AVG(solved) AS avg_solved,\n"
+                          "        AVG(total_time) AS avg_total_time\n"
+                          "        FROM (" + s0 + ") GROUP BY plannerid, experimentid";
+   return "SELECT plannerid, experimentid, MIN(avg_solved) AS avg_solved, avg_total_time\n"
+          "        FROM (" + s1 + ") GROUP BY plannerName, experimentid ORDER BY avg_solved DESC,\n"
+          "        avg_total_time ASC";
+}
+
+std::string overall_view( const std::string& s0 )
+{
+   const std::string s1 = "SELECT plannerid, plannerName, AVG(solved) AS avg_solved,\n"
+                          "        AVG(total_time) AS avg_total_time\n"
+                          "        FROM (" + s0 + ") GROUP BY plannerid";
+   return "SELECT plannerid, MIN(avg_solved) AS avg_solved, avg_total_time\n"
+          "        FROM (" + s1 + ") GROUP BY plannerName ORDER BY avg_solved DESC, avg_total_time ASC";
+}
+
+bool has_table( sqlite3* db, const char* name )
+{
+   detail::stmt s( db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1 COLLATE NOCASE" );
+   s.bind_text( 1, name );
+   return s.step();
+}
+
+}  // namespace
+
+connection::connection( const std::string& path, const open_options& options )
+{
+   int flags = options.read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
+   if( options.create && !options.read_only ) {
+      flags |= SQLITE_OPEN_CREATE;
+   }
+   const int rc = sqlite3_open_v2( path.c_str(), &m_db, flags | SQLITE_OPEN_NOMUTEX, nullptr );
+   if( rc != SQLITE_OK ) {
+      const std::string message = m_db != nullptr ? sqlite3_errmsg( m_db ) : sqlite3_errstr( rc );
+      sqlite3_close_v2( m_db );
+      m_db = nullptr;
+      throw error( "cannot open database " + path + ": " + message, rc );
+   }
+   sqlite3_extended_result_codes( m_db, 1 );
+   // Misspelt identifiers must fail, not turn into strings; hostile databases
+   // must not reach functions through their views or triggers.
+   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DQS_DML, 0, nullptr );
+   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DQS_DDL, 0, nullptr );
+   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
+   sqlite3_db_config( m_db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
+   sqlite3_busy_timeout( m_db, options.busy_timeout_ms );
+   execute( "PRAGMA foreign_keys = ON" );
+}
+
+connection::~connection()
+{
+   sqlite3_close_v2( m_db );
+}
+
+void connection::execute( const std::string& sql )
+{
+   detail::exec( m_db, sql );
+}
+
+int layout_version( sqlite3* db )
+{
+   detail::stmt s( db, "PRAGMA user_version" );
+   return s.step() ? int( s.column_int( 0 ) ) : 0;
+}
+
+bool has_reference_tables( sqlite3* db )
+{
+   for( const char* t : { "experiments", "plannerConfigs", "enums", "runs", "progress" } ) {
+      if( !has_table( db, t ) ) {
+         return false;
+      }
+   }
+   return true;
+}
+
+void create_schema( sqlite3* db )
+{
+   const int version = layout_version( db );
+   if( version > current_layout_version ) {
+      throw error( "the database has layout " + std::to_string( version ) + ", newer than the layout " + std::to_string( current_layout_version ) + " this benchlog writes: use a newer benchlog", SQLITE_ERROR );
+   }
+   detail::exec( db, reference_tables );
+   detail::exec( db, logs_table );
+   if( version < current_layout_version ) {
+      detail::exec( db, "PRAGMA user_version = " + std::to_string( current_layout_version ) );
+   }
+}
+
+void create_views( sqlite3* db )
+{
+   bool time = false;
+   bool simplification_time = false;
+   bool total_time = false;
+   {
+      detail::stmt s( db, "SELECT name FROM pragma_table_info('runs')" );
+      while( s.step() ) {
+         const std::string column = s.column_text( 0 );
+         time = time || detail::iequals( column, "time" );
+         simplification_time = simplification_time || detail::iequals( column, "simplification_time" );
+         total_time = total_time || detail::iequals( column, "total_time" );
+      }
+   }
+   const std::string s0 = ( !time && total_time ) ? select_moveit : ( simplification_time ? select_simplified : select_time );
+   detail::exec( db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment" );
+   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " + per_experiment_view( s0 ) );
+   detail::exec( db, "DROP VIEW IF EXISTS bestPlannerConfigs" );
+   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overall_view( s0 ) );
+}
+
+}  // namespace benchlog::sqlite
