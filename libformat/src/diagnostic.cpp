@@ -33,6 +33,7 @@ const std::vector< code_info > table = {
    { code::bad_experiment_property, "E114", s::error, i::invalid, "an experiment property is not '<name> <TYPE> = <value>'", "write experiment properties as '<name> <TYPE> = <value>'" },
    { code::bad_enum, "E115", s::error, i::invalid, "an enum line is not '<name>|<value>|...'", "write each enum as '<name>|<description 0>|<description 1>|...'" },
    { code::trailing_content, "E116", s::error, i::invalid, "content follows the last planner block", "remove what follows the last '.' line" },
+   { code::limit_exceeded, "E117", s::error, i::invalid, "the log exceeds a limit against hostile input (spec/format.md, Limits)", "split the log, or raise the limit with the matching option if the log is genuine" },
 
    { code::bad_count, "E201", s::error, i::invalid, "a count is not a non-negative integer", "write counts as plain decimal integers" },
    { code::experiment_property_count_mismatch, "E202", s::error, i::invalid, "the number of experiment properties differs from the declared count", "make '<n> experiment properties' match the lines that follow" },

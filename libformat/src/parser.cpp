@@ -40,6 +40,7 @@ struct parse_state {
    position block_open;
 
    section where = section::preamble;
+   std::size_t planners = 0;
    std::size_t row_index = 0;
    std::vector< std::string_view > cells;
    std::vector< std::vector< std::string_view > > samples;
@@ -88,6 +89,21 @@ text_line leading_token( const ActionInput& in )
 {
    const std::string_view line = line_of( in );
    return text_line{ std::string( line.substr( 0, line.find( ' ' ) ) ), position_of( in ) };
+}
+
+// Limits against hostile input: a parse error (E117) at the offending line.
+template< typename ActionInput >
+void enforce( bool within, const ActionInput& in, const char* what, std::uint64_t limit )
+{
+   if( !within ) {
+      throw pegtl::parse_error( fmt::format( "E117 {} exceeds the limit of {}", what, limit ), in.position() );
+   }
+}
+
+template< typename ActionInput >
+void enforce_line_length( std::string_view line, const ActionInput& in, const parse_state& s )
+{
+   enforce( line.size() <= s.options.max.max_line_length, in, "line length", s.options.max.max_line_length );
 }
 
 template< typename Rule >
@@ -161,6 +177,7 @@ struct action< g::exp_property >
       }
       p.value = std::string( line.substr( eq + 3 ) );
       p.pos = position_of( in );
+      enforce( s.pre.experiment_properties.size() < s.options.max.max_experiment_properties, in, "number of experiment properties", s.options.max.max_experiment_properties );
       s.pre.experiment_properties.push_back( std::move( p ) );
    }
 };
@@ -323,6 +340,7 @@ struct action< g::enum_ >
          bar = next;
       }
       e.pos = position_of( in );
+      enforce( e.values.size() <= s.options.max.max_enum_values, in, "number of enum values", s.options.max.max_enum_values );
       s.pre.enums.push_back( std::move( e ) );
    }
 };
@@ -345,6 +363,8 @@ struct action< g::planner_name >
    template< typename ActionInput >
    static void apply( const ActionInput& in, parse_state& s )
    {
+      enforce( ++s.planners < s.options.max.max_planners + 1, in, "number of planners", s.options.max.max_planners );
+      enforce_line_length( line_of( in ), in, s );
       s.planner = planner_header{};
       s.planner.name = text_line{ std::string( line_of( in ) ), position_of( in ) };
       s.where = section::planner_header;
@@ -369,6 +389,7 @@ struct action< g::planner_property >
    {
       const std::string_view line = line_of( in );
       const std::size_t eq = line.find( " = " );
+      enforce( s.planner.common.size() < s.options.max.max_properties, in, "number of common properties", s.options.max.max_properties );
       s.planner.common.push_back( common_property{ std::string( line.substr( 0, eq ) ), std::string( line.substr( eq + 3 ) ), position_of( in ) } );
    }
 };
@@ -401,6 +422,7 @@ struct action< g::property >
    template< typename ActionInput >
    static void apply( const ActionInput& in, parse_state& s )
    {
+      enforce( s.planner.properties.size() < s.options.max.max_properties, in, "number of run properties", s.options.max.max_properties );
       s.planner.properties.push_back( property_of( in ) );
    }
 };
@@ -426,7 +448,9 @@ struct action< g::run_measurement >
    {
       run_view row;
       row.line = line_of( in );
-      row.trailing_separator = detail::split_run_row( row.line, s.cells );
+      enforce_line_length( row.line, in, s );
+      enforce( s.row_index < s.options.max.max_runs, in, "number of runs of one planner", s.options.max.max_runs );
+      row.trailing_separator = detail::split_run_row( row.line, s.cells, s.options.max.max_properties + 1 );
       row.cells = &s.cells;
       row.index = s.row_index++;
       row.pos = position_of( in );
@@ -452,6 +476,7 @@ struct action< g::progress_property >
    template< typename ActionInput >
    static void apply( const ActionInput& in, parse_state& s )
    {
+      enforce( s.progress.properties.size() < s.options.max.max_properties, in, "number of progress properties", s.options.max.max_properties );
       s.progress.properties.push_back( property_of( in ) );
    }
 };
@@ -477,7 +502,10 @@ struct action< g::progress_measurement >
    {
       progress_run_view row;
       row.line = line_of( in );
-      s.sample_count = detail::split_progress_row( row.line, s.samples );
+      enforce_line_length( row.line, in, s );
+      enforce( s.row_index < s.options.max.max_runs, in, "number of progress rows of one planner", s.options.max.max_runs );
+      s.sample_count = detail::split_progress_row( row.line, s.samples, s.options.max.max_progress_samples );
+      enforce( s.sample_count < s.options.max.max_progress_samples, in, "number of samples in one progress row", s.options.max.max_progress_samples );
       // samples keeps its capacity across rows; only the first sample_count are this row's.
       s.samples.resize( s.sample_count );
       row.samples = &s.samples;

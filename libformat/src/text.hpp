@@ -20,10 +20,10 @@ inline std::string_view chomp( std::string_view line ) noexcept
    return line;
 }
 
-// Splits "v1; v2; ...; vK; " into K cells. Returns true when the row ended with
+// Splits "v1; v2; ...; vK; " into K cells (at most max_cells: the rest stays in the last). Returns true when the row ended with
 // the separator, as OMPL writes it; a row without it still gives all its cells
 // (the reference reader would lose the last one). An empty row has no cells.
-inline bool split_run_row( std::string_view row, std::vector< std::string_view >& cells )
+inline bool split_run_row( std::string_view row, std::vector< std::string_view >& cells, std::size_t max_cells = std::size_t( -1 ) )
 {
    cells.clear();
    if( row.empty() ) {
@@ -42,7 +42,7 @@ inline bool split_run_row( std::string_view row, std::vector< std::string_view >
    const std::size_t n = row.size();
    std::size_t cell = 0;
    for( std::size_t k = 0; k + 1 < n; ++k ) {
-      if( begin[ k ] == ';' && begin[ k + 1 ] == ' ' ) {
+      if( begin[ k ] == ';' && begin[ k + 1 ] == ' ' && cells.size() + 1 < max_cells ) {
          cells.emplace_back( begin + cell, k - cell );
          cell = k + 2;
          ++k;
@@ -54,13 +54,13 @@ inline bool split_run_row( std::string_view row, std::vector< std::string_view >
    return trailing;
 }
 
-// Splits "a,b,c,;a,b,c,;" into samples of values. `samples` keeps the capacity
+// Splits "a,b,c,;a,b,c,;" into samples of values (at most max_samples). `samples` keeps the capacity
 // of earlier rows; returns the number of samples of this row.
-inline std::size_t split_progress_row( std::string_view row, std::vector< std::vector< std::string_view > >& samples )
+inline std::size_t split_progress_row( std::string_view row, std::vector< std::vector< std::string_view > >& samples, std::size_t max_samples = std::size_t( -1 ) )
 {
    std::size_t count = 0;
    std::size_t start = 0;
-   while( start < row.size() ) {
+   while( start < row.size() && count < max_samples ) {
       std::size_t semi = row.find( ';', start );
       const bool closed = semi != std::string_view::npos;
       if( !closed ) {

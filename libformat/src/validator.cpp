@@ -338,7 +338,16 @@ struct validator::impl {
             add( code::control_character, p.pos, "property name contains control characters" );
          }
          if( !names.emplace( p.name, &p ).second ) {
-            add( code::duplicate_property, p.pos, fmt::format( "property '{}' is declared twice (first on line {})", p.name, names[ p.name ]->pos.line ) );
+            const property_decl& first = *names[ p.name ];
+            // moveit_benchmark_suite (2021-08) writes its fixed 'time REAL' and
+            // 'success BOOLEAN' first and again among its metrics: real logs, so
+            // not an error; the first declaration wins (spec/format.md 5.9).
+            if( !progress && detected == dialect::moveit_benchmark_suite && ( p.name == "time" || p.name == "success" ) && p.type == first.type ) {
+               add( code::unreadable_by_reference, p.pos, fmt::format( "property '{}' is listed again (first on line {}), as moveit_benchmark_suite writes it: the reference reader fails with 'duplicate column name'", p.name, first.pos.line ) );
+            }
+            else {
+               add( code::duplicate_property, p.pos, fmt::format( "property '{}' is declared twice (first on line {})", p.name, first.pos.line ) );
+            }
             continue;
          }
          const std::string column = run_column_name( p.name );

@@ -45,7 +45,7 @@ enum class code {
    bad_experiment_property,   // E114
    bad_enum,                  // E115
    trailing_content,          // E116
-   expected_planner_name,     // E117
+   limit_exceeded,            // E117
    // E2xx structure and counts
    bad_count,                 // E201
    experiment_property_count_mismatch,  // E202

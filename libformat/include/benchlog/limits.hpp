@@ -8,7 +8,8 @@
 namespace benchlog {
 
 struct limits {
-   std::size_t max_line_length = 64u << 20;          // bytes in one line (a setup block is many lines)
+   std::size_t max_line_length = 16u << 20;          // bytes in one line (a setup block is many lines)
+   std::size_t max_progress_samples = 1000000;       // samples in one progress row
    std::size_t max_properties = 1900;                // run or progress properties of one planner
    std::size_t max_experiment_properties = 1900;     // SQLite allows 2000 columns per table
    std::size_t max_planners = 100000;
