@@ -2,6 +2,7 @@
 # (create_schema, current_layout_version), the reference's views and MySQL dump.
 add_library(benchlog_sqlite
   src/backend.cpp
+  src/mysql_dump.cpp
   src/schema.cpp
 )
 add_library(benchlog::sqlite ALIAS benchlog_sqlite)

@@ -2,6 +2,9 @@
 # planner dedup, enums, ids, value mapping, fixes) over a back-end interface.
 add_library(benchlog_storage
   src/backend.cpp
+  src/merge.cpp
+  src/reader.cpp
+  src/sha256.cpp
 )
 add_library(benchlog::storage ALIAS benchlog_storage)
 set_target_properties(benchlog_storage PROPERTIES OUTPUT_NAME benchlog_storage EXPORT_NAME storage)

@@ -42,6 +42,7 @@ public:
       sqlite3_reset( m_stmt );
       detail::fail( m_db, rc, doing.substr( 0, 300 ) );
    }
+   std::int64_t affected_rows() override { return sqlite3_changes64( m_db ); }
    void reset() override { sqlite3_reset( m_stmt ); }
    bool column_is_null( int index ) override { return sqlite3_column_type( m_stmt, index ) == SQLITE_NULL; }
    std::int64_t column_int( int index ) override { return sqlite3_column_int64( m_stmt, index ); }
@@ -74,6 +75,10 @@ bool plain_type( const std::string& type )
 }
 
 }  // namespace
+
+error::error( const std::string& message, int sqlite_code )
+   : storage::database_error( message, !( sqlite_code == SQLITE_CONSTRAINT || sqlite_code == SQLITE_TOOBIG || sqlite_code == SQLITE_MISMATCH || sqlite_code == SQLITE_RANGE || sqlite_code == SQLITE_ERROR ) ), m_code( sqlite_code )
+{}
 
 backend::backend( connection& c ) : m_db( c.get() ) {}
 

@@ -138,7 +138,7 @@ void create_schema( sqlite3* db )
 {
    const int version = layout_version( db );
    if( version > current_layout_version ) {
-      throw error( "the database has layout " + std::to_string( version ) + ", newer than the layout " + std::to_string( current_layout_version ) + " this benchlog writes: use a newer benchlog", SQLITE_ERROR );
+      throw error( "the database has layout " + std::to_string( version ) + ", newer than the layout " + std::to_string( current_layout_version ) + " this benchlog writes: use a newer benchlog", SQLITE_MISUSE );
    }
    detail::exec( db, reference_tables );
    detail::exec( db, logs_table );

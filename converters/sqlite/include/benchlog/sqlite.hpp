@@ -26,7 +26,8 @@ inline constexpr int current_layout_version = 1;
 // Every SQLite failure: the message is SQLite's, with what benchlog was doing.
 class error : public storage::database_error {
 public:
-   error( const std::string& message, int sqlite_code ) : storage::database_error( message ), m_code( sqlite_code ) {}
+   // Fatal unless the code says the log's data was refused (constraint, too big, SQL error).
+   error( const std::string& message, int sqlite_code );
    int code() const noexcept { return m_code; }   // the primary result code (SQLITE_BUSY, ...)
 
 private:

@@ -39,9 +39,16 @@ namespace benchlog::storage {
 
 // A failure of the database itself (I/O, corruption, lock timeout): the merge
 // stops, the log in flight is rolled back (exit code 3).
+// A failure that is not fatal (fatal() false) concerns the log being merged only
+// (a constraint, a value too big, too many columns): that log is rejected, the
+// others still merge.
 class database_error : public std::runtime_error {
 public:
-   using std::runtime_error::runtime_error;
+   explicit database_error( const std::string& message, bool fatal = true ) : std::runtime_error( message ), m_fatal( fatal ) {}
+   bool fatal() const noexcept { return m_fatal; }
+
+private:
+   bool m_fatal;
 };
 
 // The tables of the layout (spec/database.md).
@@ -69,7 +76,9 @@ public:
    virtual void bind_text( int index, std::string_view value ) = 0;
    // Runs the statement: true while a result row is available.
    virtual bool step() = 0;
-   // Ready for the next execution; parameters not bound again are NULL.
+   // Rows the last step() inserted (0 after ON CONFLICT DO NOTHING skipped one).
+   virtual std::int64_t affected_rows() = 0;
+   // Ready for the next execution. Bindings are not kept: bind every parameter again.
    virtual void reset() = 0;
    virtual bool column_is_null( int index ) = 0;
    virtual std::int64_t column_int( int index ) = 0;
@@ -136,6 +145,7 @@ enum class log_outcome {
    merged,
    duplicate,   // already in the database (same SHA-256), nothing added
    rejected,    // invalid or unreadable: nothing added
+   not_merged,  // the merge stopped (database failure) before this log
 };
 
 struct log_result {
@@ -146,7 +156,10 @@ struct log_result {
    std::uint64_t runs = 0;             // run rows added
    std::uint64_t progress_rows = 0;    // progress rows added
    std::uint64_t progress_duplicates = 0;   // (runid, time) seen twice: dropped like the reference
-   std::vector< diagnostic > diagnostics;   // errors first-to-last, then the writer's warnings
+   // The first error (why the log was rejected), then the warnings about values
+   // stored differently from the log's text (W408 comma decimals).
+   std::vector< diagnostic > diagnostics;
+   std::size_t warnings = 0;           // all the validator's warnings
    const diagnostic* first_error() const noexcept;
 };
 

@@ -1,0 +1,527 @@
+// The writer of a merge and the threads around it: parsers run ahead on worker
+// threads (bounded), the writer takes the logs in the order given, one
+// transaction each (spec/database.md, "Merging").
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <map>
+#include <thread>
+
+#include "benchlog/storage.hpp"
+#include "messages.hpp"
+
+namespace benchlog::storage {
+
+namespace {
+
+using namespace detail;
+
+bool contains_ignore_case( const std::vector< std::string >& names, std::string_view name )
+{
+   for( const auto& n : names ) {
+      if( n.size() == name.size() && std::equal( n.begin(), n.end(), name.begin(), []( char a, char b ) {
+             a = ( a >= 'A' && a <= 'Z' ) ? char( a + 32 ) : a;
+             b = ( b >= 'A' && b <= 'Z' ) ? char( b + 32 ) : b;
+             return a == b;
+          } ) ) {
+         return true;
+      }
+   }
+   return false;
+}
+
+std::string utc_now()
+{
+   const std::time_t now = std::time( nullptr );
+   std::tm tm{};
+   gmtime_r( &now, &tm );
+   char text[ 32 ];
+   std::strftime( text, sizeof( text ), "%Y-%m-%dT%H:%M:%SZ", &tm );
+   return text;
+}
+
+void bind( statement& s, int index, const value& v )
+{
+   switch( v.k ) {
+      case value::kind::null:
+         s.bind_null( index );
+         break;
+      case value::kind::integer:
+         s.bind_int( index, v.i );
+         break;
+      case value::kind::real:
+         s.bind_double( index, v.r );
+         break;
+      case value::kind::text:
+         s.bind_text( index, v.s );
+         break;
+   }
+}
+
+diagnostic database_diagnostic( const std::string& file, const std::string& message )
+{
+   diagnostic d;
+   d.level = severity::error;
+   d.id = code::io_error;
+   d.file = file;
+   d.message = "the database refused the log: " + message;
+   return d;
+}
+
+class writer {
+public:
+   writer( backend& db, const merge_options& options ) : m_db( db ), m_options( options ) {}
+
+   log_result write( channel& in, const std::string& file, std::size_t index, const progress_callback& progress )
+   {
+      log_result r;
+      r.file = file;
+      m_skip = false;
+      m_in_transaction = false;
+      m_size = 0;
+      message m;
+      try {
+         while( in.pop( m ) ) {
+            if( auto* h = std::get_if< hash_message >( &m ) ) {
+               r.sha256 = h->sha256;
+               m_size = h->size;
+               if( !m_options.allow_duplicates && !r.sha256.empty() && known( r.sha256 ) ) {
+                  r.outcome = log_outcome::duplicate;
+                  m_skip = true;
+                  in.cancel();
+               }
+            }
+            else if( auto* e = std::get_if< end_message >( &m ) ) {
+               finish( *e, r );
+            }
+            else if( m_skip ) {
+               continue;
+            }
+            else if( auto* x = std::get_if< experiment_message >( &m ) ) {
+               experiment( *x, r );
+            }
+            else if( auto* p = std::get_if< planner_message >( &m ) ) {
+               planner( *p );
+            }
+            else if( auto* g = std::get_if< progress_message >( &m ) ) {
+               progress_header( *g );
+            }
+            else if( auto* rows = std::get_if< rows_message >( &m ) ) {
+               if( rows->progress ) {
+                  progress_rows( *rows, r );
+               }
+               else {
+                  run_rows( *rows, r );
+               }
+               if( progress ) {
+                  progress( index, rows->end_byte, m_size );
+               }
+            }
+         }
+      }
+      catch( const database_error& e ) {
+         in.cancel();
+         while( in.pop( m ) ) {
+         }
+         if( m_in_transaction ) {
+            m_db.rollback();
+            m_in_transaction = false;
+         }
+         if( e.fatal() ) {
+            throw;
+         }
+         r.outcome = log_outcome::rejected;
+         r.runs = 0;
+         r.progress_rows = 0;
+         r.diagnostics.insert( r.diagnostics.begin(), database_diagnostic( file, e.what() ) );
+      }
+      return r;
+   }
+
+private:
+   bool known( const std::string& hash )
+   {
+      auto find = m_db.prepare( "SELECT 1 FROM \"benchlog_logs\" WHERE \"hash\" = " + m_db.placeholder( 1 ) );
+      find->bind_text( 1, hash );
+      return find->step();
+   }
+
+   void load_columns()
+   {
+      for( const table t : { table::experiments, table::runs, table::progress } ) {
+         auto& names = m_columns[ t ];
+         names.clear();
+         for( auto& c : m_db.table_columns( t ) ) {
+            names.push_back( std::move( c.name ) );
+         }
+      }
+   }
+
+   void ensure_columns( table t, const std::vector< column_spec >& columns )
+   {
+      auto& names = m_columns[ t ];
+      for( const auto& c : columns ) {
+         if( !contains_ignore_case( names, c.name ) ) {
+            m_db.add_column( t, c.name, c.type );
+            names.push_back( c.name );
+         }
+      }
+   }
+
+   void experiment( const experiment_message& x, log_result& r )
+   {
+      m_db.begin();
+      m_in_transaction = true;
+      load_columns();
+      // The reference adds the new experiment columns in sorted order.
+      std::vector< column_spec > sorted = x.properties;
+      std::stable_sort( sorted.begin(), sorted.end(), []( const column_spec& a, const column_spec& b ) { return a.name < b.name; } );
+      ensure_columns( table::experiments, sorted );
+
+      if( !x.enums.empty() ) {
+         auto insert = m_db.prepare( "INSERT INTO \"enums\" (\"name\", \"value\", \"description\") VALUES (" + m_db.placeholder( 1 ) + ", " + m_db.placeholder( 2 ) + ", " + m_db.placeholder( 3 ) + ") ON CONFLICT DO NOTHING" );
+         for( const auto& e : x.enums ) {
+            for( std::size_t j = 0; j < e.values.size(); ++j ) {
+               insert->bind_text( 1, e.name );
+               insert->bind_int( 2, std::int64_t( j ) );
+               insert->bind_text( 3, e.values[ j ] );
+               insert->step();
+               insert->reset();
+            }
+         }
+      }
+
+      m_experiment = m_db.next_id( table::experiments );
+      std::string columns = "\"id\"";
+      std::string values = m_db.placeholder( 1 );
+      for( std::size_t i = 0; i < x.fields.size(); ++i ) {
+         columns += ", " + quote_identifier( x.fields[ i ].column );
+         values += ", " + m_db.placeholder( int( i + 2 ) );
+      }
+      auto insert = m_db.prepare( "INSERT INTO \"experiments\" (" + columns + ") VALUES (" + values + ")" );
+      insert->bind_int( 1, m_experiment );
+      for( std::size_t i = 0; i < x.fields.size(); ++i ) {
+         bind( *insert, int( i + 2 ), x.fields[ i ].v );
+      }
+      insert->step();
+      r.experiment_id = m_experiment;
+   }
+
+   statement& insert_statement( table t, const std::vector< column_spec >& columns )
+   {
+      std::string key = t == table::runs ? "r" : "p";
+      for( const auto& c : columns ) {
+         key += '\x1f';
+         key += c.name;
+      }
+      auto it = m_inserts.find( key );
+      if( it != m_inserts.end() ) {
+         return *it->second;
+      }
+      if( m_inserts.size() >= 64 ) {
+         m_inserts.clear();
+      }
+      std::string sql;
+      int n = 0;
+      std::string values;
+      const auto add = [ & ]( const std::string& column ) {
+         sql += n == 0 ? "" : ", ";
+         sql += quote_identifier( column );
+         values += n == 0 ? "" : ", ";
+         values += m_db.placeholder( ++n );
+      };
+      if( t == table::runs ) {
+         add( "id" );
+         add( "experimentid" );
+         add( "plannerid" );
+      }
+      else {
+         add( "runid" );
+      }
+      for( const auto& c : columns ) {
+         add( c.name );
+      }
+      // Progress: a second sample at the same (runid, time) is dropped, as the reference does.
+      sql = "INSERT INTO " + quote_identifier( table_name( t ) ) + " (" + sql + ") VALUES (" + values + ")" + ( t == table::progress ? " ON CONFLICT DO NOTHING" : "" );
+      return *m_inserts.emplace( key, m_db.prepare( sql ) ).first->second;
+   }
+
+   void planner( const planner_message& p )
+   {
+      m_planner = m_db.find_or_insert( table::planner_configs, { "name", "settings" }, { p.name, p.settings } );
+      ensure_columns( table::runs, p.columns );
+      m_insert = &insert_statement( table::runs, p.columns );
+      m_keep = p.keep;
+      m_width = p.columns.size();
+      m_run_ids.clear();
+   }
+
+   void progress_header( const progress_message& p )
+   {
+      ensure_columns( table::progress, p.columns );
+      m_insert = &insert_statement( table::progress, p.columns );
+      m_keep = p.keep;
+      m_width = p.columns.size();
+   }
+
+   // Binds the cells of one row from parameter `first` on; each distinct column once.
+   void bind_cells( const rows_message& rows, std::size_t begin, std::size_t width, int first )
+   {
+      statement& s = *m_insert;
+      const std::size_t declared = m_keep.size();
+      const std::size_t n = std::min( width, declared );
+      for( std::size_t j = 0; j < n; ++j ) {
+         const int place = m_keep[ j ];
+         if( place < 0 ) {
+            continue;
+         }
+         const cell& c = rows.cells[ begin + j ];
+         const int index = first + place;
+         switch( c.k ) {
+            case cell::kind::null:
+               s.bind_null( index );
+               break;
+            case cell::kind::text:
+               s.bind_text( index, std::string_view( rows.arena.data() + c.offset, c.size ) );
+               break;
+            case cell::kind::zero:
+               s.bind_int( index, 0 );
+               break;
+            case cell::kind::one:
+               s.bind_int( index, 1 );
+               break;
+         }
+      }
+      for( std::size_t j = n; j < declared; ++j ) {
+         if( m_keep[ j ] >= 0 ) {
+            s.bind_null( first + m_keep[ j ] );
+         }
+      }
+   }
+
+   void run_rows( const rows_message& rows, log_result& r )
+   {
+      statement& s = *m_insert;
+      std::size_t at = 0;
+      for( std::size_t i = 0; i < rows.rows; ++i ) {
+         const std::size_t width = rows.widths[ i ];
+         const std::int64_t id = m_db.next_id( table::runs );
+         s.bind_int( 1, id );
+         s.bind_int( 2, m_experiment );
+         s.bind_int( 3, m_planner );
+         bind_cells( rows, at, width, 4 );
+         s.step();
+         s.reset();
+         m_run_ids.push_back( id );
+         at += width;
+      }
+      r.runs += rows.rows;
+   }
+
+   void progress_rows( const rows_message& rows, log_result& r )
+   {
+      statement& s = *m_insert;
+      std::size_t at = 0;
+      for( std::size_t i = 0; i < rows.rows; ++i ) {
+         const std::size_t width = rows.widths[ i ];
+         const std::uint32_t run = rows.run_index[ i ];
+         if( run < m_run_ids.size() ) {   // more progress rows than runs: the log is rejected anyway
+            s.bind_int( 1, m_run_ids[ run ] );
+            bind_cells( rows, at, width, 2 );
+            s.step();
+            if( s.affected_rows() == 0 ) {
+               ++r.progress_duplicates;
+            }
+            else {
+               ++r.progress_rows;
+            }
+            s.reset();
+         }
+         at += width;
+      }
+   }
+
+   void finish( const end_message& e, log_result& r )
+   {
+      r.warnings = e.report.warnings;
+      if( const diagnostic* d = e.report.first_error() ) {
+         r.diagnostics.push_back( *d );
+      }
+      for( const auto& d : e.report.diagnostics ) {
+         if( d.id == code::comma_decimal ) {
+            r.diagnostics.push_back( d );
+         }
+      }
+      if( m_skip ) {
+         return;
+      }
+      if( !e.parsed || !e.report.valid() || !m_in_transaction ) {
+         if( m_in_transaction ) {
+            m_db.rollback();
+            m_in_transaction = false;
+         }
+         r.outcome = log_outcome::rejected;
+         r.runs = 0;
+         r.progress_rows = 0;
+         if( r.diagnostics.empty() || !r.diagnostics.front().is_error() ) {
+            diagnostic d;
+            d.id = code::io_error;
+            d.file = r.file;
+            d.message = "the log could not be read";
+            r.diagnostics.insert( r.diagnostics.begin(), d );
+         }
+         return;
+      }
+      if( !r.sha256.empty() ) {
+         auto insert = m_db.prepare( "INSERT INTO \"benchlog_logs\" (\"hash\", \"file\", \"merged_at\", \"experimentid\") VALUES (" + m_db.placeholder( 1 ) + ", " + m_db.placeholder( 2 ) + ", " + m_db.placeholder( 3 ) + ", " + m_db.placeholder( 4 ) + ") ON CONFLICT DO NOTHING" );
+         insert->bind_text( 1, r.sha256 );
+         insert->bind_text( 2, r.file );
+         const std::string now = utc_now();
+         insert->bind_text( 3, now );
+         insert->bind_int( 4, m_experiment );
+         insert->step();
+         if( insert->affected_rows() == 0 && !m_options.allow_duplicates ) {
+            // Another process merged the same log while this one was parsing it.
+            m_db.rollback();
+            m_in_transaction = false;
+            r.outcome = log_outcome::duplicate;
+            r.runs = 0;
+            r.progress_rows = 0;
+            r.experiment_id = 0;
+            return;
+         }
+      }
+      m_db.commit();
+      m_in_transaction = false;
+      r.outcome = log_outcome::merged;
+   }
+
+   backend& m_db;
+   const merge_options& m_options;
+   std::map< table, std::vector< std::string > > m_columns;
+   std::map< std::string, std::unique_ptr< statement > > m_inserts;
+   bool m_skip = false;
+   bool m_in_transaction = false;
+   std::uint64_t m_size = 0;
+   std::int64_t m_experiment = 0;
+   std::int64_t m_planner = 0;
+   statement* m_insert = nullptr;
+   std::vector< int > m_keep;
+   std::size_t m_width = 0;
+   std::vector< std::int64_t > m_run_ids;
+};
+
+}  // namespace
+
+const diagnostic* log_result::first_error() const noexcept
+{
+   for( const auto& d : diagnostics ) {
+      if( d.is_error() ) {
+         return &d;
+      }
+   }
+   return nullptr;
+}
+
+merge_summary merge_logs( backend& db, const std::vector< std::string >& files, const merge_options& options, const progress_callback& progress )
+{
+   merge_summary summary;
+   const std::size_t n = files.size();
+   summary.logs.resize( n );
+   if( n == 0 ) {
+      return summary;
+   }
+   unsigned jobs = options.jobs != 0 ? options.jobs : std::max( 1u, std::thread::hardware_concurrency() );
+   jobs = unsigned( std::min< std::size_t >( jobs, n ) );
+
+   std::vector< std::unique_ptr< channel > > channels;
+   for( std::size_t k = 0; k < n; ++k ) {
+      channels.push_back( std::make_unique< channel >( options.queue_bytes ) );
+   }
+   const auto display = [ & ]( std::size_t k ) { return files[ k ] == "-" ? std::string( "<stdin>" ) : files[ k ]; };
+
+   // Parsers claim logs in order, at most `jobs` ahead of the writer, so that
+   // memory stays bounded however many logs there are.
+   std::mutex schedule;
+   std::condition_variable moved;
+   std::size_t writer_at = 0;
+   std::size_t next = 0;
+   bool stop = false;
+   std::vector< std::thread > workers;
+   for( unsigned t = 0; t < jobs; ++t ) {
+      workers.emplace_back( [ & ] {
+         for( ;; ) {
+            std::size_t k = 0;
+            {
+               std::unique_lock< std::mutex > lock( schedule );
+               moved.wait( lock, [ & ] { return stop || next >= n || next <= writer_at + jobs; } );
+               if( stop || next >= n ) {
+                  return;
+               }
+               k = next++;
+            }
+            read_log( files[ k ], display( k ), *channels[ k ] );
+         }
+      } );
+   }
+
+   writer w( db, options );
+   std::size_t k = 0;
+   try {
+      for( ; k < n; ++k ) {
+         {
+            std::lock_guard< std::mutex > lock( schedule );
+            writer_at = k;
+         }
+         moved.notify_all();
+         summary.logs[ k ] = w.write( *channels[ k ], display( k ), k, progress );
+      }
+   }
+   catch( const database_error& e ) {
+      summary.database_failed = true;
+      summary.database_error = e.what();
+   }
+   {
+      std::lock_guard< std::mutex > lock( schedule );
+      stop = true;
+   }
+   moved.notify_all();
+   for( std::size_t rest = k; rest < n; ++rest ) {
+      channels[ rest ]->cancel();
+      summary.logs[ rest ].file = display( rest );
+      summary.logs[ rest ].outcome = log_outcome::not_merged;
+   }
+   for( auto& t : workers ) {
+      t.join();
+   }
+
+   for( const auto& r : summary.logs ) {
+      switch( r.outcome ) {
+         case log_outcome::merged:
+            ++summary.merged;
+            summary.runs += r.runs;
+            break;
+         case log_outcome::duplicate:
+            ++summary.duplicates;
+            break;
+         case log_outcome::rejected:
+            ++summary.rejected;
+            break;
+         case log_outcome::not_merged:
+            break;
+      }
+   }
+   if( !summary.database_failed && options.views && summary.merged > 0 ) {
+      try {
+         db.update_views();
+      }
+      catch( const database_error& e ) {
+         summary.database_failed = true;
+         summary.database_error = e.what();
+      }
+   }
+   return summary;
+}
+
+}  // namespace benchlog::storage
