@@ -1,9 +1,22 @@
-// benchlog convert INPUT --to log [-o OUT]: the log written back in OMPL's layout.
-// (JSON, JSON Lines and CSV targets: see converters/json and converters/csv.)
+// benchlog convert INPUT [--to log|json|jsonl|csv] [--table T] [--from log|json] [-o OUT]:
+// a log (or its JSON document) written as a log in OMPL's layout, as the JSON
+// document (spec/json.md), as JSON Lines, or as CSV tables (spec/csv.md).
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
 #include <ostream>
+#include <unistd.h>
 
+#include "benchlog/csv.hpp"
 #include "benchlog/document.hpp"
+#include "benchlog/json.hpp"
+#include "benchlog/validator.hpp"
 #include "benchlog/writer.hpp"
 #include "command.hpp"
 #include "output.hpp"
@@ -12,37 +25,175 @@ namespace benchlog::cli {
 
 namespace {
 
+// The input's format from its first bytes ('{' starts a JSON document).
+bool input_is_json( const std::string& input )
+{
+   if( input == "-" ) {
+      return std::cin.peek() == '{';
+   }
+   std::ifstream in( input, std::ios::binary );
+   char head[ 4096 ];
+   in.read( head, sizeof( head ) );
+   return json::looks_like_json( std::string_view( head, std::size_t( in.gcount() ) ) );
+}
+
+// Output that appears whole or not at all: a file through atomic_output, standard
+// output through a temporary file copied out on success (a streamed conversion
+// finds an invalid log only at its end).
+class whole_output {
+public:
+   whole_output( const std::string& path, std::ostream& standard_output ) : m_stdout( &standard_output )
+   {
+      if( path != "-" ) {
+         m_file = std::make_unique< atomic_output >( path, standard_output );
+         return;
+      }
+      const char* tmpdir = std::getenv( "TMPDIR" );
+      std::string pattern = std::string( tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp" ) + "/benchlog-out-XXXXXX";
+      const int fd = ::mkstemp( pattern.data() );
+      if( fd < 0 ) {
+         m_error = std::string( "cannot create a temporary file: " ) + std::strerror( errno );
+         return;
+      }
+      ::close( fd );
+      m_spool = pattern;
+      m_file = std::make_unique< atomic_output >( m_spool, standard_output );
+   }
+   ~whole_output()
+   {
+      if( !m_spool.empty() ) {
+         std::remove( m_spool.c_str() );
+      }
+   }
+   whole_output( const whole_output& ) = delete;
+   whole_output& operator=( const whole_output& ) = delete;
+
+   bool ok() const { return m_file != nullptr && m_file->ok(); }
+   std::string error() const { return m_file != nullptr ? m_file->error() : m_error; }
+   std::ostream& stream() { return m_file->stream(); }
+
+   bool commit()
+   {
+      if( !m_file->commit() ) {
+         return false;
+      }
+      if( m_spool.empty() ) {
+         return true;
+      }
+      std::ifstream in( m_spool, std::ios::binary );
+      *m_stdout << in.rdbuf();
+      m_stdout->flush();
+      if( !*m_stdout ) {
+         m_error = "cannot write to standard output";
+         m_file.reset();
+         return false;
+      }
+      return true;
+   }
+
+private:
+   std::ostream* m_stdout;
+   std::unique_ptr< atomic_output > m_file;
+   std::string m_spool;
+   std::string m_error;
+};
+
 int run_convert( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
 {
    CLI::App app( "Convert a log to another representation.", "benchlog convert" );
    std::string input;
    std::string target = "log";
+   std::string source;
+   std::string table_name;
    std::string output = "-";
    bool normalize = false;
-   app.add_option( "INPUT", input, "log file ('-' for standard input)" )->required();
-   app.add_option( "--to", target, "target format" )->check( CLI::IsMember( { "log" } ) );
+   app.add_option( "INPUT", input, "log or JSON document ('-' for standard input)" )->required();
+   app.add_option( "--to", target, "target format (default: log)" )->check( CLI::IsMember( { "log", "json", "jsonl", "csv" } ) );
+   app.add_option( "--from", source, "input format (default: detected from the content)" )->check( CLI::IsMember( { "log", "json" } ) );
+   app.add_option( "--table", table_name, "CSV table (default: runs)" )->check( CLI::IsMember( { "runs", "progress", "experiments", "planners" } ) );
    app.add_option( "-o,--output", output, "output file ('-' for standard output)" );
    app.add_flag( "--normalize", normalize, "write OMPL's layout exactly: LF line ends, final newline, '; ' after every value" );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
    }
-   const read_result read = read_file( input );
-   for( const auto& d : read.report.diagnostics ) {
-      if( d.is_error() ) {
-         err << format_text( d );
+   if( !table_name.empty() && target != "csv" ) {
+      err << "benchlog convert: error: --table needs --to csv\n";
+      return exit_usage;
+   }
+   const csv::table table = csv::table_from_string( table_name ).value_or( csv::table::runs );
+   const bool from_json = source.empty() ? input_is_json( input ) : source == "json";
+
+   auto print_errors = [ & ]( const std::vector< diagnostic >& diagnostics ) {
+      for( const auto& d : diagnostics ) {
+         if( d.is_error() ) {
+            err << format_text( d );
+         }
       }
+   };
+
+   // A whole document in memory: from JSON, or a log written back as a log.
+   std::optional< document > doc;
+   if( from_json ) {
+      json::read_result read = json::read_document_file( input );
+      print_errors( read.diagnostics );
+      if( !read.ok() ) {
+         return exit_invalid;
+      }
+      doc = std::move( read.doc );
    }
-   if( !read.report.valid() ) {
-      return read.report.diagnostics.empty() || read.report.diagnostics.front().id != code::io_error ? exit_invalid : exit_invalid;
+   else if( target == "log" ) {
+      read_result read = read_file( input );
+      print_errors( read.report.diagnostics );
+      if( !read.report.valid() ) {
+         return exit_invalid;
+      }
+      doc = std::move( read.doc );
    }
-   atomic_output file( output, out );
+
+   whole_output file( output, out );
    if( !file.ok() ) {
       err << "benchlog convert: error: " << file.error() << '\n';
       return exit_io;
    }
-   write_options options;
-   options.keep_layout = !normalize;
-   write_log( read.doc, file.stream(), options );
+   std::unique_ptr< handler > converter;
+   csv::writer* csv_writer = nullptr;
+   if( target == "json" ) {
+      converter = std::make_unique< json::document_writer >( file.stream() );
+   }
+   else if( target == "jsonl" ) {
+      converter = std::make_unique< json::lines_writer >( file.stream() );
+   }
+   else if( target == "csv" ) {
+      auto w = std::make_unique< csv::writer >( file.stream(), table );
+      csv_writer = w.get();
+      converter = std::move( w );
+   }
+
+   if( doc ) {
+      if( target == "log" ) {
+         write_options options;
+         options.keep_layout = !normalize;
+         write_log( *doc, file.stream(), options );
+      }
+      else {
+         if( csv_writer != nullptr ) {
+            csv_writer->plan( { &*doc } );
+         }
+         replay( *doc, *converter, input );
+      }
+   }
+   else {
+      // A log streamed through the validator and the converter in one pass.
+      const std::string name = input == "-" ? std::string( "<stdin>" ) : input;
+      validator check( name );
+      tee_handler both( { &check, converter.get() } );
+      const parse_result parsed = parse_file( input, both );
+      const validation_report report = check.finish( parsed );
+      print_errors( report.diagnostics );
+      if( !report.valid() ) {
+         return exit_invalid;
+      }
+   }
    if( !file.commit() ) {
       err << "benchlog convert: error: " << file.error() << '\n';
       return exit_io;

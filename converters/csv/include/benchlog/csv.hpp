@@ -1,0 +1,71 @@
+// The tables of a log as RFC 4180 CSV (spec/csv.md): runs (default), progress,
+// experiments or planners, one header row, columns named as in the database
+// that ompl_benchmark_statistics builds. Streams in bounded memory.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "benchlog/model.hpp"
+#include "benchlog/parser.hpp"
+
+namespace benchlog::csv {
+
+enum class table { runs, progress, experiments, planners };
+
+const char* to_string( table t ) noexcept;
+std::optional< table > table_from_string( std::string_view name ) noexcept;
+
+// A handler that writes one table. The header needs every column before the
+// first row: the writer finds the planners' columns in the input itself when
+// the preamble ends (a quick scan of the header lines), or takes them from
+// plan() when its events come from documents (replay), e.g. several logs that
+// go into one file. Combine it with a validator through tee_handler.
+class writer : public handler {
+public:
+   writer( std::ostream& out, table which );
+   ~writer() override;
+   writer( const writer& ) = delete;
+   writer& operator=( const writer& ) = delete;
+
+   // The columns of these documents; call before their events.
+   void plan( const std::vector< const document* >& docs );
+   // The header row alone (a table without rows); done by the first preamble otherwise.
+   void write_header();
+
+   void on_begin( std::string_view name, std::string_view input ) override;
+   void on_preamble( const preamble& pre, dialect detected ) override;
+   void on_planner_begin( const planner_header& header ) override;
+   void on_run( const run_view& row ) override;
+   void on_progress_begin( const progress_header& header ) override;
+   void on_progress_run( const progress_run_view& row ) override;
+   void on_end( const layout& lines ) override;
+
+   // The columns of the header row.
+   const std::vector< std::string >& columns() const noexcept;
+
+private:
+   struct impl;
+   std::unique_ptr< impl > m;
+};
+
+// The header lines of a log's planners, found without parsing the rows:
+// (run properties, progress properties, common property names) per planner.
+struct planner_columns {
+   std::vector< std::string > run_properties;        // names as in the log ("solution length")
+   std::vector< std::string > progress_properties;
+   std::vector< std::string > common_properties;
+};
+
+// Scans the planner blocks that start at byte `start` (the line after "<n> planners").
+// Returns std::nullopt when the blocks do not follow their counts (the parser then decides).
+std::optional< std::vector< planner_columns > > scan_planners( std::string_view input, std::size_t start );
+
+// The reference's experiments.version: "<library> <version>", "OMPL 0.0.0" without a version line.
+std::string reference_version( const preamble& pre );
+
+}  // namespace benchlog::csv

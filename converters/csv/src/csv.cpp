@@ -1,0 +1,586 @@
+// Tables of a log as CSV (spec/csv.md).
+#include "benchlog/csv.hpp"
+
+#include <cstring>
+#include <ostream>
+#include <unordered_map>
+
+#include "benchlog/detail/number_text.hpp"
+#include "benchlog/detail/output_buffer.hpp"
+#include "benchlog/json.hpp"
+#include "benchlog/value.hpp"
+
+namespace benchlog::csv {
+
+using benchlog::detail::output_buffer;
+
+const char* to_string( table t ) noexcept
+{
+   switch( t ) {
+      case table::runs:
+         return "runs";
+      case table::progress:
+         return "progress";
+      case table::experiments:
+         return "experiments";
+      case table::planners:
+         return "planners";
+   }
+   return "runs";
+}
+
+std::optional< table > table_from_string( std::string_view name ) noexcept
+{
+   for( table t : { table::runs, table::progress, table::experiments, table::planners } ) {
+      if( name == to_string( t ) ) {
+         return t;
+      }
+   }
+   return std::nullopt;
+}
+
+namespace {
+
+// The line at `at` without its line end; `at` moves past it.
+bool next_line( std::string_view input, std::size_t& at, std::string_view& line )
+{
+   if( at >= input.size() ) {
+      return false;
+   }
+   const void* nl = std::memchr( input.data() + at, '\n', input.size() - at );
+   const std::size_t end = nl == nullptr ? input.size() : std::size_t( static_cast< const char* >( nl ) - input.data() );
+   line = input.substr( at, end - at );
+   if( !line.empty() && line.back() == '\r' ) {
+      line.remove_suffix( 1 );
+   }
+   at = nl == nullptr ? input.size() : end + 1;
+   return true;
+}
+
+bool skip_lines( std::string_view input, std::size_t& at, std::uint64_t n )
+{
+   for( std::uint64_t k = 0; k < n; ++k ) {
+      if( at >= input.size() ) {
+         return false;
+      }
+      const void* nl = std::memchr( input.data() + at, '\n', input.size() - at );
+      at = nl == nullptr ? input.size() : std::size_t( static_cast< const char* >( nl ) - input.data() ) + 1;
+   }
+   return true;
+}
+
+// "<count> <words>" with exactly these words.
+std::optional< std::uint64_t > count_with( std::string_view line, std::string_view words )
+{
+   const std::size_t space = line.find( ' ' );
+   if( space == std::string_view::npos || line.substr( space + 1 ) != words ) {
+      return std::nullopt;
+   }
+   return parse_uint64( line.substr( 0, space ) );
+}
+
+std::string property_name( std::string_view line )
+{
+   const std::size_t space = line.rfind( ' ' );
+   return std::string( space == std::string_view::npos ? line : line.substr( 0, space ) );
+}
+
+bool needs_quotes( std::string_view s ) noexcept
+{
+   for( char c : s ) {
+      if( c == ',' || c == '"' || c == '\n' || c == '\r' ) {
+         return true;
+      }
+   }
+   return false;
+}
+
+void write_text( output_buffer& out, std::string_view s )
+{
+   if( !needs_quotes( s ) ) {
+      out.put( s );
+      return;
+   }
+   out.put( '"' );
+   std::size_t from = 0;
+   for( std::size_t q = s.find( '"' ); q != std::string_view::npos; q = s.find( '"', q + 1 ) ) {
+      out.put( s.substr( from, q + 1 - from ) );
+      out.put( '"' );
+      from = q + 1;
+   }
+   out.put( s.substr( from ) );
+   out.put( '"' );
+}
+
+const char* nonfinite_name( typed_value::tag t ) noexcept
+{
+   switch( t ) {
+      case typed_value::tag::nan:
+         return "nan";
+      case typed_value::tag::pos_inf:
+         return "inf";
+      case typed_value::tag::neg_inf:
+         return "-inf";
+      default:
+         return nullptr;
+   }
+}
+
+// A field: numbers in a form every CSV reader parses to the same double as the
+// log's text, booleans 0/1, texts quoted when they must be (spec/csv.md).
+void write_field( output_buffer& out, std::string_view text, value_kind kind )
+{
+   if( text.empty() ) {
+      return;
+   }
+   switch( kind ) {
+      case value_kind::text:
+      case value_kind::unknown:
+         write_text( out, text );
+         return;
+      case value_kind::boolean:
+         if( text == "0" || text == "1" ) {
+            out.put( text );
+         }
+         else if( text == "true" || text == "false" ) {
+            out.put( text == "true" ? '1' : '0' );
+         }
+         else {
+            write_text( out, text );
+         }
+         return;
+      case value_kind::integer:
+      case value_kind::enum_index:
+      case value_kind::real: {
+         const auto shape = benchlog::detail::shape_of( text );
+         if( shape.json && ( kind == value_kind::real || shape.integer ) && text != "-0" ) {
+            out.put( text );   // already a plain decimal
+            return;
+         }
+         const typed_value v = interpret( text, kind );
+         if( const char* name = nonfinite_name( v.t ) ) {
+            out.put( name );
+         }
+         else if( v.t == typed_value::tag::integer ) {
+            out.put( std::to_string( v.i ) );
+         }
+         else if( v.t == typed_value::tag::real ) {
+            char buffer[ 32 ];
+            out.put( format_shortest( v.r, buffer ) );
+         }
+         else {
+            write_text( out, text );
+         }
+         return;
+      }
+   }
+}
+
+constexpr const char* fixed_experiment_columns[] = { "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
+
+// Collects the planner headers through the parser: the fallback of scan_planners.
+class header_collector : public handler {
+public:
+   void on_planner_begin( const planner_header& header ) override
+   {
+      planner_columns c;
+      for( const auto& p : header.properties ) {
+         c.run_properties.push_back( p.name );
+      }
+      for( const auto& p : header.common ) {
+         c.common_properties.push_back( p.name );
+      }
+      result.push_back( std::move( c ) );
+   }
+   void on_progress_begin( const progress_header& header ) override
+   {
+      for( const auto& p : header.properties ) {
+         result.back().progress_properties.push_back( p.name );
+      }
+   }
+   std::vector< planner_columns > result;
+};
+
+}  // namespace
+
+std::optional< std::vector< planner_columns > > scan_planners( std::string_view input, std::size_t start )
+{
+   std::vector< planner_columns > out;
+   std::size_t at = start;
+   std::string_view line;
+   while( next_line( input, at, line ) ) {
+      if( line.find_first_not_of( " \t" ) == std::string_view::npos ) {
+         // Only blank lines may follow the last planner.
+         while( next_line( input, at, line ) ) {
+            if( line.find_first_not_of( " \t" ) != std::string_view::npos ) {
+               return std::nullopt;
+            }
+         }
+         break;
+      }
+      planner_columns c;
+      std::optional< std::uint64_t > n;
+      if( !next_line( input, at, line ) || !( n = count_with( line, "common properties" ) ) ) {
+         return std::nullopt;
+      }
+      for( std::uint64_t k = 0; k < *n; ++k ) {
+         if( !next_line( input, at, line ) ) {
+            return std::nullopt;
+         }
+         const std::size_t eq = line.find( " = " );
+         if( eq == std::string_view::npos ) {
+            return std::nullopt;
+         }
+         c.common_properties.emplace_back( line.substr( 0, eq ) );
+      }
+      if( !next_line( input, at, line ) || !( n = count_with( line, "properties for each run" ) ) ) {
+         return std::nullopt;
+      }
+      for( std::uint64_t k = 0; k < *n; ++k ) {
+         if( !next_line( input, at, line ) || line.find_first_of( ";," ) != std::string_view::npos ) {
+            return std::nullopt;
+         }
+         c.run_properties.push_back( property_name( line ) );
+      }
+      if( !next_line( input, at, line ) || !( n = count_with( line, "runs" ) ) || !skip_lines( input, at, *n ) || !next_line( input, at, line ) ) {
+         return std::nullopt;
+      }
+      if( line != "." ) {
+         if( !( n = count_with( line, "progress properties for each run" ) ) ) {
+            return std::nullopt;
+         }
+         for( std::uint64_t k = 0; k < *n; ++k ) {
+            if( !next_line( input, at, line ) || line.find_first_of( ";," ) != std::string_view::npos ) {
+               return std::nullopt;
+            }
+            c.progress_properties.push_back( property_name( line ) );
+         }
+         if( !next_line( input, at, line ) || !( n = count_with( line, "runs" ) ) || !skip_lines( input, at, *n ) || !next_line( input, at, line ) || line != "." ) {
+            return std::nullopt;
+         }
+      }
+      out.push_back( std::move( c ) );
+   }
+   return out;
+}
+
+std::string reference_version( const preamble& pre )
+{
+   if( !pre.library ) {
+      return "OMPL 0.0.0";
+   }
+   // The reader takes the first word before "version" and the last word of the line.
+   const std::string& lib = pre.library->value;
+   std::string library = lib.substr( 0, lib.find( ' ' ) );
+   std::string version = "version";
+   if( pre.version ) {
+      const std::string& v = pre.version->value;
+      const std::size_t end = v.find_last_not_of( " \t" );
+      if( end != std::string::npos ) {
+         const std::size_t begin = v.find_last_of( " \t", end );
+         version = v.substr( begin == std::string::npos ? 0 : begin + 1, end - ( begin == std::string::npos ? 0 : begin + 1 ) + 1 );
+      }
+   }
+   return library + ' ' + version;
+}
+
+struct writer::impl {
+   impl( std::ostream& os, table t ) : out( os ), which( t ) {}
+
+   output_buffer out;
+   table which;
+   bool planned = false;
+   bool header_written = false;
+   std::string_view input;
+   std::vector< std::string > columns;
+   std::unordered_map< std::string, std::size_t > index;
+
+   // The log being written.
+   std::string experiment;
+   std::string planner;
+   std::size_t fixed = 0;                      // leading columns that are not properties
+   std::vector< std::size_t > column_of;       // property k -> column
+   std::vector< value_kind > kind_of;          // property k -> its kind
+   std::vector< std::string_view > row;        // cells by column
+   std::vector< value_kind > row_kinds;
+
+   void add_column( const std::string& name )
+   {
+      if( index.emplace( name, columns.size() ).second ) {
+         columns.push_back( name );
+      }
+   }
+
+   void start_columns()
+   {
+      columns.clear();
+      index.clear();
+      switch( which ) {
+         case table::runs:
+         case table::planners:
+            add_column( "experiment" );
+            add_column( "planner" );
+            break;
+         case table::progress:
+            add_column( "experiment" );
+            add_column( "planner" );
+            add_column( "run" );
+            break;
+         case table::experiments:
+            for( const char* c : fixed_experiment_columns ) {
+               add_column( c );
+            }
+            break;
+      }
+      fixed = columns.size();
+   }
+
+   void add_planners( const std::vector< planner_columns >& planners )
+   {
+      for( const auto& p : planners ) {
+         const auto& names = which == table::runs ? p.run_properties : which == table::progress ? p.progress_properties : p.common_properties;
+         for( const auto& n : names ) {
+            add_column( which == table::planners ? n : run_column_name( n ) );
+         }
+      }
+   }
+
+   void header()
+   {
+      if( header_written ) {
+         return;
+      }
+      header_written = true;
+      for( std::size_t k = 0; k < columns.size(); ++k ) {
+         if( k > 0 ) {
+            out.put( ',' );
+         }
+         write_text( out, columns[ k ] );
+      }
+      out.put( '\n' );
+   }
+
+   void map_properties( const std::vector< property_decl >& properties )
+   {
+      column_of.clear();
+      kind_of.clear();
+      for( const auto& p : properties ) {
+         const auto it = index.find( run_column_name( p.name ) );
+         column_of.push_back( it == index.end() ? std::size_t( -1 ) : it->second );
+         kind_of.push_back( kind_of_type( p.type ) );
+      }
+   }
+
+   void clear_row()
+   {
+      row.assign( columns.size(), std::string_view() );
+      row_kinds.assign( columns.size(), value_kind::text );
+   }
+
+   void emit_row()
+   {
+      for( std::size_t k = 0; k < row.size(); ++k ) {
+         if( k > 0 ) {
+            out.put( ',' );
+         }
+         write_field( out, row[ k ], row_kinds[ k ] );
+      }
+      out.put( '\n' );
+   }
+};
+
+writer::writer( std::ostream& out, table which ) : m( std::make_unique< impl >( out, which ) ) {}
+writer::~writer() = default;
+
+const std::vector< std::string >& writer::columns() const noexcept
+{
+   return m->columns;
+}
+
+void writer::plan( const std::vector< const document* >& docs )
+{
+   m->start_columns();
+   for( const document* doc : docs ) {
+      if( m->which == table::experiments ) {
+         for( const auto& p : doc->pre.experiment_properties ) {
+            m->add_column( experiment_column_name( p.name ) );
+         }
+         continue;
+      }
+      std::vector< planner_columns > planners;
+      header_collector collect;
+      for( const auto& p : doc->planners ) {
+         collect.on_planner_begin( p.header );
+         if( p.progress ) {
+            collect.on_progress_begin( p.progress->header );
+         }
+      }
+      m->add_planners( collect.result );
+   }
+   m->planned = true;
+}
+
+void writer::write_header()
+{
+   if( !m->planned && m->columns.empty() ) {
+      m->start_columns();
+   }
+   m->header();
+}
+
+void writer::on_begin( std::string_view /*name*/, std::string_view input )
+{
+   m->input = input;
+}
+
+void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
+{
+   m->experiment = pre.experiment.value;
+   if( !m->planned ) {
+      m->start_columns();
+      if( m->which == table::experiments ) {
+         for( const auto& p : pre.experiment_properties ) {
+            m->add_column( experiment_column_name( p.name ) );
+         }
+      }
+      else {
+         // The line after "<n> planners" starts the planner blocks.
+         std::size_t start = pre.planner_count.pos.byte;
+         const std::size_t nl = m->input.find( '\n', start );
+         start = nl == std::string_view::npos ? m->input.size() : nl + 1;
+         auto planners = scan_planners( m->input, start );
+         if( !planners ) {
+            // Counts that do not match the lines: let the parser find the blocks.
+            header_collector collect;
+            parse_string( m->input, "-", collect );
+            planners = std::move( collect.result );
+         }
+         m->add_planners( *planners );
+      }
+      m->planned = true;
+   }
+   m->header();
+   if( m->which == table::experiments ) {
+      m->clear_row();
+      auto set = [ & ]( const char* column, std::string_view text, value_kind kind ) {
+         const std::size_t k = m->index.at( column );
+         m->row[ k ] = text;
+         m->row_kinds[ k ] = kind;
+      };
+      static const std::string minus_one = "-1";
+      const std::string version = reference_version( pre );
+      set( "name", pre.experiment.value, value_kind::text );
+      set( "totaltime", pre.total_time.value, value_kind::real );
+      set( "timelimit", pre.time_limit.value, value_kind::real );
+      set( "memorylimit", pre.memory_limit ? std::string_view( pre.memory_limit->value ) : std::string_view(), value_kind::real );
+      set( "runcount", pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ), value_kind::integer );
+      set( "version", version, value_kind::text );
+      set( "hostname", pre.hostname.value, value_kind::text );
+      set( "cpuinfo", pre.cpuinfo ? std::string_view( pre.cpuinfo->text ) : std::string_view(), value_kind::text );
+      set( "date", pre.date.value, value_kind::text );
+      set( "seed", pre.seed ? std::string_view( pre.seed->value ) : std::string_view(), value_kind::text );
+      set( "setup", pre.setup ? std::string_view( pre.setup->text ) : std::string_view(), value_kind::text );
+      for( const auto& p : pre.experiment_properties ) {
+         const auto it = m->index.find( experiment_column_name( p.name ) );
+         if( it != m->index.end() ) {
+            m->row[ it->second ] = p.value;
+            m->row_kinds[ it->second ] = kind_of_type( p.type );
+         }
+      }
+      m->emit_row();
+   }
+}
+
+void writer::on_planner_begin( const planner_header& header )
+{
+   m->planner = header.name.value;
+   if( m->which == table::runs ) {
+      m->map_properties( header.properties );
+   }
+   else if( m->which == table::planners ) {
+      m->clear_row();
+      m->row[ 0 ] = m->experiment;
+      m->row[ 1 ] = m->planner;
+      for( const auto& c : header.common ) {
+         if( const auto it = m->index.find( c.name ); it != m->index.end() ) {
+            m->row[ it->second ] = c.value;
+         }
+      }
+      m->emit_row();
+   }
+}
+
+void writer::on_run( const run_view& row )
+{
+   if( m->which != table::runs ) {
+      return;
+   }
+   auto& out = m->out;
+   write_text( out, m->experiment );
+   out.put( ',' );
+   write_text( out, m->planner );
+   const auto& cells = *row.cells;
+   const std::size_t n = m->columns.size();
+   // Cells go to their columns; a planner usually fills the columns in order.
+   auto& slots = m->row;
+   auto& kinds = m->row_kinds;
+   slots.assign( n, std::string_view() );
+   kinds.resize( n );
+   for( std::size_t k = 0; k < cells.size() && k < m->column_of.size(); ++k ) {
+      const std::size_t c = m->column_of[ k ];
+      if( c < n ) {
+         slots[ c ] = cells[ k ];
+         kinds[ c ] = m->kind_of[ k ];
+      }
+   }
+   for( std::size_t c = m->fixed; c < n; ++c ) {
+      out.put( ',' );
+      write_field( out, slots[ c ], kinds[ c ] );
+   }
+   out.put( '\n' );
+}
+
+void writer::on_progress_begin( const progress_header& header )
+{
+   if( m->which == table::progress ) {
+      m->map_properties( header.properties );
+   }
+}
+
+void writer::on_progress_run( const progress_run_view& row )
+{
+   if( m->which != table::progress ) {
+      return;
+   }
+   auto& out = m->out;
+   const std::string run = std::to_string( row.index );
+   const std::size_t n = m->columns.size();
+   for( const auto& sample : *row.samples ) {
+      write_text( out, m->experiment );
+      out.put( ',' );
+      write_text( out, m->planner );
+      out.put( ',' );
+      out.put( run );
+      m->row.assign( n, std::string_view() );
+      m->row_kinds.resize( n );
+      for( std::size_t k = 0; k < sample.size() && k < m->column_of.size(); ++k ) {
+         const std::size_t c = m->column_of[ k ];
+         if( c < n ) {
+            m->row[ c ] = sample[ k ];
+            m->row_kinds[ c ] = m->kind_of[ k ];
+         }
+      }
+      for( std::size_t c = m->fixed; c < n; ++c ) {
+         out.put( ',' );
+         write_field( out, m->row[ c ], m->row_kinds[ c ] );
+      }
+      out.put( '\n' );
+   }
+}
+
+void writer::on_end( const layout& /*lines*/ )
+{
+   m->out.drain();
+}
+
+}  // namespace benchlog::csv

@@ -1,0 +1,55 @@
+// A write buffer in front of an ostream: converters emit many small pieces,
+// which an ostream handles one virtual call at a time.
+#pragma once
+
+#include <cstring>
+#include <ostream>
+#include <string_view>
+#include <vector>
+
+namespace benchlog::detail {
+
+class output_buffer {
+public:
+   explicit output_buffer( std::ostream& out, std::size_t capacity = std::size_t( 1 ) << 16 ) : m_out( out ), m_data( capacity ) {}
+   ~output_buffer() { drain(); }
+   output_buffer( const output_buffer& ) = delete;
+   output_buffer& operator=( const output_buffer& ) = delete;
+
+   void put( char c )
+   {
+      if( m_used == m_data.size() ) {
+         drain();
+      }
+      m_data[ m_used++ ] = c;
+   }
+
+   void put( std::string_view s )
+   {
+      if( s.size() > m_data.size() - m_used ) {
+         drain();
+         if( s.size() > m_data.size() ) {
+            m_out.write( s.data(), std::streamsize( s.size() ) );
+            return;
+         }
+      }
+      std::memcpy( m_data.data() + m_used, s.data(), s.size() );
+      m_used += s.size();
+   }
+
+   // Hands everything buffered to the stream.
+   void drain()
+   {
+      if( m_used > 0 ) {
+         m_out.write( m_data.data(), std::streamsize( m_used ) );
+         m_used = 0;
+      }
+   }
+
+private:
+   std::ostream& m_out;
+   std::vector< char > m_data;
+   std::size_t m_used = 0;
+};
+
+}  // namespace benchlog::detail

@@ -1,0 +1,75 @@
+// JSON Lines: one object per run (spec/json.md, "JSON Lines").
+#include <ostream>
+#include <sstream>
+#include <string>
+
+#include "benchlog/json.hpp"
+#include "encode.hpp"
+
+namespace benchlog::json {
+
+using detail::output_buffer;
+
+struct lines_writer::impl {
+   explicit impl( std::ostream& os ) : out( os ) {}
+
+   output_buffer out;
+   std::string experiment;
+   std::string prefix;                  // {"experiment":"..","planner":".."
+   std::vector< std::string > keys;     // ,"column":
+   std::vector< value_kind > kinds;
+};
+
+lines_writer::lines_writer( std::ostream& out ) : m( std::make_unique< impl >( out ) ) {}
+lines_writer::~lines_writer() = default;
+
+void lines_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
+{
+   m->experiment = pre.experiment.value;
+}
+
+void lines_writer::on_planner_begin( const planner_header& header )
+{
+   // Pre-encode what every row of this planner repeats.
+   std::ostringstream text;
+   {
+      output_buffer b( text );
+      b.put( "{\"experiment\":" );
+      detail::write_string( b, m->experiment );
+      b.put( ",\"planner\":" );
+      detail::write_string( b, header.name.value );
+   }
+   m->prefix = text.str();
+   m->keys.clear();
+   m->kinds.clear();
+   for( const auto& p : header.properties ) {
+      std::ostringstream key;
+      {
+         output_buffer b( key );
+         b.put( ',' );
+         detail::write_string( b, run_column_name( p.name ) );
+         b.put( ':' );
+      }
+      m->keys.push_back( key.str() );
+      m->kinds.push_back( kind_of_type( p.type ) );
+   }
+}
+
+void lines_writer::on_run( const run_view& row )
+{
+   auto& out = m->out;
+   out.put( m->prefix );
+   const auto& cells = *row.cells;
+   for( std::size_t k = 0; k < cells.size() && k < m->keys.size(); ++k ) {
+      out.put( m->keys[ k ] );
+      detail::write_cell( out, cells[ k ], m->kinds[ k ] );
+   }
+   out.put( "}\n" );
+}
+
+void lines_writer::on_end( const layout& /*lines*/ )
+{
+   m->out.drain();
+}
+
+}  // namespace benchlog::json
