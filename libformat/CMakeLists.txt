@@ -7,6 +7,7 @@ add_library(benchlog_format
   src/validator.cpp
   src/value.cpp
   src/writer.cpp
+  src/log_writer.cpp
 )
 add_library(benchlog::format ALIAS benchlog_format)
 set_target_properties(benchlog_format PROPERTIES OUTPUT_NAME benchlog_format EXPORT_NAME format)

@@ -74,7 +74,16 @@ dialect detect_dialect( const preamble& pre ) noexcept
       const std::string version = pre.version ? pre.version->value : std::string();
       return std::atoi( version.c_str() ) >= 2 ? dialect::moveit2 : dialect::moveit;
    }
-   if( !pre.library && !pre.seed && !pre.memory_limit ) {
+   if( pre.library ) {
+      return dialect::ompl;
+   }
+   // Without a version line only the lines after the setup block tell OMPL
+   // before 1.0 from MoveIt legacy L0: a preamble cut short (a syntax error)
+   // is no dialect yet.
+   if( pre.time_limit.pos.line == 0 ) {
+      return dialect::unknown;
+   }
+   if( !pre.seed && !pre.memory_limit ) {
       return dialect::moveit_legacy_setup;
    }
    return dialect::ompl;

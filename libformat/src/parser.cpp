@@ -168,7 +168,7 @@ struct action< g::exp_property >
       experiment_property p;
       // The reference reader takes the last word of the key as the type.
       const std::size_t space = key.rfind( ' ' );
-      if( space == std::string_view::npos ) {
+      if( space == std::string_view::npos || space + 1 == key.size() ) {
          p.name = std::string( key );
       }
       else {
@@ -410,7 +410,8 @@ property_decl property_of( const ActionInput& in )
 {
    const std::string_view line = line_of( in );
    const std::size_t space = line.rfind( ' ' );
-   if( space == std::string_view::npos ) {
+   // No type word after a final space: the whole line is an (untyped) name.
+   if( space == std::string_view::npos || space + 1 == line.size() ) {
       return property_decl{ std::string( line ), std::string(), position_of( in ) };
    }
    return property_decl{ std::string( line.substr( 0, space ) ), std::string( line.substr( space + 1 ) ), position_of( in ) };

@@ -34,9 +34,6 @@ inline bool split_run_row( std::string_view row, std::vector< std::string_view >
       row.remove_suffix( 2 );
       trailing = true;
    }
-   else if( row.back() == ';' ) {
-      row.remove_suffix( 1 );   // "v1; v2;" with the final space trimmed
-   }
    // A plain loop: cells are a few bytes long, too short for memchr to pay off.
    const char* const begin = row.data();
    const std::size_t n = row.size();

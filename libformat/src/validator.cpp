@@ -121,6 +121,36 @@ bool plain_decimal( std::string_view t ) noexcept
    return digit && !( t.size() >= 7 && t.compare( t[ 0 ] == '-' ? 1 : 0, 7, "1.79769" ) == 0 );
 }
 
+// A message quotes log text: control bytes are escaped so that a terminal shows
+// them, and a huge cell (a garbage line of megabytes) is cut in the middle.
+std::string readable_message( std::string_view text )
+{
+   constexpr std::size_t longest = 400;
+   constexpr std::size_t head = 240;
+   constexpr std::size_t tail = 140;
+   std::string out;
+   const auto append = [ &out ]( std::string_view part ) {
+      for( const char c : part ) {
+         const auto u = static_cast< unsigned char >( c );
+         if( u < 0x20 || u == 0x7f ) {
+            out += fmt::format( "\\x{:02x}", u );
+         }
+         else {
+            out += c;
+         }
+      }
+   };
+   if( text.size() > longest ) {
+      append( text.substr( 0, head ) );
+      out += " ... ";
+      append( text.substr( text.size() - tail ) );
+   }
+   else {
+      append( text );
+   }
+   return out;
+}
+
 bool has_control( std::string_view t ) noexcept
 {
    return std::any_of( t.begin(), t.end(), []( char c ) { const auto u = static_cast< unsigned char >( c ); return ( u < 0x20 && c != '\t' ) || u == 0x7f; } );
@@ -239,7 +269,7 @@ struct validator::impl {
       diagnostic d;
       d.level = ci.level;
       d.id = id;
-      d.message = std::move( message );
+      d.message = readable_message( message );
       d.file = report.file;
       d.pos = pos;
       if( pos.line > 0 ) {
