@@ -230,7 +230,6 @@ struct validator::impl {
    std::map< std::string, std::size_t > enum_sizes;
    std::optional< std::uint64_t > declared_planners;
    position last_dot;
-   bool any_planner = false;
 
    // The planner being read.
    planner_header planner;
@@ -529,7 +528,6 @@ struct validator::impl {
    {
       planner = h;
       ++report.planners;
-      any_planner = true;
       if( declared_planners && report.planners == *declared_planners + 1 ) {
          add( code::planner_count_mismatch, h.name.pos, fmt::format( "more planners than the {} declared", *declared_planners ) );
       }
@@ -737,8 +735,11 @@ struct validator::impl {
    void on_end( const layout& lines )
    {
       if( declared_planners && report.planners < *declared_planners ) {
-         const position at = any_planner ? position{ last_dot.line + 1, 1, input.size() } : position{ 0, 0, 0 };
-         add( code::planner_count_mismatch, at.line ? at : last_dot, fmt::format( "expected {} planners, found {}", *declared_planners, report.planners ) );
+         // Where the missing planner should start: the end of the log.
+         const std::size_t last_lf = input.rfind( '\n' );
+         const std::size_t lines_before = std::size_t( std::count( input.begin(), input.end(), '\n' ) );
+         const position at = ( last_lf + 1 == input.size() ) ? position{ lines_before + 1, 1, input.size() } : position{ lines_before + 1, input.size() - ( last_lf == std::string_view::npos ? 0 : last_lf + 1 ) + 1, input.size() };
+         add( code::planner_count_mismatch, at, fmt::format( "expected {} planners, found {}", *declared_planners, report.planners ) );
       }
       if( lines.crlf ) {
          add( code::crlf_line_ends, position{ 1, 1, 0 }, "lines end with CR LF" );
