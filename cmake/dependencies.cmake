@@ -12,6 +12,8 @@ find_package(ompl CONFIG QUIET)                # libompl-dev
 if(OMPL_FOUND AND NOT TARGET benchlog_ompl)
   add_library(benchlog_ompl INTERFACE IMPORTED GLOBAL)
   target_include_directories(benchlog_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  # The config also lists Boost .so links that libompl-dev does not install; libompl.so needs them itself.
+  list(FILTER OMPL_LIBRARIES EXCLUDE REGEX "/libboost_[a-z_]+[.]so$")
   target_link_libraries(benchlog_ompl INTERFACE ${OMPL_LIBRARIES})
   target_compile_definitions(benchlog_ompl INTERFACE NDEBUG)
   add_library(benchlog::ompl ALIAS benchlog_ompl)
