@@ -156,7 +156,8 @@ std::string column_of( const std::string& name, property_set::table of )
          }
          continue;
       }
-      out += c;
+      out += c == '-' ? '_' : c;   // only experiment property names may contain '-'
+
    }
    return out;
 }
@@ -176,7 +177,9 @@ const char* table_name( property_set::table of ) noexcept
 
 // Property names become database columns, unquoted in the reference reader's
 // SQL: words of letters, digits and '_' separated by single spaces, starting
-// with a letter, no SQL keyword and no fixed column of the table.
+// with a letter, no SQL keyword and no fixed column of the table. Experiment
+// property names may contain '-' too ("n - k", as OMPL's demos write): the
+// reference turns it into '_' there.
 void check_property_name( const std::string& name, property_set::table of )
 {
    if( name.empty() ) {
@@ -192,8 +195,8 @@ void check_property_name( const std::string& name, property_set::table of )
             reject( "property name '" + name + "' has a trailing or double space" );
          }
       }
-      else if( !( std::isalnum( static_cast< unsigned char >( c ) ) || c == '_' ) ) {
-         reject( "property name '" + name + "' may contain only letters, digits, '_' and single spaces" );
+      else if( !( std::isalnum( static_cast< unsigned char >( c ) ) || c == '_' || ( c == '-' && of == property_set::table::experiments ) ) ) {
+         reject( "property name '" + name + "' may contain only letters, digits, '_' and single spaces" + ( of == property_set::table::experiments ? std::string( " (and '-')" ) : std::string() ) );
       }
    }
    const std::string column = column_of( name, of );

@@ -1,0 +1,23 @@
+# `benchlog conform`, the writer API for outside libraries, and the installed
+# package used by the standalone example examples/emit_log.
+benchlog_add_test(conform_test SOURCES conform_test.cpp LIBRARIES benchlog_cli nlohmann_json::nlohmann_json)
+benchlog_add_test(log_writer_test SOURCES log_writer_test.cpp LIBRARIES benchlog::format SQLite::SQLite3)
+
+# Installs this build tree into a fresh prefix, builds examples/emit_log against
+# it with find_package(benchlog), runs it, and checks its log with the installed
+# benchlog, `benchlog merge` and ompl_benchmark_statistics.
+set(emit_log_linker_flags "")
+if(BENCHLOG_SANITIZE)
+  set(emit_log_linker_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME emit_log_install
+  COMMAND ${CMAKE_COMMAND}
+    -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/emit_log_install
+    -DSHARED_DIR=${BENCHLOG_SHARED_DIR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DLINKER_FLAGS=${emit_log_linker_flags}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(emit_log_install PROPERTIES TIMEOUT 1200 LABELS "install" RUN_SERIAL TRUE)
