@@ -125,9 +125,9 @@ bool trimmed( const std::string& s ) noexcept
 }
 
 // A one-line text (experiment name, date, planner name, parameter).
-void check_line( const std::string& s, const char* what, bool allow_empty = false )
+void check_line( const std::string& s, const char* what )
 {
-   if( s.empty() && !allow_empty ) {
+   if( s.empty() ) {
       reject( std::string( what ) + " is empty" );
    }
    if( has_control( s ) ) {
