@@ -443,6 +443,9 @@ TEST( produce_program, usage_errors_exit_2_and_write_nothing )
       { "--property", "name=1" },
       { "--property", "count INTEGER=many" },
       { "--seed", "0" },
+      { "--seed", "-1" },
+      { "--seed", "" },
+      { "--seed", "18446744073709551616" },
       { "-t", "0" },
       { "--no-such-option" },
    };

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -66,7 +68,8 @@ struct options {
    double time = 0.5;
    double memory = 4096.0;
    unsigned int runs = 5;
-   std::uint_fast32_t seed = 0;
+   bool has_seed = false;
+   std::string seed;  // checked by parse_seed: CLI11 takes "-1" for an unsigned number
    std::string experiment;
    std::string output = default_output;
    double progress_interval = 0.05;
@@ -165,6 +168,20 @@ property parse_property( const std::string& text )
       }
    }
    return p;
+}
+
+std::uint_fast32_t parse_seed( const std::string& text )
+{
+   std::uint_fast32_t seed = 0;
+   const auto end = text.data() + text.size();
+   const auto [ ptr, ec ] = std::from_chars( text.data(), end, seed );
+   if( text.empty() || !std::isdigit( static_cast< unsigned char >( text.front() ) ) || ec != std::errc() || ptr != end ) {
+      throw usage_error( "--seed '" + text + "': expected a whole number from 1 to " + std::to_string( std::numeric_limits< std::uint_fast32_t >::max() ) );
+   }
+   if( seed == 0 ) {
+      throw usage_error( "--seed: OMPL cannot use the seed 0" );
+   }
+   return seed;
 }
 
 // ---- Listings (stdout) ----
@@ -285,8 +302,8 @@ private:
 
 int produce( const options& o )
 {
-   if( o.seed != 0 ) {
-      ompl::RNG::setSeed( o.seed );  // before anything random exists
+   if( o.has_seed ) {
+      ompl::RNG::setSeed( parse_seed( o.seed ) );  // before anything random exists
    }
 
    auto p = make_problem( [ & ] {
@@ -401,7 +418,7 @@ int run( int argc, char** argv )
    app.add_option( "-t,--time", o.time, "Time limit per run, seconds" )->check( CLI::PositiveNumber )->capture_default_str();
    app.add_option( "-m,--memory", o.memory, "Memory limit per run, MB" )->check( CLI::PositiveNumber )->capture_default_str();
    app.add_option( "-n,--runs", o.runs, "Runs per planner (0: as many as fit in the time limit)" )->capture_default_str();
-   app.add_option( "-s,--seed", o.seed, "Random seed, > 0 (default: chosen by OMPL, recorded in the log)" );
+   app.add_option( "-s,--seed", o.seed, "Random seed, > 0 (default: chosen by OMPL, recorded in the log)" )->type_name( "UINT" );
    app.add_option( "-e,--experiment", o.experiment, "Experiment name (default: the problem name)" );
    app.add_option( "-o,--output", o.output, "Log file, - for stdout" )->capture_default_str();
    app.add_option( "--progress-interval", o.progress_interval, "Seconds between samples of progress properties" )->check( CLI::PositiveNumber )->capture_default_str();
@@ -424,6 +441,8 @@ int run( int argc, char** argv )
       return exit_usage;
    }
 
+   o.has_seed = app.count( "--seed" ) > 0;
+
    static stderr_output handler;  // OMPL may still log from static destructors
    ompl::msg::useOutputHandler( &handler );
    ompl::msg::setLogLevel( o.verbose ? ompl::msg::LOG_INFO : o.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN );
@@ -444,9 +463,6 @@ int run( int argc, char** argv )
          const auto specs = parse_spec( o.problem );
          list_params( o.list_params, make_problem( specs.front() ), std::cout );
          return exit_ok;
-      }
-      if( o.seed == 0 && app.count( "--seed" ) > 0 ) {
-         throw usage_error( "--seed: OMPL cannot use the seed 0" );
       }
       return produce( o );
    }
