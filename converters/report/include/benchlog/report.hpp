@@ -1,0 +1,50 @@
+// `benchlog report`: the plots Planner Arena draws, as one self-contained HTML file
+// (inline SVG and CSS, no scripts, nothing fetched from the network).
+//
+// The report reads only the SQLite database that ompl_benchmark_statistics writes
+// (tables experiments, plannerConfigs, runs, and optionally enums and progress),
+// opened read-only.
+#pragma once
+
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace benchlog::report {
+
+struct report_options {
+   // Experiment names to report (experiments that share a name are one problem,
+   // as in Planner Arena); empty = all.
+   std::vector< std::string > experiments;
+   // Run attributes to plot (`solution_length` or `solution length`); empty = all.
+   // The summary table and the solve-time distribution are always shown.
+   std::vector< std::string > attributes;
+   // Page title; empty = the database's file name.
+   std::string title;
+};
+
+// Thrown by write_report. Nothing is written to the stream before the database
+// has been read completely, so a failure never leaves half a report.
+class report_error : public std::runtime_error {
+public:
+   enum class kind {
+      io,        // the file is missing or unreadable, or SQLite failed while reading
+      invalid,   // not an SQLite database, not a benchmark database, or an unknown option value
+   };
+
+   report_error( kind k, const std::string& message )
+      : std::runtime_error( message ),
+        m_kind( k )
+   {}
+
+   [[nodiscard]] kind error_kind() const noexcept { return m_kind; }
+
+private:
+   kind m_kind;
+};
+
+// Reads the database at db_path and writes the HTML report to html.
+void write_report( const std::string& db_path, std::ostream& html, const report_options& options = {} );
+
+}  // namespace benchlog::report

@@ -1,0 +1,96 @@
+// The charts of the report, each an inline <svg> string. Every chart summarises:
+// its size does not grow with the number of runs (box plots draw at most one
+// outlier mark per pixel, ECDFs one step per pixel column).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "statistics.hpp"
+
+namespace benchlog::report::detail {
+
+// Colour of planner i: Okabe & Ito's colour-blind-safe palette, then Paul Tol's
+// "muted" colours; cycles after 16 planners.
+const char* planner_colour( std::size_t index );
+std::size_t palette_size();
+
+// Horizontal box plots, one row per planner.
+struct box_row {
+   std::string label;
+   std::size_t colour = 0;
+   std::size_t runs = 0;             // runs of the planner (n below it = missing values)
+   box_summary summary;              // of the usable values
+   std::vector< double > outliers;   // values beyond the whiskers
+};
+std::string box_plot( const std::vector< box_row >& rows, const std::string& axis_label );
+
+// Horizontal bars of the share of true values (booleans).
+struct share_row {
+   std::string label;
+   std::size_t colour = 0;
+   std::size_t runs = 0;
+   std::size_t values = 0;  // usable values
+   std::size_t trues = 0;
+};
+std::string share_chart( const std::vector< share_row >& rows );
+
+// 100% stacked horizontal bars of enum values (e.g. status), with a legend.
+struct stack_category {
+   std::string label;
+   std::string colour;
+};
+struct stack_row {
+   std::string label;
+   std::size_t colour = 0;
+   std::vector< std::size_t > counts;  // per category
+};
+std::string stacked_chart( const std::vector< stack_row >& rows, const std::vector< stack_category >& categories );
+
+// Line charts: ECDFs, progress means with confidence bands, counts per bin.
+struct point {
+   double x = 0;
+   double y = 0;
+};
+struct line_series {
+   std::string label;
+   std::size_t colour = 0;
+   std::vector< point > points;      // polyline (missing stretches: NaN y breaks the line)
+   std::vector< double > band_low;   // optional band, aligned with points
+   std::vector< double > band_high;
+   // ECDF mode (points empty): sorted values and the number of runs they are out of.
+   std::vector< double > ecdf_values;
+   std::size_t ecdf_total = 0;
+};
+struct line_chart_options {
+   std::string x_label;
+   std::string y_label;
+   bool y_percent = false;        // y in [0, 1] shown as %
+   bool x_allow_log = false;      // log x when the values span more than two decades
+   bool y_from_zero = false;
+   double x_marker = -1;          // dashed vertical line (time limit) if > 0
+   std::string x_marker_label;
+   double x_min = 0;              // x range; NaN = from the data
+   double x_max = 0;
+   double width = 596;
+   double height = 300;
+};
+std::string line_chart( const std::vector< line_series >& series, const line_chart_options& options );
+
+// Grouped vertical bars with error bars: groups (versions) by planner.
+struct grouped_bar {
+   std::size_t series = 0;  // index into the series labels
+   mean_interval value;
+};
+struct bar_group {
+   std::string label;
+   std::vector< grouped_bar > bars;
+};
+struct bar_series {
+   std::string label;
+   std::size_t colour = 0;
+};
+std::string grouped_bar_chart( const std::vector< bar_group >& groups, const std::vector< bar_series >& series, const std::string& y_label, bool y_percent );
+
+}  // namespace benchlog::report::detail

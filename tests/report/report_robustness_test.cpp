@@ -1,0 +1,283 @@
+// Databases that are hostile or unusual: markup in every text, text in numeric
+// columns, NULLs, nan, empty experiments, planners without runs, missing tables
+// and columns; errors and exit codes; the size of a 100,000-run report.
+#include <chrono>
+
+#include "report_support.hpp"
+
+namespace benchlog::report::test {
+namespace {
+
+const std::string hostile = "<script>alert(\"x\")</script>&amp;'\"";
+
+// A database with every awkward value the report must survive.
+void build_hostile( const fs::path& path )
+{
+   connection db( path );
+   db.exec( reference_schema );
+   db.exec( "ALTER TABLE experiments ADD \"weird <param>\" TEXT;"
+            "ALTER TABLE runs ADD time REAL; ALTER TABLE runs ADD solved BOOLEAN; ALTER TABLE runs ADD status ENUM;"
+            "ALTER TABLE runs ADD memory REAL; ALTER TABLE runs ADD solution_length REAL; ALTER TABLE runs ADD \"<b>odd</b>\" REAL;"
+            "ALTER TABLE runs ADD host VARCHAR(128); ALTER TABLE runs ADD correct BOOLEAN;"
+            "ALTER TABLE progress ADD best_cost REAL;" );
+   db.exec( "INSERT INTO experiments (id, name, totaltime, timelimit, memorylimit, runcount, version, hostname, cpuinfo, date, seed, setup, \"weird <param>\") VALUES "
+            "(1, '<script>alert(\"x\")</script>&amp;''\"', 1, 10, 1000, 4, 'OMPL <1.6>', '<host>', 'Model name: <cpu>', '2024', '1', '</pre><script>x</script>', '<v>'),"
+            "(2, 'empty experiment', 0, 10, 1000, 0, 'OMPL 1.6.0', 'h', NULL, NULL, NULL, NULL, NULL),"
+            "(3, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL);" );
+   db.exec( "INSERT INTO plannerConfigs (id, name, settings) VALUES (1, 'geometric_<img src=x onerror=alert(1)>', 'a = <1>\n;'), (2, 'control_idle', ''), (3, 'geometric_RRT', NULL);" );
+   db.exec( "INSERT INTO enums VALUES ('status', 9, '<i>hostile</i> status');" );
+   // Text, NULL, nan, inf, words, the DBL_MAX stand-in, invalid UTF-8 and control bytes.
+   db.exec( "INSERT INTO runs (experimentid, plannerid, time, solved, status, memory, solution_length, \"<b>odd</b>\", host, correct) VALUES "
+            "(1, 1, 0.5, 'true', 6, 10, 1.5, 1, 'h1', 1),"
+            "(1, 1, 'abc', 'false', 4, NULL, NULL, 2, 'h2', 0),"
+            "(1, 1, '-nan', NULL, 9, 'inf', 1.79769e+308, 3, X'FF00FE', NULL),"
+            "(1, 1, 0.25, 1, 42, 11, 1.25, NULL, char(1, 27, 65), 1),"
+            "(1, 3, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL),"
+            "(3, 3, 1, 1, 6, 1, 1, 1, 'x', 1),"
+            "(99, 1, 1, 1, 6, 1, 1, 1, 'orphan', 1);" );
+   db.exec( "INSERT INTO progress VALUES (1, 0.1, 'inf'), (1, 0.2, 2.0), (1, 'text', 1.0), (4, 0.1, NULL), (4, 0.2, 1.5);" );
+}
+
+TEST( ReportRobustness, HostileTextIsEscapedAndOddValuesAreCounted )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "hostile.db";
+   build_hostile( db );
+   const std::string html = report_string( db );
+   expect_well_formed( html, tmp.path() );
+   EXPECT_EQ( count( html, "<script" ), 0u );
+   EXPECT_EQ( count( html, "<img" ), 0u );
+   EXPECT_EQ( count( html, "<i>hostile" ), 0u );
+   EXPECT_NE( html.find( "&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;&amp;amp;&#39;&quot;" ), std::string::npos );
+   EXPECT_NE( html.find( "&lt;img src=x onerror=alert(1)&gt;" ), std::string::npos ) << "prefix stripped, name escaped";
+   EXPECT_NE( html.find( "&lt;i&gt;hostile&lt;/i&gt; status" ), std::string::npos ) << "enum descriptions are labels";
+   EXPECT_NE( html.find( "value 42 (no description)" ), std::string::npos );
+   EXPECT_NE( html.find( "This experiment has no runs." ), std::string::npos );
+   EXPECT_NE( html.find( "Planners without runs in the database: idle" ), std::string::npos );
+   EXPECT_NE( html.find( "1 runs refer to a missing experiment or planner" ), std::string::npos );
+   EXPECT_NE( html.find( "(no name)" ), std::string::npos );
+
+   const auto rows = summary_rows( html );
+   const auto row = std::find_if( rows.begin(), rows.end(), [ & ]( const summary_row& r ) { return r.experiment == hostile && r.data.at( "planner" ) == "<img src=x onerror=alert(1)>"; } );
+   ASSERT_NE( row, rows.end() );
+   EXPECT_EQ( row->data.at( "runs" ), "4" );
+   EXPECT_EQ( row->data.at( "solved" ), "2" ) << "'true' and 1 are solved; 'false' and NULL are not";
+   EXPECT_EQ( row->data.at( "time-n" ), "2" ) << "'abc' and '-nan' are missing";
+   EXPECT_EQ( row->data.at( "time-median" ), "0.375" );
+   EXPECT_EQ( row->data.at( "length-n" ), "2" ) << "NULL and the DBL_MAX stand-in are missing";
+   const auto rrt = std::find_if( rows.begin(), rows.end(), [ & ]( const summary_row& r ) { return r.data.at( "planner" ) == "RRT" && !r.experiment.empty(); } );
+   ASSERT_NE( rrt, rows.end() );
+   EXPECT_EQ( rrt->data.at( "time-n" ), "0" );
+}
+
+TEST( ReportRobustness, RobowflexSuccessColumnAndNoProgressTable )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "robowflex.db";
+   {
+      connection c( db );
+      c.exec( "CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT, totaltime REAL, timelimit REAL, memorylimit REAL, runcount INTEGER, version TEXT, hostname TEXT, cpuinfo TEXT, date TEXT, seed TEXT, setup TEXT);"
+              "CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY, name TEXT NOT NULL, settings TEXT);"
+              "CREATE TABLE enums (name TEXT, value INTEGER, description TEXT);"
+              "CREATE TABLE runs (id INTEGER PRIMARY KEY, experimentid INTEGER, plannerid INTEGER, time REAL, success BOOLEAN, machine_hostname VARCHAR(128), waypoints INT);"
+              "INSERT INTO experiments VALUES (1, 'pick', 2, 10, -1, -1, 'MoveIt! 1.1.0', 'h', NULL, '2021-Jul-14 10:11:12.1', '0', '');"
+              "INSERT INTO plannerConfigs VALUES (1, 'RRTConnect', ''), (2, 'PRM', '');"
+              "INSERT INTO runs VALUES (1, 1, 1, 0.1, 1, 'host1', 10), (2, 1, 1, 0.3, 0, 'host1', NULL), (3, 1, 2, 0.2, 1, 'host2', 12);" );
+   }
+   const std::string html = report_string( db );
+   expect_well_formed( html, tmp.path() );
+   EXPECT_NE( html.find( "Solved = the <code>success</code> column." ), std::string::npos );
+   EXPECT_NE( html.find( "machine hostname (text)" ), std::string::npos );
+   EXPECT_NE( html.find( "The database has no progress table." ), std::string::npos );
+   const auto rows = summary_rows( html );
+   ASSERT_EQ( rows.size(), 2u );
+   EXPECT_EQ( rows[ 0 ].data.at( "planner" ), "RRTConnect" );
+   EXPECT_EQ( rows[ 0 ].data.at( "solved" ), "1" );
+   EXPECT_EQ( rows[ 0 ].data.at( "time-median" ), "0.20000000000000001" );
+}
+
+TEST( ReportRobustness, NoSolvedNoTimeNoRuns )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "bare.db";
+   {
+      connection c( db );
+      c.exec( "CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT);"
+              "CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY, name TEXT NOT NULL);"
+              "CREATE TABLE runs (id INTEGER PRIMARY KEY, experimentid INTEGER, plannerid INTEGER, cost REAL);"
+              "CREATE TABLE progress (runid INTEGER, time REAL);"
+              "INSERT INTO experiments VALUES (1, 'a'), (2, 'b');"
+              "INSERT INTO plannerConfigs VALUES (1, 'X');"
+              "INSERT INTO runs VALUES (1, 1, 1, 2.5), (2, 1, 1, NULL);" );
+   }
+   const std::string html = report_string( db );
+   expect_well_formed( html, tmp.path() );
+   EXPECT_NE( html.find( "no <code>solved</code> (or <code>success</code>) column" ), std::string::npos );
+   EXPECT_NE( html.find( "no <code>time</code> column" ), std::string::npos );
+   EXPECT_EQ( count( html, "<section class=\"experiment\"" ), 2u );
+
+   // Empty database tables: a report that says so.
+   const fs::path empty = tmp / "empty.db";
+   {
+      connection c( empty );
+      c.exec( reference_schema );
+   }
+   const std::string none = report_string( empty );
+   expect_well_formed( none, tmp.path() );
+   EXPECT_NE( none.find( "The database holds no experiments." ), std::string::npos );
+}
+
+TEST( ReportRobustness, ExperimentAndAttributeSelection )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "hostile.db";
+   build_hostile( db );
+   report_options options;
+   options.experiments = { "empty experiment" };
+   const std::string one = report_string( db, options );
+   EXPECT_EQ( count( one, "<section class=\"experiment\"" ), 1u );
+   EXPECT_NE( one.find( "data-experiment=\"empty experiment\"" ), std::string::npos );
+
+   options = {};
+   options.attributes = { "solution length", "best_cost" };
+   const std::string some = report_string( db, options );
+   EXPECT_NE( some.find( "data-attribute=\"solution_length\"" ), std::string::npos );
+   EXPECT_EQ( some.find( "data-attribute=\"memory\"" ), std::string::npos );
+   EXPECT_NE( some.find( "data-progress=\"best_cost\"" ), std::string::npos );
+
+   options = {};
+   options.experiments = { "nope" };
+   try {
+      report_string( db, options );
+      FAIL() << "unknown experiment accepted";
+   }
+   catch( const report_error& e ) {
+      EXPECT_EQ( e.error_kind(), report_error::kind::invalid );
+      EXPECT_NE( std::string( e.what() ).find( "no experiment named 'nope'" ), std::string::npos ) << e.what();
+   }
+   options = {};
+   options.attributes = { "nope" };
+   EXPECT_THROW( report_string( db, options ), report_error );
+}
+
+report_error::kind error_kind_of( const fs::path& path )
+{
+   try {
+      report_string( path );
+   }
+   catch( const report_error& e ) {
+      EXPECT_FALSE( std::string( e.what() ).empty() );
+      return e.error_kind();
+   }
+   ADD_FAILURE() << "no error for " << path;
+   return report_error::kind::io;
+}
+
+TEST( ReportErrors, MissingNonDatabaseAndForeignSchema )
+{
+   temporary_directory tmp;
+   EXPECT_EQ( error_kind_of( tmp / "missing.db" ), report_error::kind::io );
+   EXPECT_EQ( error_kind_of( tmp.path() ), report_error::kind::io );
+   write_file( tmp / "text.db", "Experiment wall\nnot a database at all, just some text that is long enough\n" );
+   EXPECT_EQ( error_kind_of( tmp / "text.db" ), report_error::kind::invalid );
+   write_file( tmp / "zero.db", "" );
+   EXPECT_EQ( error_kind_of( tmp / "zero.db" ), report_error::kind::invalid ) << "an empty file is an empty database: no tables";
+   {
+      connection c( tmp / "legacy.db" );
+      c.exec( "CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT); CREATE TABLE planner_RRT (runid INTEGER, time REAL);" );
+   }
+   EXPECT_EQ( error_kind_of( tmp / "legacy.db" ), report_error::kind::invalid );
+   {
+      connection c( tmp / "nocolumns.db" );
+      c.exec( "CREATE TABLE experiments (id INTEGER); CREATE TABLE plannerConfigs (id INTEGER, name TEXT); CREATE TABLE runs (id INTEGER, plannerid INTEGER);" );
+   }
+   EXPECT_EQ( error_kind_of( tmp / "nocolumns.db" ), report_error::kind::invalid );
+}
+
+TEST( ReportErrors, DatabaseIsOpenedReadOnly )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "ro.db";
+   build_hostile( db );
+   fs::permissions( db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read );
+   const auto before = fs::last_write_time( db );
+   EXPECT_NO_THROW( report_string( db ) );
+   EXPECT_EQ( fs::last_write_time( db ), before );
+   EXPECT_FALSE( fs::exists( tmp / "ro.db-journal" ) );
+}
+
+TEST( ReportCli, ExitCodesAndOutput )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "hostile.db";
+   build_hostile( db );
+   const std::string exe = shell_quote( benchlog::test::benchlog_exe().string() );
+   const fs::path html = tmp / "out.html";
+   std::string output;
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " 2>&1", &output ), 0 ) << output;
+   EXPECT_TRUE( fs::exists( html ) );
+   EXPECT_FALSE( fs::exists( tmp / "out.html.tmp" ) );
+   EXPECT_NE( output.find( "wrote" ), std::string::npos );
+
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o - 2>/dev/null", &output ), 0 );
+   EXPECT_EQ( output.rfind( "<!DOCTYPE html>", 0 ), 0u );
+
+   EXPECT_EQ( run_command( exe + " report --attribute memory " + shell_quote( db.string() ) + " --attribute time -o - 2>&1", &output ), 0 ) << output;
+   EXPECT_NE( output.find( "data-attribute=\"memory\"" ), std::string::npos );
+   EXPECT_NE( output.find( "data-attribute=\"time\"" ), std::string::npos );
+   EXPECT_EQ( output.find( "data-attribute=\"solution_length\"" ), std::string::npos );
+
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "missing.db" ).string() ) + " -o - 2>&1", &output ), 3 ) << output;
+   EXPECT_NE( output.find( "no such file" ), std::string::npos ) << output;
+   write_file( tmp / "text.db", "this is not a database, it is a text file of some length\n" );
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o - 2>&1", &output ), 1 ) << output;
+   EXPECT_NE( output.find( "not an SQLite database" ), std::string::npos ) << output;
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " --experiment nope -o - 2>&1", &output ), 1 ) << output;
+   EXPECT_EQ( run_command( exe + " report 2>&1", &output ), 2 ) << output;
+   EXPECT_EQ( run_command( exe + " report --help 2>&1", &output ), 0 ) << output;
+   // A failed report leaves no file behind.
+   const fs::path failed = tmp / "failed.html";
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o " + shell_quote( failed.string() ) + " 2>/dev/null" ), 1 );
+   EXPECT_FALSE( fs::exists( failed ) );
+   EXPECT_FALSE( fs::exists( tmp / "failed.html.tmp" ) );
+}
+
+// 100,000 runs with progress: the report summarises, so it stays small.
+TEST( ReportScale, HundredThousandRunsGiveACompactReport )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "large.db";
+   {
+      connection c( db );
+      c.exec( reference_schema );
+      c.exec( "ALTER TABLE runs ADD time REAL; ALTER TABLE runs ADD solved BOOLEAN; ALTER TABLE runs ADD status ENUM; ALTER TABLE runs ADD memory REAL;"
+              "ALTER TABLE runs ADD solution_length REAL; ALTER TABLE runs ADD simplified_solution_length REAL; ALTER TABLE runs ADD graph_states INTEGER;"
+              "ALTER TABLE progress ADD best_cost REAL; ALTER TABLE progress ADD iterations INTEGER;" );
+      c.exec( "INSERT INTO experiments (id, name, timelimit, memorylimit, runcount, version, hostname) VALUES (1, 'large', 10, 1000, 12500, 'OMPL 1.6.0', 'h'), (2, 'large', 10, 1000, 12500, 'OMPL 1.7.0', 'h');"
+              "INSERT INTO plannerConfigs (id, name, settings) VALUES (1, 'geometric_A', ''), (2, 'geometric_B', ''), (3, 'geometric_C', ''), (4, 'geometric_D', '');" );
+      // Deterministic pseudo-random values; every 7th run fails.
+      c.exec( "BEGIN; WITH RECURSIVE k(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM k WHERE i < 99999) "
+              "INSERT INTO runs (id, experimentid, plannerid, time, solved, status, memory, solution_length, simplified_solution_length, graph_states) "
+              "SELECT i + 1, 1 + (i / 4) % 2, 1 + i % 4, CASE WHEN i % 7 = 0 THEN 10.0 ELSE ((i * 7919) % 10007) / 1000.7 * (1 + i % 4) / 4.0 END, i % 7 <> 0, CASE WHEN i % 7 = 0 THEN 4 ELSE 6 END, "
+              "10 + (i * 31) % 97, CASE WHEN i % 7 = 0 THEN NULL ELSE 1 + ((i * 13) % 101) / 10.0 END, CASE WHEN i % 7 = 0 THEN NULL ELSE 1 + ((i * 17) % 89) / 20.0 END, (i * 7) % 5000 FROM k; COMMIT;" );
+      // 100 samples for each of 10,000 runs: a million progress rows.
+      c.exec( "BEGIN; WITH RECURSIVE k(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM k WHERE i < 999999) "
+              "INSERT INTO progress (runid, time, best_cost, iterations) SELECT 1 + (i / 100) * 10, 0.1 * (1 + i % 100) + ((i / 100) % 3) * 0.001, 10.0 / (1 + i % 100) + (i / 100) % 5, (i % 100) * 50 FROM k; COMMIT;" );
+   }
+   const auto start = std::chrono::steady_clock::now();
+   const std::string html = report_string( db );
+   const double seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
+   std::cout << "100,000 runs, 1,000,000 progress rows: " << html.size() / 1024 << " KB in " << seconds << " s\n";
+   EXPECT_LT( html.size(), 400u * 1024 ) << "plots must summarise, not list runs";
+   EXPECT_LT( count( html, "<circle" ), 300u );
+   expect_well_formed( html, tmp.path() );
+   const auto rows = summary_rows( html );
+   ASSERT_EQ( rows.size(), 4u );
+   EXPECT_EQ( rows[ 0 ].version, "OMPL 1.7.0" ) << "the newest version is shown";
+   EXPECT_EQ( rows[ 0 ].data.at( "runs" ), "12500" );
+   EXPECT_NE( html.find( "Regression across versions" ), std::string::npos );
+   EXPECT_NE( html.find( "data-progress=\"best_cost\"" ), std::string::npos );
+}
+
+}  // namespace
+}  // namespace benchlog::report::test

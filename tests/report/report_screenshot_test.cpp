@@ -1,0 +1,63 @@
+// Opens a report in headless Chromium and takes a screenshot: the page renders
+// without network access and without errors. Skips when chromium is absent
+// (Debian package chromium). To look at the result, keep the PNG:
+//   BENCHLOG_REPORT_SCREENSHOT=/tmp/report.png ctest -R ReportScreenshot
+#include <cstdlib>
+
+#include "report_support.hpp"
+
+namespace benchlog::report::test {
+namespace {
+
+std::string chromium()
+{
+   for( const char* name : { "chromium", "chromium-browser", "google-chrome" } ) {
+      if( run_command( std::string( "command -v " ) + name + " >/dev/null 2>&1" ) == 0 ) {
+         return name;
+      }
+   }
+   return "";
+}
+
+TEST( ReportScreenshot, HeadlessChromiumRendersTheReport )
+{
+   const std::string browser = chromium();
+   if( browser.empty() ) {
+      GTEST_SKIP() << "chromium not installed (apt-get install chromium)";
+   }
+   temporary_directory tmp;
+   fs::path db = tmp / "ompl.db";
+   if( !reference_database( { benchlog::test::shared_dir() / "corpus" / "dialects" / "ompl-1.5.2.log" }, db ) ) {
+      // Without the corpus or the script, a database built with SQL.
+      connection c( db );
+      c.exec( reference_schema );
+      c.exec( "ALTER TABLE runs ADD time REAL; ALTER TABLE runs ADD solved BOOLEAN; ALTER TABLE runs ADD status ENUM;"
+              "INSERT INTO experiments (id, name, timelimit, version) VALUES (1, 'e', 1, 'OMPL 1.6.0');"
+              "INSERT INTO plannerConfigs (id, name) VALUES (1, 'geometric_RRT'), (2, 'geometric_PRM');"
+              "INSERT INTO runs (experimentid, plannerid, time, solved, status) VALUES (1, 1, 0.1, 1, 6), (1, 1, 0.3, 1, 6), (1, 2, 1, 0, 4), (1, 2, 0.5, 1, 6);" );
+   }
+   const fs::path html = tmp / "report.html";
+   write_file( html, report_string( db ) );
+   const fs::path png = tmp / "report.png";
+   const fs::path profile = tmp / "profile";
+   fs::create_directories( profile );
+   const std::string command = "timeout 120 " + browser + " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update --disable-sync --no-first-run"
+                               " --user-data-dir=" + shell_quote( profile.string() ) + " --screenshot=" + shell_quote( png.string() ) + " --window-size=1400,2000 " +
+                               shell_quote( "file://" + html.string() ) + " 2>&1";
+   std::string output;
+   const int rc = run_command( command, &output );
+   ASSERT_EQ( rc, 0 ) << output;
+   ASSERT_TRUE( fs::exists( png ) ) << output;
+   EXPECT_GT( fs::file_size( png ), 20000u ) << "a blank page compresses to a few KB";
+   std::ifstream file( png, std::ios::binary );
+   char signature[ 8 ] = {};
+   file.read( signature, 8 );
+   EXPECT_EQ( std::string( signature + 1, 3 ), "PNG" );
+   EXPECT_EQ( output.find( "Uncaught" ), std::string::npos ) << output;
+   if( const char* keep = std::getenv( "BENCHLOG_REPORT_SCREENSHOT" ) ) {
+      fs::copy_file( png, keep, fs::copy_options::overwrite_existing );
+   }
+}
+
+}  // namespace
+}  // namespace benchlog::report::test

@@ -1,0 +1,84 @@
+// `benchlog report DB [-o report.html] [--experiment NAME]... [--attribute NAME]...`
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <system_error>
+
+#include "benchlog/report.hpp"
+#include "command.hpp"
+
+namespace {
+
+int run_report( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
+{
+   namespace cli = benchlog::cli;
+   CLI::App app( "Write the plots Planner Arena draws, as one self-contained HTML file (inline SVG, no scripts, opens offline).", "benchlog report" );
+   std::string db_path;
+   std::string output = "report.html";
+   benchlog::report::report_options options;
+   app.add_option( "DB", db_path, "SQLite database written by ompl_benchmark_statistics or benchlog merge" )->required();
+   app.add_option( "-o,--output", output, "HTML file to write ('-' = standard output)" )->capture_default_str();
+   app.add_option( "--experiment", options.experiments, "only this experiment (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
+   app.add_option( "--attribute", options.attributes, "only plot this run or progress attribute (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
+   app.add_option( "--title", options.title, "page title (default: the database's file name)" );
+   app.footer( "Exit codes: 0 written, 1 not a benchmark database or unknown --experiment/--attribute, 2 usage, 3 I/O error.\n"
+               "Example: benchlog report results.db -o results.html --experiment wall2d" );
+   if( const int rc = cli::parse_arguments( app, args, out, err ); rc >= 0 ) {
+      return rc;
+   }
+   try {
+      if( output == "-" ) {
+         benchlog::report::write_report( db_path, out, options );
+         out.flush();
+         return out ? cli::exit_ok : cli::exit_io;
+      }
+      // Write beside the target and rename: a failure never leaves half a report.
+      const std::filesystem::path target( output );
+      const std::filesystem::path temporary = target.string() + ".tmp";
+      {
+         std::ofstream file( temporary, std::ios::binary | std::ios::trunc );
+         if( !file ) {
+            err << "benchlog report: error: cannot write '" << temporary.string() << "'\n";
+            return cli::exit_io;
+         }
+         try {
+            benchlog::report::write_report( db_path, file, options );
+            file.close();
+            if( !file ) {
+               throw benchlog::report::report_error( benchlog::report::report_error::kind::io, "cannot write '" + temporary.string() + "'" );
+            }
+         }
+         catch( ... ) {
+            file.close();
+            std::error_code ignored;
+            std::filesystem::remove( temporary, ignored );
+            throw;
+         }
+      }
+      std::error_code ec;
+      std::filesystem::rename( temporary, target, ec );
+      if( ec ) {
+         std::filesystem::remove( temporary, ec );
+         err << "benchlog report: error: cannot write '" << output << "': " << ec.message() << '\n';
+         return cli::exit_io;
+      }
+      std::error_code size_ec;
+      const auto size = std::filesystem::file_size( target, size_ec );
+      out << "wrote " << output << " (" << ( size_ec ? 0 : ( size + 1023 ) / 1024 ) << " KB)\n";
+      return cli::exit_ok;
+   }
+   catch( const benchlog::report::report_error& e ) {
+      err << "benchlog report: error: " << e.what() << '\n';
+      return e.error_kind() == benchlog::report::report_error::kind::io ? cli::exit_io : cli::exit_invalid;
+   }
+   catch( const std::bad_alloc& ) {
+      err << "benchlog report: error: out of memory\n";
+      return cli::exit_io;
+   }
+}
+
+}  // namespace
+
+BENCHLOG_COMMAND( "report", "write an HTML report with Planner Arena's plots", run_report );
