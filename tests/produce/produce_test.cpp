@@ -466,6 +466,8 @@ TEST( produce_program, unwritable_output_fails_before_planning )
    const auto r = produce( s.dir(), { "-o", ( s / "missing" / "x.log" ).string() } );
    EXPECT_EQ( r.status, 3 ) << r.err;
    EXPECT_LT( r.seconds, 5.0 );
+   EXPECT_EQ( produce( s.dir(), { "-o", s.dir().string() } ).status, 3 );
+   EXPECT_EQ( std::distance( fs::directory_iterator( s.dir() ), fs::directory_iterator() ), 2 );  // .stdout, .stderr
 }
 
 TEST( produce_program, listings )

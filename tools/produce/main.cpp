@@ -344,6 +344,11 @@ int produce( const options& o )
    const bool to_stdout = o.output == "-";
    std::unique_ptr< log_file > file;
    if( !to_stdout ) {
+      std::error_code ec;
+      if( fs::is_directory( o.output, ec ) ) {
+         std::cerr << program << ": error: " << o.output << " is a directory\n";
+         return exit_io;
+      }
       file = std::make_unique< log_file >( o.output );
       if( !file->good() ) {
          std::cerr << program << ": error: cannot open " << o.output << " for writing\n";
