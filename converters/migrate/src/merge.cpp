@@ -286,8 +286,11 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
          }
       }
       merge_rows( target, opts, out );
-      create_reference_views( target );
-      tr.commit();
+      // Merging a database again adds nothing and writes nothing.
+      if( t.kind == layout::empty || out.experiments > 0 || out.planners_added > 0 || out.enums_added > 0 || !out.columns_added.empty() ) {
+         create_reference_views( target );
+         tr.commit();
+      }
    }
    catch( const error& e ) {
       throw error( e.error_kind(), "merging " + source_path + ": " + e.what() + " (nothing of it was merged)" );

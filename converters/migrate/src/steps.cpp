@@ -248,6 +248,9 @@ std::vector< std::string > per_planner_tables( step_context& ctx )
 std::vector< std::string > experiment_columns( step_context& ctx )
 {
    sqlite3* db = ctx.db;
+   if( !has_table( db, "experiments" ) ) {
+      return {};   // an empty database: the last step creates the tables
+   }
    const auto& fixed = current().experiments;
    const auto columns = table_info( db, "experiments" );
    const std::string sql = upper( create_sql( db, "experiments" ).value_or( "" ) );
@@ -344,7 +347,7 @@ std::vector< std::string > experiment_columns( step_context& ctx )
 std::vector< std::string > all_experiments( step_context& ctx )
 {
    sqlite3* db = ctx.db;
-   if( ctx.opts.keep_all_experiments ) {
+   if( ctx.opts.keep_all_experiments || !has_table( db, "experiments" ) || !has_table( db, "runs" ) ) {
       return {};
    }
    std::vector< std::int64_t > ids;
@@ -493,6 +496,9 @@ std::vector< std::string > values( step_context& ctx )
       const char* table;
       std::size_t skip;   // leading id columns
    };
+   if( !has_table( db, "experiments" ) ) {
+      return {};
+   }
    for( const target t : { target{ "experiments", 1 }, target{ "runs", 3 }, target{ "progress", 1 } } ) {
       const auto columns = table_info( db, t.table );
       for( std::size_t i = t.skip; i < columns.size(); ++i ) {
