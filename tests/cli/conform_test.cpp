@@ -135,15 +135,20 @@ TEST( conform, public_ompl_logs_pass )
    EXPECT_GE( checked, 10u );
 }
 
-// The other public logs (MoveIt legacy) are valid: they pass the default grade.
-TEST( conform, public_logs_of_other_dialects )
+// Every log of the corpus, whatever its dialect (MoveIt legacy, robowflex, ...,
+// and samples added later): without errors it passes the default grade.
+TEST( conform, corpus_logs_without_errors_pass )
 {
    REQUIRE_CORPUS();
-   for( const auto& log : benchlog::test::files_in( shared_dir() / "corpus" / "public", ".log" ) ) {
+   auto logs = benchlog::test::files_in( shared_dir() / "corpus" / "public", ".log" );
+   for( const auto& log : benchlog::test::files_in( shared_dir() / "corpus" / "dialects", ".log" ) ) {
+      logs.push_back( log );
+   }
+   for( const auto& log : logs ) {
       const auto json = conform_json( log );
       const auto& file = json.at( "files" ).at( 0 );
       SCOPED_TRACE( log.filename().string() );
-      if( file.at( "errors" ) == 0 ) {
+      if( file.at( "errors" ) == 0 && file.at( "impacts" ).at( "merge" ) == 0 ) {
          EXPECT_EQ( file.at( "verdict" ), "pass" );
       }
       else {
