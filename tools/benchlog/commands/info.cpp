@@ -9,6 +9,7 @@
 #include "benchlog/parser.hpp"
 #include "benchlog/validator.hpp"
 #include "command.hpp"
+#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -251,6 +252,10 @@ int run_info( const std::vector< std::string >& args, std::ostream& out, std::os
    }
    int status = exit_ok;
    for( const auto& file : files ) {
+      if( postgres_target( file ) ) {   // postgres_cli.hpp
+         status = std::max( status, describe_postgres( file, format == "json", out, err ) );
+         continue;
+      }
       const bool database = file != "-" && benchlog::migrate::is_sqlite_file( file );
       status = std::max( status, database ? describe_database( file, keep, format == "json", out, err ) : describe_log( file, format == "json", out, err ) );
    }

@@ -6,6 +6,7 @@
 
 #include "benchlog/migrate.hpp"
 #include "command.hpp"
+#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -42,6 +43,10 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
 
    int status = exit_ok;
    for( const auto& db : files ) {
+      if( postgres_target( db ) ) {   // postgres_cli.hpp: creates the layout if missing
+         status = std::max( status, migrate_postgres( db, check, quiet, out, err ) );
+         continue;
+      }
       m::options options;
       options.keep_all_experiments = keep;
       try {
@@ -76,6 +81,97 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
 }
 
 }  // namespace
+
+// --- for commands/merge.cpp: `benchlog merge -d TARGET SOURCE.db...` ------------
+
+std::vector< std::string > take_database_inputs( std::vector< std::string >& inputs )
+{
+   std::vector< std::string > databases;
+   std::vector< std::string > logs;
+   for( auto& f : inputs ) {
+      ( f != "-" && benchlog::migrate::is_sqlite_file( f ) ? databases : logs ).push_back( std::move( f ) );
+   }
+   inputs = std::move( logs );
+   return databases;
+}
+
+int check_merge_target( const std::string& target, const std::vector< std::string >& databases, std::ostream& err )
+{
+   namespace m = benchlog::migrate;
+   const bool url = target.rfind( "postgresql://", 0 ) == 0 || target.rfind( "postgres://", 0 ) == 0 || target.rfind( "pg:", 0 ) == 0;
+   if( url ) {
+      if( !databases.empty() ) {
+         err << "benchlog merge: error: " << databases.front() << ": an SQLite database can be merged into an SQLite target only\n";
+         return exit_usage;
+      }
+      return exit_ok;
+   }
+   if( !m::is_sqlite_file( target ) ) {
+      return exit_ok;   // new, empty, or not a database: the merge itself reports it
+   }
+   try {
+      const m::detected_layout d = m::detect_file( target );
+      switch( d.kind ) {
+         case m::layout::empty:
+         case m::layout::ompl_reference:
+         case m::layout::benchlog:
+            return exit_ok;
+         case m::layout::unknown:
+            err << "benchlog merge: error: " << target << ": not a benchmark database layout that benchlog knows; nothing merged\n";
+            return exit_invalid;
+         case m::layout::benchlog_newer:
+            err << "benchlog merge: error: " << target << ": written by a newer benchlog; nothing merged\n";
+            return exit_invalid;
+         default:
+            // Merging into it would stamp it as the current layout while its tables are not.
+            err << "benchlog merge: error: " << target << " has the layout " << m::to_string( d.kind ) << " (" << m::describe( d.kind ) << "); run 'benchlog migrate " << target << "' first (it keeps every run); nothing merged\n";
+            return exit_invalid;
+      }
+   }
+   catch( const m::error& e ) {
+      err << "benchlog merge: error: " << e.what() << '\n';
+      return m::exit_code( e.error_kind() );
+   }
+}
+
+int merge_database_inputs( const std::string& target, const std::vector< std::string >& sources, bool allow_duplicates, bool quiet, std::ostream& out, std::ostream& err )
+{
+   namespace m = benchlog::migrate;
+   int status = exit_ok;
+   for( const auto& source : sources ) {
+      m::merge_options options;
+      options.allow_duplicates = allow_duplicates;
+      try {
+         const m::merge_report r = m::merge_database_file( target, source, options );
+         if( quiet ) {
+            continue;
+         }
+         if( r.migration.changed() ) {
+            std::string steps;
+            for( const auto& s : r.migration.steps ) {
+               steps += ( steps.empty() ? "" : ", " ) + std::to_string( s.number );
+            }
+            err << source << ": note: a copy of it was migrated from the layout " << m::to_string( r.migration.before.kind ) << " first (steps " << steps << "); the file itself is unchanged\n";
+         }
+         for( const auto& n : r.notes ) {
+            err << source << ": note: " << n << '\n';
+         }
+         out << target << ": database " << source << " merged (" << r.experiments << " experiments, " << r.runs << " runs, " << r.progress << " progress rows";
+         if( r.duplicate_experiments > 0 ) {
+            out << ", " << r.duplicate_experiments << " experiments skipped (already in the target)";
+         }
+         if( !r.columns_added.empty() ) {
+            out << ", " << r.columns_added.size() << " columns added";
+         }
+         out << ")\n";
+      }
+      catch( const m::error& e ) {
+         err << "benchlog merge: error: " << e.what() << '\n';
+         status = std::max( status, m::exit_code( e.error_kind() ) );
+      }
+   }
+   return status;
+}
 
 BENCHLOG_COMMAND( "migrate", "upgrade benchmark databases of any known layout to the current one", run_migrate );
 
