@@ -246,7 +246,7 @@ connection& connection::operator=( connection&& other ) noexcept
 
 void harden( sqlite3* db )
 {
-   sqlite3_busy_timeout( db, 5000 );
+   sqlite3_busy_timeout( db, 120000 );   // as benchlog merge: wait for another writer
    sqlite3_db_config( db, SQLITE_DBCONFIG_DQS_DML, 0, nullptr );
    sqlite3_db_config( db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
    sqlite3_db_config( db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
