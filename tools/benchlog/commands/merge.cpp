@@ -16,6 +16,7 @@
 #include "benchlog/storage.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -120,7 +121,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    bool allow_duplicates = false;
    unsigned jobs = 0;
    bool quiet = false;
-   app.add_option( "-d,--database", database, "the database file (created if missing)" )->required();
+   app.add_option( "-d,--database", database, "the database file (created if missing), or a PostgreSQL database: postgresql://..., pg:... (spec/database.md)" )->required();
    app.add_option( "LOG", files, "log files ('-' for standard input), or SQLite databases to merge whole (benchlog::migrate)" );
    app.add_flag( "--replace", replace, "build a new database from the logs and put it in place of DB only if every log merged" );
    app.add_flag( "--views", views, "recreate the views bestPlannerConfigsPerExperiment and bestPlannerConfigs (done after every merge anyway)" );
@@ -144,6 +145,19 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    if( const int status = check_merge_target( database, databases, err ); status != exit_ok ) {
       return status;
    }
+
+   // PostgreSQL (postgres_cli.hpp): the same writer over the other back end.
+   const bool postgres = postgres_target( database );
+   if( postgres && ( replace || !mysql.empty() ) ) {
+      err << "benchlog merge: error: --replace and --mysql are for SQLite files; export a PostgreSQL database with benchlog export --to sqlite\n";
+      return exit_usage;
+   }
+#ifndef BENCHLOG_HAVE_POSTGRESQL
+   if( postgres ) {
+      return postgres_unavailable( "merge", database, err );
+   }
+#endif
+   const std::string shown = postgres ? postgres_shown( database ) : database;
 
    std::string work = database;
    if( replace ) {
@@ -174,8 +188,16 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    storage::merge_summary summary;
    int database_status = exit_ok;   // benchlog::migrate
    try {
-      sqlite::connection connection( work );
-      sqlite::backend db( connection );
+      std::unique_ptr< sqlite::connection > connection;
+      std::unique_ptr< storage::backend > backend;
+      if( postgres ) {
+         backend = open_postgres_backend( database );
+      }
+      else {
+         connection = std::make_unique< sqlite::connection >( work );
+         backend = std::make_unique< sqlite::backend >( *connection );
+      }
+      storage::backend& db = *backend;
       // The file is a database from the start, even if no log merges.
       db.begin();
       db.ensure_schema();
@@ -230,7 +252,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
          }
       }
       if( summary.database_failed ) {
-         err << "benchlog merge: error: " << database << ": " << summary.database_error << '\n';
+         err << "benchlog merge: error: " << shown << ": " << summary.database_error << '\n';
          return exit_io;
       }
       if( !mysql.empty() ) {
@@ -239,7 +261,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
             err << "benchlog merge: error: " << dump.error() << '\n';
             return exit_io;
          }
-         sqlite::write_mysql_dump( connection.get(), dump.stream() );
+         sqlite::write_mysql_dump( connection->get(), dump.stream() );
          if( !dump.commit() ) {
             err << "benchlog merge: error: " << dump.error() << '\n';
             return exit_io;
@@ -247,7 +269,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       }
    }
    catch( const storage::database_error& e ) {
-      err << "benchlog merge: error: " << database << ": " << e.what() << '\n';
+      err << "benchlog merge: error: " << shown << ": " << e.what() << '\n';
       return exit_io;
    }
 
@@ -264,7 +286,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       temporary.path.clear();
    }
    if( !quiet && !files.empty() ) {
-      out << database << ": " << summary.merged << ( summary.merged == 1 ? " log" : " logs" ) << " merged (" << summary.runs << " runs)";
+      out << shown << ": " << summary.merged << ( summary.merged == 1 ? " log" : " logs" ) << " merged (" << summary.runs << " runs)";
       if( summary.duplicates > 0 ) {
          out << ", " << summary.duplicates << " skipped (already merged)";
       }

@@ -6,6 +6,7 @@
 
 #include "benchlog/migrate.hpp"
 #include "command.hpp"
+#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -42,6 +43,10 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
 
    int status = exit_ok;
    for( const auto& db : files ) {
+      if( postgres_target( db ) ) {   // postgres_cli.hpp: creates the layout if missing
+         status = std::max( status, migrate_postgres( db, check, quiet, out, err ) );
+         continue;
+      }
       m::options options;
       options.keep_all_experiments = keep;
       try {
