@@ -1,0 +1,19 @@
+# The format test suite (spec/format.md, spec/errors.md): grammar rules, fixtures
+# with their expected diagnostics, round trips, `benchlog validate`, the reference
+# reader, and the spec documents against the code. Fast: well under a minute.
+set(format_test_sources
+  grammar_test.cpp
+  fixtures_test.cpp
+  roundtrip_test.cpp
+  cli_test.cpp
+  reference_test.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/spec_test.cpp)
+  list(APPEND format_test_sources spec_test.cpp)
+endif()
+benchlog_add_test(format_test
+  SOURCES ${format_test_sources}
+  LIBRARIES benchlog::format taocpp::pegtl nlohmann_json::nlohmann_json SQLite::SQLite3
+  LABELS format
+  TIMEOUT 120)
+# grammar.hpp is an implementation header of libformat.
+target_include_directories(format_test PRIVATE ${PROJECT_SOURCE_DIR}/libformat/src)
