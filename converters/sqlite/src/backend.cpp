@@ -89,9 +89,12 @@ backend::~backend()
    }
 }
 
-std::string backend::placeholder( int index ) const
+// Anonymous parameters: "?NNN" costs SQLite a linear search per parameter when it
+// prepares a statement, quadratic for the multi-row INSERTs. The writer numbers
+// its parameters in order, so "?" is the same.
+std::string backend::placeholder( int /*index*/ ) const
 {
-   return "?" + std::to_string( index );
+   return "?";
 }
 
 void backend::begin()

@@ -86,6 +86,10 @@ bool has_table( sqlite3* db, const char* name )
 
 connection::connection( const std::string& path, const open_options& options )
 {
+   // Allocation statistics cost a global mutex per malloc; benchlog never reads
+   // them. Only possible before SQLite initializes (later calls are refused).
+   static const int no_statistics = sqlite3_config( SQLITE_CONFIG_MEMSTATUS, 0 );
+   static_cast< void >( no_statistics );
    int flags = options.read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
    if( options.create && !options.read_only ) {
       flags |= SQLITE_OPEN_CREATE;

@@ -117,6 +117,7 @@ public:
                if( progress ) {
                   progress( index, rows->end_byte, m_size );
                }
+               in.recycle( std::move( *rows ) );
             }
          }
       }
@@ -208,7 +209,17 @@ private:
       r.experiment_id = m_experiment;
    }
 
-   statement& insert_statement( table t, const std::vector< column_spec >& columns )
+   // The INSERTs of one column set: one row, and many rows per execution (one
+   // statement per batch keeps SQLite's per-statement work, such as the
+   // AUTOINCREMENT bookkeeping in sqlite_sequence, off the per-row path).
+   struct inserts {
+      std::unique_ptr< statement > one;
+      std::unique_ptr< statement > many;
+      std::size_t batch = 1;
+      int per_row = 0;
+   };
+
+   inserts& insert_statements( table t, const std::vector< column_spec >& columns )
    {
       std::string key = t == table::runs ? "r" : "p";
       for( const auto& c : columns ) {
@@ -217,58 +228,74 @@ private:
       }
       auto it = m_inserts.find( key );
       if( it != m_inserts.end() ) {
-         return *it->second;
+         return it->second;
       }
       if( m_inserts.size() >= 64 ) {
          m_inserts.clear();
       }
-      std::string sql;
-      int n = 0;
-      std::string values;
+      std::string names;
       const auto add = [ & ]( const std::string& column ) {
-         sql += n == 0 ? "" : ", ";
-         sql += quote_identifier( column );
-         values += n == 0 ? "" : ", ";
-         values += m_db.placeholder( ++n );
+         names += names.empty() ? "" : ", ";
+         names += quote_identifier( column );
       };
+      int per_row = 0;
       if( t == table::runs ) {
          add( "id" );
          add( "experimentid" );
          add( "plannerid" );
+         per_row = 3;
       }
       else {
          add( "runid" );
+         per_row = 1;
       }
       for( const auto& c : columns ) {
          add( c.name );
+         ++per_row;
       }
-      // Progress: a second sample at the same (runid, time) is dropped, as the reference does.
-      sql = "INSERT INTO " + quote_identifier( table_name( t ) ) + " (" + sql + ") VALUES (" + values + ")" + ( t == table::progress ? " ON CONFLICT DO NOTHING" : "" );
-      return *m_inserts.emplace( key, m_db.prepare( sql ) ).first->second;
+      const auto sql = [ & ]( std::size_t rows ) {
+         std::string values;
+         int n = 0;
+         for( std::size_t r = 0; r < rows; ++r ) {
+            values += r == 0 ? "(" : ", (";
+            for( int k = 0; k < per_row; ++k ) {
+               values += k == 0 ? "" : ", ";
+               values += m_db.placeholder( ++n );
+            }
+            values += ")";
+         }
+         // Progress: a second sample at the same (runid, time) is dropped, as the reference does.
+         return "INSERT INTO " + quote_identifier( table_name( t ) ) + " (" + names + ") VALUES " + values + ( t == table::progress ? " ON CONFLICT DO NOTHING" : "" );
+      };
+      inserts set;
+      set.per_row = per_row;
+      set.batch = std::max< std::size_t >( 1, std::min< std::size_t >( 64, std::size_t( 2000 / per_row ) ) );
+      set.one = m_db.prepare( sql( 1 ) );
+      if( set.batch > 1 ) {
+         set.many = m_db.prepare( sql( set.batch ) );
+      }
+      return m_inserts.emplace( key, std::move( set ) ).first->second;
    }
 
    void planner( const planner_message& p )
    {
       m_planner = m_db.find_or_insert( table::planner_configs, { "name", "settings" }, { p.name, p.settings } );
       ensure_columns( table::runs, p.columns );
-      m_insert = &insert_statement( table::runs, p.columns );
+      m_insert = &insert_statements( table::runs, p.columns );
       m_keep = p.keep;
-      m_width = p.columns.size();
       m_run_ids.clear();
    }
 
    void progress_header( const progress_message& p )
    {
       ensure_columns( table::progress, p.columns );
-      m_insert = &insert_statement( table::progress, p.columns );
+      m_insert = &insert_statements( table::progress, p.columns );
       m_keep = p.keep;
-      m_width = p.columns.size();
    }
 
    // Binds the cells of one row from parameter `first` on; each distinct column once.
-   void bind_cells( const rows_message& rows, std::size_t begin, std::size_t width, int first )
+   void bind_cells( statement& s, const rows_message& rows, std::size_t begin, std::size_t width, int first )
    {
-      statement& s = *m_insert;
       const std::size_t declared = m_keep.size();
       const std::size_t n = std::min( width, declared );
       for( std::size_t j = 0; j < n; ++j ) {
@@ -302,43 +329,63 @@ private:
 
    void run_rows( const rows_message& rows, log_result& r )
    {
-      statement& s = *m_insert;
+      inserts& set = *m_insert;
+      std::size_t i = 0;
       std::size_t at = 0;
-      for( std::size_t i = 0; i < rows.rows; ++i ) {
-         const std::size_t width = rows.widths[ i ];
-         const std::int64_t id = m_db.next_id( table::runs );
-         s.bind_int( 1, id );
-         s.bind_int( 2, m_experiment );
-         s.bind_int( 3, m_planner );
-         bind_cells( rows, at, width, 4 );
+      while( i < rows.rows ) {
+         const bool many = set.many && rows.rows - i >= set.batch;
+         statement& s = many ? *set.many : *set.one;
+         const std::size_t count = many ? set.batch : 1;
+         for( std::size_t k = 0; k < count; ++k, ++i ) {
+            const int first = int( k ) * set.per_row;
+            const std::int64_t id = m_db.next_id( table::runs );
+            s.bind_int( first + 1, id );
+            s.bind_int( first + 2, m_experiment );
+            s.bind_int( first + 3, m_planner );
+            bind_cells( s, rows, at, rows.widths[ i ], first + 4 );
+            at += rows.widths[ i ];
+            m_run_ids.push_back( id );
+         }
          s.step();
          s.reset();
-         m_run_ids.push_back( id );
-         at += width;
       }
       r.runs += rows.rows;
    }
 
    void progress_rows( const rows_message& rows, log_result& r )
    {
-      statement& s = *m_insert;
+      inserts& set = *m_insert;
+      std::size_t i = 0;
       std::size_t at = 0;
-      for( std::size_t i = 0; i < rows.rows; ++i ) {
-         const std::size_t width = rows.widths[ i ];
-         const std::uint32_t run = rows.run_index[ i ];
-         if( run < m_run_ids.size() ) {   // more progress rows than runs: the log is rejected anyway
-            s.bind_int( 1, m_run_ids[ run ] );
-            bind_cells( rows, at, width, 2 );
-            s.step();
-            if( s.affected_rows() == 0 ) {
-               ++r.progress_duplicates;
+      const auto known = [ & ]( std::size_t from, std::size_t count ) {
+         for( std::size_t k = from; k < from + count; ++k ) {
+            if( rows.run_index[ k ] >= m_run_ids.size() ) {
+               return false;
             }
-            else {
-               ++r.progress_rows;
-            }
-            s.reset();
          }
-         at += width;
+         return true;
+      };
+      while( i < rows.rows ) {
+         const bool many = set.many && rows.rows - i >= set.batch && known( i, set.batch );
+         if( !many && rows.run_index[ i ] >= m_run_ids.size() ) {
+            // More progress rows than runs: the log is rejected anyway.
+            at += rows.widths[ i ];
+            ++i;
+            continue;
+         }
+         statement& s = many ? *set.many : *set.one;
+         const std::size_t count = many ? set.batch : 1;
+         for( std::size_t k = 0; k < count; ++k, ++i ) {
+            const int first = int( k ) * set.per_row;
+            s.bind_int( first + 1, m_run_ids[ rows.run_index[ i ] ] );
+            bind_cells( s, rows, at, rows.widths[ i ], first + 2 );
+            at += rows.widths[ i ];
+         }
+         s.step();
+         const auto inserted = std::uint64_t( s.affected_rows() );
+         r.progress_rows += inserted;
+         r.progress_duplicates += count - inserted;
+         s.reset();
       }
    }
 
@@ -400,15 +447,14 @@ private:
    backend& m_db;
    const merge_options& m_options;
    std::map< table, std::vector< std::string > > m_columns;
-   std::map< std::string, std::unique_ptr< statement > > m_inserts;
+   std::map< std::string, inserts > m_inserts;
    bool m_skip = false;
    bool m_in_transaction = false;
    std::uint64_t m_size = 0;
    std::int64_t m_experiment = 0;
    std::int64_t m_planner = 0;
-   statement* m_insert = nullptr;
+   inserts* m_insert = nullptr;
    std::vector< int > m_keep;
-   std::size_t m_width = 0;
    std::vector< std::int64_t > m_run_ids;
 };
 

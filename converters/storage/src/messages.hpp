@@ -164,12 +164,31 @@ public:
       std::lock_guard< std::mutex > lock( m_mutex );
       return m_cancelled;
    }
+   // Row buffers go back to the parser, so that their memory is reused, not refaulted.
+   void recycle( rows_message&& rows )
+   {
+      std::lock_guard< std::mutex > lock( m_mutex );
+      if( m_spare.size() < 4 ) {
+         m_spare.push_back( std::move( rows ) );
+      }
+   }
+   bool take_spare( rows_message& out )
+   {
+      std::lock_guard< std::mutex > lock( m_mutex );
+      if( m_spare.empty() ) {
+         return false;
+      }
+      out = std::move( m_spare.back() );
+      m_spare.pop_back();
+      return true;
+   }
 
 private:
    std::mutex m_mutex;
    std::condition_variable m_ready;
    std::condition_variable m_space;
    std::deque< std::pair< message, std::size_t > > m_queue;
+   std::vector< rows_message > m_spare;
    std::size_t m_bytes = 0;
    std::size_t m_capacity;
    bool m_closed = false;

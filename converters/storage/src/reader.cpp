@@ -354,9 +354,18 @@ bool in_file_mapping( std::string_view input )
    return false;
 }
 
+// Rows go to the writer in messages of about this size.
+constexpr std::size_t arena_limit = 256u << 10;
+constexpr std::size_t cell_limit = 32768;
+
 class log_reader : public handler {
 public:
-   explicit log_reader( channel& out ) : m_out( out ) {}
+   explicit log_reader( channel& out ) : m_out( out )
+   {
+      m_rows.arena.reserve( arena_limit + ( 64u << 10 ) );
+      m_rows.cells.reserve( cell_limit + 4096 );
+      m_rows.widths.reserve( cell_limit );
+   }
 
    void on_begin( std::string_view /*name*/, std::string_view input ) override
    {
@@ -602,7 +611,7 @@ private:
    void row_done( std::size_t byte )
    {
       m_rows.end_byte = byte;
-      if( m_rows.arena.size() >= ( 256u << 10 ) || m_rows.cells.size() >= 32768 ) {
+      if( m_rows.arena.size() >= arena_limit || m_rows.cells.size() >= cell_limit ) {
          flush();
       }
       if( m_release && byte > m_released + ( 8u << 20 ) ) {
@@ -621,9 +630,19 @@ private:
       const bool progress = m_rows.progress;
       const std::size_t bytes = m_rows.arena.size() + m_rows.cells.size() * sizeof( cell ) + m_rows.widths.size() * 8 + 256;
       rows_message next;
+      if( m_out.take_spare( next ) ) {
+         next.rows = 0;
+         next.widths.clear();
+         next.run_index.clear();
+         next.cells.clear();
+         next.arena.clear();
+      }
+      else {
+         next.arena.reserve( arena_limit + ( 64u << 10 ) );
+         next.cells.reserve( cell_limit + 4096 );
+         next.widths.reserve( cell_limit );
+      }
       next.progress = progress;
-      next.arena.reserve( 256u << 10 );
-      next.cells.reserve( 8192 );
       m_out.push( std::exchange( m_rows, std::move( next ) ), bytes );
    }
 

@@ -92,6 +92,7 @@ public:
    // For messages: "sqlite", "postgresql".
    virtual const char* name() const noexcept = 0;
    // The text of parameter i (1-based) in SQL: "?" (SQLite), "$1" (PostgreSQL).
+   // The writer's parameters appear in its SQL in the order of their numbers.
    virtual std::string placeholder( int index ) const = 0;
 
    virtual void begin() = 0;
