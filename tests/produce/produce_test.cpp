@@ -442,6 +442,8 @@ TEST( produce_program, usage_errors_exit_2_and_write_nothing )
       { "--property", "2d INTEGER=1" },
       { "--property", "name=1" },
       { "--property", "count INTEGER=many" },
+      { "--property", "walls INTEGER=2" },  // maze records walls itself
+      { "--property", "wall height REAL=1", "--property", "wallheight REAL=2" },  // one column, wallheight
       { "--seed", "0" },
       { "--seed", "-1" },
       { "--seed", "" },

@@ -184,6 +184,18 @@ std::uint_fast32_t parse_seed( const std::string& text )
    return seed;
 }
 
+// The experiments column ompl_benchmark_statistics makes of a property name.
+std::string column_of( const std::string& name )
+{
+   std::string column;
+   for( const char c : name ) {
+      if( c != ' ' ) {
+         column += c == '-' ? '_' : c;
+      }
+   }
+   return column;
+}
+
 // ---- Listings (stdout) ----
 
 void list_problems( std::ostream& out )
@@ -321,9 +333,9 @@ int produce( const options& o )
    for( const auto& text : o.properties ) {
       auto property = parse_property( text );
       for( const auto& other : properties ) {
-         if( other.name == property.name ) {
+         if( column_of( other.name ) == column_of( property.name ) ) {
             const bool from_problem = std::any_of( p.parameters.begin(), p.parameters.end(), [ & ]( const problem_parameter& q ) { return q.name == property.name; } );
-            throw usage_error( "--property '" + text + "': " + ( from_problem ? "problem " + p.info->name + " records '" + property.name + "' itself; set it with --problem " + p.info->name + ":" + property.name + "=VALUE" : "property '" + property.name + "' given twice" ) );
+            throw usage_error( "--property '" + text + "': " + ( from_problem ? "problem " + p.info->name + " records '" + other.name + "' itself; set it with --problem " + p.info->name + ":" + other.name + "=VALUE" : "'" + other.name + "' and '" + property.name + "' make the same column, " + column_of( property.name ) + ", in ompl_benchmark_statistics" ) );
          }
       }
       properties.push_back( std::move( property ) );
