@@ -126,7 +126,8 @@ struct analysis {
    // INSERT INTO t (c1, ...) VALUES ($1, ...) [ON CONFLICT DO NOTHING]
    bool simple_insert = false;
    bool on_conflict_nothing = false;
-   std::vector< std::string > columns;   // physical
+   std::vector< std::string > columns;           // physical
+   std::vector< std::string > logical_columns;   // as the writer named them
 };
 
 // ---------------------------------------------------------------------------
@@ -335,8 +336,14 @@ struct backend::state {
       std::int64_t planner;
    };
    std::vector< use > uses;
+   struct new_column {
+      storage::table table;
+      std::string name;
+      std::string declared_type;
+   };
+   std::vector< new_column > new_columns;   // added by this log: created with it
    struct pending {
-      std::string sql;
+      std::string sql;   // as the writer wrote it: resolved when sent
       params values;
       bool is_enum = false;
       std::string enum_name;
@@ -344,7 +351,8 @@ struct backend::state {
    };
    std::vector< pending > statements;
    struct copy_group {
-      std::string command;
+      storage::table table;
+      std::vector< std::string > columns;   // as the writer named them
       std::string data;
    };
    std::vector< copy_group > copies;
@@ -358,6 +366,10 @@ struct backend::state {
       ++generation;
       experiment = 0;
       position = 0;
+      if( !new_columns.empty() ) {
+         columns.clear();   // forget the columns of a log that did not commit
+      }
+      new_columns.clear();
       new_configs.clear();
       uses.clear();
       statements.clear();
@@ -419,6 +431,7 @@ struct backend::state {
    {
       analysis a;
       auto tokens = tokenize( sql );
+      const auto original = tokens;
       std::size_t first = 0;
       while( first < tokens.size() && tokens[ first ].k == token::kind::other && tokens[ first ].text == " " ) {
          ++first;
@@ -455,7 +468,7 @@ struct backend::state {
          return a;
       }
       std::vector< const token* > s;
-      for( const auto& t : tokens ) {
+      for( const auto& t : original ) {
          if( !( t.k == token::kind::other && t.text == " " ) ) {
             s.push_back( &t );
          }
@@ -517,7 +530,11 @@ struct backend::state {
          return a;
       }
       a.simple_insert = true;
-      a.columns = std::move( names );
+      for( const auto& n : names ) {
+         const column* c = find_column( *a.table, n );
+         a.columns.push_back( c != nullptr ? c->pg_name : n );
+      }
+      a.logical_columns = std::move( names );
       return a;
    }
 
@@ -546,10 +563,13 @@ struct backend::state {
    {
       detail::exec( pg(), "BEGIN" );
       pg_txn = true;
+      if( !new_columns.empty() ) {
+         add_columns();
+      }
       detail::exec( pg(), lock_all_tables );
       std::int64_t added = 1;
       if( logs_insert ) {
-         added = detail::exec_params( pg(), logs_insert->sql, logs_insert->values, PGRES_COMMAND_OK ).affected();
+         added = detail::exec_params( pg(), analyze( logs_insert->sql ).sql, logs_insert->values, PGRES_COMMAND_OK ).affected();
          if( added == 0 ) {
             return 0;   // merged by another process: the writer rolls back
          }
@@ -584,10 +604,15 @@ struct backend::state {
          }
       }
       for( const pending* p : order ) {
-         detail::exec_params( pg(), p->sql, p->values, PGRES_COMMAND_OK );
+         detail::exec_params( pg(), analyze( p->sql ).sql, p->values, PGRES_COMMAND_OK );
       }
       for( const auto& g : copies ) {
-         copy( g.command, g.data );
+         std::string command = "COPY " + storage::quote_identifier( storage::table_name( g.table ) ) + " (";
+         for( std::size_t i = 0; i < g.columns.size(); ++i ) {
+            const column* c = find_column( g.table, g.columns[ i ] );
+            command += ( i == 0 ? "" : ", " ) + storage::quote_identifier( c != nullptr ? c->pg_name : g.columns[ i ] );
+         }
+         copy( command + ") FROM STDIN", g.data );
       }
       if( !uses.empty() ) {
          std::string data;
@@ -602,6 +627,36 @@ struct backend::state {
          detail::exec_params( pg(), "UPDATE \"runs\" SET \"plannerid\" = $1 WHERE \"plannerid\" = $2", { std::to_string( to ), std::to_string( from ) }, PGRES_COMMAND_OK );
       }
       return added;
+   }
+
+   // The log's new columns, first thing in its transaction: under the schema lock,
+   // before any table lock, so that the exclusive lock of ALTER TABLE waits only
+   // for writers that hold all theirs (no cycle); a column another writer added
+   // meanwhile (in any spelling) is taken as it is. A log that does not commit
+   // leaves no column behind, as in SQLite.
+   void add_columns()
+   {
+      detail::exec( pg(), "SELECT pg_advisory_xact_lock(" + std::to_string( detail::lock_class ) + ", " + std::to_string( detail::lock_schema ) + ")", PGRES_TUPLES_OK );
+      for( const auto t : { storage::table::experiments, storage::table::runs, storage::table::progress } ) {
+         bool reloaded = false;
+         for( const auto& n : new_columns ) {
+            if( n.table != t ) {
+               continue;
+            }
+            if( !reloaded ) {
+               reload( t );
+               reloaded = true;
+            }
+            if( find_column( t, n.name ) != nullptr ) {
+               continue;
+            }
+            const std::string table = storage::quote_identifier( storage::table_name( t ) );
+            const std::string pg_name = detail::pg_name_of( n.name );
+            detail::exec( pg(), "ALTER TABLE " + table + " ADD COLUMN " + storage::quote_identifier( pg_name ) + " " + pg_type_of( n.declared_type ) );
+            detail::exec( pg(), "COMMENT ON COLUMN " + table + "." + storage::quote_identifier( pg_name ) + " IS " + detail::literal( pg(), detail::column_comment( n.declared_type, n.name, pg_name ) ) );
+            columns[ t ].push_back( column{ n.name, n.declared_type, pg_name, pg_type_of( n.declared_type ) } );
+         }
+      }
    }
 
    void copy( const std::string& command, const std::string& data )
@@ -764,9 +819,7 @@ class copy_statement : public statement_base {
 public:
    copy_statement( backend::state& s, analysis a ) : statement_base( s ), m_a( std::move( a ) ), m_fallback( s, m_a )
    {
-      m_command = "COPY " + storage::quote_identifier( storage::table_name( *m_a.table ) ) + " (";
       for( std::size_t i = 0; i < m_a.columns.size(); ++i ) {
-         m_command += ( i == 0 ? "" : ", " ) + storage::quote_identifier( m_a.columns[ i ] );
          m_kinds.push_back( m_state.kind_of_physical( *m_a.table, m_a.columns[ i ] ) );
          if( m_a.columns[ i ] == "runid" ) {
             m_runid = int( i );
@@ -775,7 +828,6 @@ public:
             m_time = int( i );
          }
       }
-      m_command += ") FROM STDIN";
       m_dedup = m_a.table == storage::table::progress && m_a.on_conflict_nothing && m_runid >= 0 && m_time >= 0;
    }
 
@@ -800,7 +852,7 @@ public:
          }
       }
       if( m_generation != m_state.generation || m_group >= m_state.copies.size() ) {
-         m_state.copies.push_back( { m_command, {} } );
+         m_state.copies.push_back( { *m_a.table, m_a.logical_columns, {} } );
          m_group = m_state.copies.size() - 1;
          m_generation = m_state.generation;
       }
@@ -843,7 +895,6 @@ private:
 
    analysis m_a;
    generic_statement m_fallback;   // outside a log: one INSERT per row
-   std::string m_command;
    std::vector< pg_kind > m_kinds;
    int m_runid = -1;
    int m_time = -1;
@@ -893,7 +944,7 @@ void backend::commit()
    if( !m->in_log ) {
       return;
    }
-   const bool anything = m->logs_insert || !m->statements.empty() || !m->copies.empty() || !m->new_configs.empty() || !m->uses.empty();
+   const bool anything = m->logs_insert || !m->statements.empty() || !m->copies.empty() || !m->new_configs.empty() || !m->uses.empty() || !m->new_columns.empty();
    if( !m->pg_txn && anything ) {
       m->flush();
    }
@@ -978,6 +1029,14 @@ void backend::add_column( storage::table t, const std::string& name, const std::
       detail::exec( m->pg(), "ALTER TABLE " + table + " ADD COLUMN " + storage::quote_identifier( pg_name ) + " " + pg_type_of( declared_type ) );
       detail::exec( m->pg(), "COMMENT ON COLUMN " + table + "." + storage::quote_identifier( pg_name ) + " IS " + detail::literal( m->pg(), detail::column_comment( declared_type, name, pg_name ) ) );
    };
+   if( m->in_log && !m->pg_txn ) {
+      // Created with the log's rows (state::add_columns); known from now on.
+      if( m->find_column( t, name ) == nullptr ) {
+         m->columns_of( t ).push_back( column{ name, declared_type, pg_name, pg_type_of( declared_type ) } );
+         m->new_columns.push_back( { t, name, declared_type } );
+      }
+      return;
+   }
    const std::string lock = "SELECT pg_advisory_xact_lock(" + std::to_string( detail::lock_class ) + ", " + std::to_string( detail::lock_schema ) + ")";
    if( m->pg_txn ) {
       detail::exec( m->pg(), lock, PGRES_TUPLES_OK );
