@@ -158,5 +158,70 @@ TEST( info_cli, a_log_and_bad_files )
    EXPECT_EQ( run( "info " + ( dir / "missing.log" ).string() ).status, 3 );
 }
 
+TEST( merge_cli, databases_and_logs_in_one_call )
+{
+   temp_dir dir;
+   const auto source = make_fixture( dir, "moveit-script-2" );
+   const auto legacy = make_fixture( dir, "moveit-legacy" );
+   const std::string source_bytes = read_bytes( source );
+   const auto target = dir / "target.db";
+   const std::string log = ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string();
+   const result r = run( "merge -d " + target.string() + " " + log + " " + source.string() + " " + legacy.string() );
+   EXPECT_EQ( r.status, 0 ) << r.out;
+   EXPECT_TRUE( contains( r.out, "database " + source.string() + " merged (3 experiments, 6 runs, 0 progress rows" ) ) << r.out;
+   EXPECT_TRUE( contains( r.out, "a copy of it was migrated from the layout moveit-legacy first (steps 1, 2, 5)" ) ) << r.out;
+   EXPECT_TRUE( contains( r.out, "1 log merged (2 runs)" ) ) << r.out;
+   EXPECT_EQ( read_bytes( source ), source_bytes );
+   {
+      db d( target, true );
+      EXPECT_EQ( d.count( "SELECT count(*) FROM runs" ), 2 + 6 + 8 );
+      EXPECT_EQ( d.count( "SELECT count(*) FROM experiments" ), 1 + 3 + 2 );
+   }
+   expect_planner_arena_reads( target );
+   const std::string merged = read_bytes( target );
+   const result again = run( "merge -d " + target.string() + " " + source.string() );
+   EXPECT_EQ( again.status, 0 ) << again.out;
+   EXPECT_TRUE( contains( again.out, "(0 experiments, 0 runs, 0 progress rows, 3 experiments skipped (already in the target))" ) ) << again.out;
+   EXPECT_EQ( read_bytes( target ), merged );
+}
+
+TEST( merge_cli, a_target_in_an_old_layout_is_refused )
+{
+   temp_dir dir;
+   const auto target = make_fixture( dir, "ompl-1.x" );
+   const std::string bytes = read_bytes( target );
+   const result r = run( "merge -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() );
+   EXPECT_EQ( r.status, 1 ) << r.out;
+   EXPECT_TRUE( contains( r.out, "has the layout ompl-1.x" ) ) << r.out;
+   EXPECT_TRUE( contains( r.out, "run 'benchlog migrate " + target.string() + "' first" ) ) << r.out;
+   EXPECT_EQ( read_bytes( target ), bytes );
+   EXPECT_EQ( run( "migrate -q " + target.string() ).status, 0 );
+   EXPECT_EQ( run( "merge -q -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() ).status, 0 );
+}
+
+TEST( merge_cli, a_failing_database_input )
+{
+   temp_dir dir;
+   const auto target = dir / "target.db";
+   ASSERT_EQ( run( "merge -q -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() ).status, 0 );
+   const std::string bytes = read_bytes( target );
+   const auto unknown = dir / "unknown.db";
+   {
+      db d( unknown );
+      d.exec( "CREATE TABLE t (x)" );
+   }
+   const result r = run( "merge -d " + target.string() + " " + unknown.string() );
+   EXPECT_EQ( r.status, 1 ) << r.out;
+   EXPECT_TRUE( contains( r.out, "not a benchmark database layout that benchlog knows" ) ) << r.out;
+   EXPECT_EQ( read_bytes( target ), bytes );
+   // --replace keeps the old database when a database input fails.
+   const result replace = run( "merge --replace -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() + " " + unknown.string() );
+   EXPECT_EQ( replace.status, 1 ) << replace.out;
+   EXPECT_TRUE( contains( replace.out, "left as it was" ) ) << replace.out;
+   EXPECT_EQ( read_bytes( target ), bytes );
+   // Into PostgreSQL: not this way.
+   EXPECT_EQ( run( "merge -d postgresql://localhost/x " + unknown.string() ).status, 2 );
+}
+
 }  // namespace
 }  // namespace benchlog::test
