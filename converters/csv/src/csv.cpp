@@ -1,6 +1,7 @@
 // Tables of a log as CSV (spec/csv.md).
 #include "benchlog/csv.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <ostream>
 #include <unordered_map>
@@ -153,7 +154,9 @@ void write_field( output_buffer& out, std::string_view text, value_kind kind )
       case value_kind::enum_index:
       case value_kind::real: {
          const auto shape = benchlog::detail::shape_of( text );
-         if( shape.json && ( kind == value_kind::real || shape.integer ) && text != "-0" ) {
+         // 1e999 overflows: readers (pandas) then take the column for text, so it becomes "inf".
+         const bool fits = !benchlog::detail::may_overflow( shape ) || std::isfinite( parse_double( text ).value_or( HUGE_VAL ) );
+         if( shape.json && fits && ( kind == value_kind::real || shape.integer ) && text != "-0" ) {
             out.put( text );   // already a plain decimal
             return;
          }
@@ -163,6 +166,9 @@ void write_field( output_buffer& out, std::string_view text, value_kind kind )
          }
          else if( v.t == typed_value::tag::integer ) {
             out.put( std::to_string( v.i ) );
+         }
+         else if( v.t == typed_value::tag::real && std::isinf( v.r ) ) {
+            out.put( v.r > 0 ? "inf" : "-inf" );
          }
          else if( v.t == typed_value::tag::real ) {
             char buffer[ 32 ];
@@ -325,6 +331,7 @@ struct writer::impl {
             add_column( "experiment" );
             add_column( "planner" );
             add_column( "run" );
+            add_column( "time" );   // second column of the progress table, as in the database
             break;
          case table::experiments:
             for( const char* c : fixed_experiment_columns ) {
@@ -332,7 +339,7 @@ struct writer::impl {
             }
             break;
       }
-      fixed = columns.size();
+      fixed = which == table::progress ? 3 : columns.size();   // "time" is a property column
    }
 
    void add_planners( const std::vector< planner_columns >& planners )

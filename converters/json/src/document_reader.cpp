@@ -1,4 +1,5 @@
 // A JSON document back into the log model (spec/json.md, "Reading").
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -271,8 +272,15 @@ bool same_value( const std::string& a, const std::string& b, value_kind kind )
    if( a == b ) {
       return true;
    }
-   const typed_value x = interpret( a, kind );
-   const typed_value y = interpret( b, kind );
+   // 1e999 reads as a real infinity, "inf" as the infinity tag: one value.
+   const auto normal = []( typed_value v ) {
+      if( v.t == typed_value::tag::real && !std::isfinite( v.r ) ) {
+         v.t = std::isnan( v.r ) ? typed_value::tag::nan : v.r > 0 ? typed_value::tag::pos_inf : typed_value::tag::neg_inf;
+      }
+      return v;
+   };
+   const typed_value x = normal( interpret( a, kind ) );
+   const typed_value y = normal( interpret( b, kind ) );
    if( x.t != y.t ) {
       // "5" read as an integer and "5.0" as a real are still one number.
       if( ( x.t == typed_value::tag::integer || x.t == typed_value::tag::real ) && ( y.t == typed_value::tag::integer || y.t == typed_value::tag::real ) ) {
@@ -417,8 +425,9 @@ planner planner_of( const node& p, const std::string& path )
       kinds.push_back( kind_of_type( d.type ) );
    }
 
-   // Texts recorded for single cells: (run, property) -> text.
-   std::map< std::pair< std::size_t, std::string >, const node* > texts;
+   const std::vector< std::string > keys = detail::run_keys( h.properties );
+   // Texts recorded for single cells: (run, property index) -> text.
+   std::map< std::pair< std::size_t, std::size_t >, const node* > texts;
    if( const node* rt = p.find( "run_text" ) ) {
       const std::string at = child( path, "run_text" );
       expect( *rt, node::kind::array, at );
@@ -426,9 +435,9 @@ planner planner_of( const node& p, const std::string& path )
          const std::string e = child( at, k );
          const node& entry = expect( rt->items[ k ], node::kind::array, e );
          if( entry.items.size() != 3 ) {
-            fail( e, "expected [run, property, text]" );
+            fail( e, "expected [run, property index, text]" );
          }
-         texts[ { index_of( entry.items[ 0 ], child( e, 0 ) ), expect( entry.items[ 1 ], node::kind::string, child( e, 1 ) ).text } ] = &entry.items[ 2 ];
+         texts[ { index_of( entry.items[ 0 ], child( e, 0 ) ), index_of( entry.items[ 1 ], child( e, 1 ) ) } ] = &entry.items[ 2 ];
       }
    }
 
@@ -442,7 +451,7 @@ planner planner_of( const node& p, const std::string& path )
       cells.values.resize( h.properties.size() );
       std::size_t matched = 0;
       for( std::size_t k = 0; k < h.properties.size(); ++k ) {
-         const auto& name = h.properties[ k ].name;
+         const auto& name = keys[ k ];
          // Rows are written in property order: try the same position first.
          const node* v = nullptr;
          if( k < row.members.size() && row.members[ k ].first == name ) {
@@ -455,16 +464,13 @@ planner planner_of( const node& p, const std::string& path )
             continue;   // an absent member is a missing value
          }
          ++matched;
-         const auto t = texts.empty() ? texts.end() : texts.find( { r, name } );
+         const auto t = texts.empty() ? texts.end() : texts.find( { r, k } );
          cells.values[ k ] = cell_text( *v, t == texts.end() ? nullptr : t->second, kinds[ k ], child( at, name ) );
          check_cell( cells.values[ k ], child( at, name ) );
       }
       if( matched != row.members.size() ) {
          for( const auto& [ name, value ] : row.members ) {
-            bool declared = false;
-            for( const auto& d : h.properties ) {
-               declared = declared || d.name == name;
-            }
+            const bool declared = std::find( keys.begin(), keys.end(), name ) != keys.end();
             if( !declared ) {
                fail( child( at, name ), "not a run property of this planner" );
             }

@@ -99,6 +99,7 @@ struct document_writer::impl {
 
    // The planner being written.
    std::vector< value_kind > run_kinds;
+   std::vector< std::string > run_keys;
    planner_header header_copy;
    std::vector< std::tuple< std::size_t, std::size_t, std::string > > run_text;   // run, property, text
    std::vector< std::size_t > rows_without_separator;
@@ -134,7 +135,7 @@ struct document_writer::impl {
             out.put( '[' );
             out.put( std::to_string( run ) );
             out.put( ',' );
-            write_string( out, header_copy.properties[ property ].name );
+            out.put( std::to_string( property ) );
             out.put( ',' );
             write_string( out, text );
             out.put( ']' );
@@ -345,6 +346,7 @@ void document_writer::on_planner_begin( const planner_header& header )
    for( const auto& p : header.properties ) {
       m->run_kinds.push_back( kind_of_type( p.type ) );
    }
+   m->run_keys = detail::run_keys( header.properties );
    object_writer o( out );
    o.string( "name", header.name.value );
    o.key( "common_properties" );
@@ -372,14 +374,14 @@ void document_writer::on_run( const run_view& row )
       out.put( ',' );
    }
    const auto& cells = *row.cells;
-   const auto& properties = m->header_copy.properties;
+   const auto& keys = m->run_keys;
    out.put( '{' );
    for( std::size_t k = 0; k < cells.size(); ++k ) {
       if( k > 0 ) {
          out.put( ',' );
       }
-      if( k < properties.size() ) {
-         write_string( out, properties[ k ].name );
+      if( k < keys.size() ) {
+         write_string( out, keys[ k ] );
       }
       else {
          // More cells than properties (an invalid log): numbered keys keep them.

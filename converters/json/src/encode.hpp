@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "benchlog/model.hpp"
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
@@ -218,6 +221,21 @@ inline bool write_cell( output_buffer& out, std::string_view text, value_kind ki
    }
    write_string( out, text );
    return false;
+}
+
+// The member names of a run object: the property names, a repeated name
+// (moveit_benchmark_suite lists "time" twice) as "<name> (2)", "<name> (3)", ...
+inline std::vector< std::string > run_keys( const std::vector< property_decl >& properties )
+{
+   std::vector< std::string > keys;
+   for( std::size_t k = 0; k < properties.size(); ++k ) {
+      std::size_t seen = 1;
+      for( std::size_t j = 0; j < k; ++j ) {
+         seen += properties[ j ].name == properties[ k ].name ? 1 : 0;
+      }
+      keys.push_back( seen == 1 ? properties[ k ].name : properties[ k ].name + " (" + std::to_string( seen ) + ")" );
+   }
+   return keys;
 }
 
 }  // namespace benchlog::json::detail

@@ -42,16 +42,22 @@ void lines_writer::on_planner_begin( const planner_header& header )
    m->prefix = text.str();
    m->keys.clear();
    m->kinds.clear();
-   for( const auto& p : header.properties ) {
+   // Column names; one listed twice becomes "<column> (2)" as in the document.
+   std::vector< property_decl > columns = header.properties;
+   for( auto& c : columns ) {
+      c.name = run_column_name( c.name );
+   }
+   const auto names = detail::run_keys( columns );
+   for( std::size_t k = 0; k < columns.size(); ++k ) {
       std::ostringstream key;
       {
          output_buffer b( key );
          b.put( ',' );
-         detail::write_string( b, run_column_name( p.name ) );
+         detail::write_string( b, names[ k ] );
          b.put( ':' );
       }
       m->keys.push_back( key.str() );
-      m->kinds.push_back( kind_of_type( p.type ) );
+      m->kinds.push_back( kind_of_type( columns[ k ].type ) );
    }
 }
 
