@@ -1,6 +1,6 @@
-// The writer API: records what an outside planner library measured, builds the
-// document model and emits it with the writer (writer.hpp), so the layout is the
-// one the rest of benchlog reads and reproduces.
+// The writer API: records what an outside planner library measured and formats
+// it in OMPL's layout (Benchmark::saveResultsToStream), then checks the text with
+// the validator before anyone sees it.
 #include "benchlog/log_writer.hpp"
 
 #include <algorithm>
@@ -14,14 +14,14 @@
 #include <fcntl.h>
 #include <map>
 #include <optional>
-#include <random>
 #include <ostream>
+#include <random>
 #include <stdexcept>
+#include <tuple>
 #include <unistd.h>
 
 #include "benchlog/validator.hpp"
 #include "benchlog/value.hpp"
-#include "benchlog/writer.hpp"
 #include "sql_words.hpp"
 
 namespace benchlog {
@@ -31,15 +31,17 @@ namespace detail {
 // A recorded value: a double formatted when the log is written (the format is a
 // setting of the writer), or its final text.
 struct cell {
-   bool number = false;
+   enum class state : unsigned char { missing, number, text };
+   state is = state::missing;
    double real = 0.0;
    std::string text;
 };
 
 struct declaration {
-   std::string type;        // the type word
+   std::string type;         // the type word
    value_kind kind = value_kind::unknown;
-   bool from_value = true;  // typed by a value, not by a "name TYPE" key: INTEGER may widen to REAL
+   bool from_value = true;   // typed by a value, not by a "name TYPE" key: INTEGER may widen to REAL
+   std::size_t column = 0;   // where rows keep its value
 };
 
 // The properties of one table section (a planner's runs, its progress, the
@@ -51,13 +53,16 @@ struct property_set {
    std::map< std::string, std::string > columns;  // lower-case column -> name
 };
 
+// Values by declaration::column; a row is as long as the columns it has seen.
+using row = std::vector< cell >;
+
 struct progress_sample {
    double time = 0.0;
-   std::map< std::string, cell > values;   // by name
+   row values;
 };
 
 struct run_data {
-   std::map< std::string, cell > values;   // by name
+   row values;
    std::vector< progress_sample > progress;
 };
 
@@ -76,7 +81,7 @@ struct writer_data {
    std::string host;
    std::string date;
    property_set experiment_properties;
-   std::map< std::string, cell > experiment_values;
+   row experiment_values;
    std::string setup;
    std::string cpuinfo;
    std::uint64_t seed = 0;
@@ -119,12 +124,7 @@ bool has_space( const std::string& s ) noexcept
    return std::any_of( s.begin(), s.end(), []( char c ) { return c == ' ' || is_control( c ); } );
 }
 
-bool trimmed( const std::string& s ) noexcept
-{
-   return s.empty() || ( s.front() != ' ' && s.back() != ' ' );
-}
-
-// A one-line text (experiment name, date, planner name, parameter).
+// A one-line text (experiment name, date, planner name, parameter name).
 void check_line( const std::string& s, const char* what )
 {
    if( s.empty() ) {
@@ -133,7 +133,7 @@ void check_line( const std::string& s, const char* what )
    if( has_control( s ) ) {
       reject( std::string( what ) + " '" + s + "' contains a newline or another control character" );
    }
-   if( !trimmed( s ) ) {
+   if( s.front() == ' ' || s.back() == ' ' ) {
       reject( std::string( what ) + " '" + s + "' starts or ends with a space" );
    }
 }
@@ -146,6 +146,8 @@ std::string to_lower( std::string s )
    return s;
 }
 
+// The column the reference reader makes of a name: words joined by '_' in runs
+// and progress, run together with '-' -> '_' in experiments.
 std::string column_of( const std::string& name, property_set::table of )
 {
    std::string out;
@@ -156,8 +158,7 @@ std::string column_of( const std::string& name, property_set::table of )
          }
          continue;
       }
-      out += c == '-' ? '_' : c;   // only experiment property names may contain '-'
-
+      out += c == '-' ? '_' : c;
    }
    return out;
 }
@@ -188,6 +189,7 @@ void check_property_name( const std::string& name, property_set::table of )
    if( !std::isalpha( static_cast< unsigned char >( name.front() ) ) ) {
       reject( "property name '" + name + "' must start with a letter" );
    }
+   const bool experiments = of == property_set::table::experiments;
    for( std::size_t k = 0; k < name.size(); ++k ) {
       const char c = name[ k ];
       if( c == ' ' ) {
@@ -195,8 +197,8 @@ void check_property_name( const std::string& name, property_set::table of )
             reject( "property name '" + name + "' has a trailing or double space" );
          }
       }
-      else if( !( std::isalnum( static_cast< unsigned char >( c ) ) || c == '_' || ( c == '-' && of == property_set::table::experiments ) ) ) {
-         reject( "property name '" + name + "' may contain only letters, digits, '_' and single spaces" + ( of == property_set::table::experiments ? std::string( " (and '-')" ) : std::string() ) );
+      else if( !( std::isalnum( static_cast< unsigned char >( c ) ) || c == '_' || ( c == '-' && experiments ) ) ) {
+         reject( "property name '" + name + "' may contain only letters, digits, '_'" + ( experiments ? std::string( ", '-'" ) : std::string() ) + " and single spaces" );
       }
    }
    const std::string column = column_of( name, of );
@@ -205,13 +207,13 @@ void check_property_name( const std::string& name, property_set::table of )
    }
    static const std::vector< std::string > runs = { "id", "experimentid", "plannerid" };
    static const std::vector< std::string > progress = { "runid", "time" };
-   static const std::vector< std::string > experiments = { "id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
-   const auto& fixed = of == property_set::table::runs ? runs : ( of == property_set::table::progress ? progress : experiments );
+   static const std::vector< std::string > fixed_experiments = { "id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
+   const auto& fixed = of == property_set::table::runs ? runs : ( of == property_set::table::progress ? progress : fixed_experiments );
    const std::string lower = to_lower( column );
    if( std::find( fixed.begin(), fixed.end(), lower ) != fixed.end() ) {
       reject( "property name '" + name + "' collides with the fixed column '" + lower + "' of table " + table_name( of ) );
    }
-   if( of == property_set::table::experiments && name.compare( 0, 10, "Running on" ) == 0 ) {
+   if( experiments && name.compare( 0, 10, "Running on" ) == 0 ) {
       reject( "experiment property '" + name + "' would be read as the 'Running on' line" );
    }
 }
@@ -253,45 +255,59 @@ void check_cell_text( const std::string& text, const std::string& name )
    }
 }
 
+cell text_cell( std::string text )
+{
+   cell c;
+   c.is = text.empty() ? cell::state::missing : cell::state::text;   // an empty value is a missing value
+   c.text = std::move( text );
+   return c;
+}
+
+cell number_cell( double v )
+{
+   cell c;
+   c.is = cell::state::number;
+   c.real = v;
+   return c;
+}
+
+bool all_digits( const std::string& s ) noexcept
+{
+   return std::all_of( s.begin(), s.end(), []( char d ) { return d >= '0' && d <= '9'; } );
+}
+
 // The value as a cell of a property of kind `kind`, or an exception.
 cell make_cell( const property_value& v, value_kind kind, const std::string& type, const std::string& name )
 {
+   const bool real = v.type() == property_type::real;
    const auto wrong = [ & ]() -> cell {
-      reject( "'" + name + "' is " + type + ", and " + ( v.type() == property_type::real ? std::string( "a REAL" ) : "'" + v.text() + "'" ) + " is not a " + type + " value" );
+      reject( "'" + name + "' is " + type + ", and " + ( real ? std::string( "a REAL" ) : "'" + v.text() + "'" ) + " is not a " + type + " value" );
    };
-   cell c;
    switch( kind ) {
       case value_kind::boolean:
-         if( v.type() == property_type::real ) {
+         if( real ) {
             return wrong();
          }
          if( v.text() == "0" || v.text() == "false" ) {
-            c.text = "0";
+            return text_cell( "0" );
          }
-         else if( v.text() == "1" || v.text() == "true" ) {
-            c.text = "1";
+         if( v.text() == "1" || v.text() == "true" ) {
+            return text_cell( "1" );
          }
-         else if( !v.text().empty() ) {
-            return wrong();
-         }
-         return c;
+         return v.text().empty() ? cell() : wrong();
       case value_kind::integer:
-         if( v.type() == property_type::real || !( v.text().empty() || is_integer_text( v.text() ) ) ) {
+         if( real || !( v.text().empty() || is_integer_text( v.text() ) ) ) {
             return wrong();
          }
-         c.text = v.text();
-         return c;
+         return text_cell( v.text() );
       case value_kind::enum_index:
-         if( v.type() == property_type::real || !std::all_of( v.text().begin(), v.text().end(), []( char d ) { return d >= '0' && d <= '9'; } ) ) {
+         if( real || !all_digits( v.text() ) ) {
             return wrong();
          }
-         c.text = v.text();
-         return c;
+         return text_cell( v.text() );
       case value_kind::real:
-         if( v.type() == property_type::real ) {
-            c.number = true;
-            c.real = v.real();
-            return c;
+         if( real ) {
+            return number_cell( v.real() );
          }
          if( !v.text().empty() ) {
             const typed_value t = interpret( v.text(), value_kind::real );
@@ -299,77 +315,140 @@ cell make_cell( const property_value& v, value_kind kind, const std::string& typ
                return wrong();
             }
          }
-         c.text = v.text();
-         return c;
+         return text_cell( v.text() );
       case value_kind::text:
       case value_kind::unknown:
          break;
    }
-   if( v.type() == property_type::real ) {
-      c.number = true;
-      c.real = v.real();
-      return c;
+   if( real ) {
+      return number_cell( v.real() );
    }
    check_cell_text( v.text(), name );
-   c.text = v.text();
-   return c;
+   return text_cell( v.text() );
 }
 
-// Records that `key` has a value `v` in set `s`; returns the property name and the
-// cell. `owner` names the planner (or the experiment) in messages.
-std::pair< std::string, cell > admit( property_set& s, const std::string& key, const property_value& v, const std::string& owner )
+// "planner 'x'", or "the experiment" without a planner.
+std::string owner_text( const std::string* planner )
 {
-   auto [ name, word ] = split_key( key );
-   check_property_name( name, s.of );
+   return planner == nullptr ? std::string( "the experiment" ) : "planner '" + *planner + "'";
+}
+
+// Finds or declares the property of `key` in `s`; returns its declaration and the
+// value as a cell of its type. `planner` names the owner in messages.
+std::pair< const declaration*, cell > admit( property_set& s, const std::string& key, const property_value& v, const std::string* planner )
+{
+   // The common case first: a property seen before, named without a type.
+   auto it = s.types.find( key );
+   std::string name;
+   std::string word;
+   if( it == s.types.end() ) {
+      std::tie( name, word ) = split_key( key );
+      if( !word.empty() ) {
+         it = s.types.find( name );
+      }
+   }
+   else {
+      name = key;
+   }
    const bool from_value = word.empty();
    if( from_value ) {
       word = canonical_word( v.type() );
    }
    const value_kind kind = kind_of_type( word );
    if( s.of == property_set::table::progress && !( kind == value_kind::boolean || kind == value_kind::integer || kind == value_kind::real ) ) {
-      reject( "progress property '" + name + "' of " + owner + " must be a number (BOOLEAN, INTEGER or REAL), not " + word );
+      reject( "progress property '" + name + "' of " + owner_text( planner ) + " must be a number (BOOLEAN, INTEGER or REAL), not " + word );
    }
-   auto it = s.types.find( name );
    if( it == s.types.end() ) {
+      check_property_name( name, s.of );
       const std::string column = to_lower( column_of( name, s.of ) );
       if( const auto other = s.columns.find( column ); other != s.columns.end() ) {
-         reject( "properties '" + name + "' and '" + other->second + "' of " + owner + " both become column '" + column + "' of table " + table_name( s.of ) );
+         reject( "properties '" + name + "' and '" + other->second + "' of " + owner_text( planner ) + " both become column '" + column + "' of table " + table_name( s.of ) );
       }
       cell c = make_cell( v, kind, word, name );
       s.columns.emplace( column, name );
-      s.types.emplace( name, declaration{ word, kind, from_value } );
-      return { name, std::move( c ) };
+      it = s.types.emplace( name, declaration{ word, kind, from_value, s.types.size() } ).first;
+      return { &it->second, std::move( c ) };
    }
    declaration& d = it->second;
    if( d.type != word ) {
       const bool widen = d.kind == value_kind::integer && d.from_value && kind == value_kind::real;
       const bool fits = from_value && v.type() == property_type::integer && ( d.kind == value_kind::real || d.kind == value_kind::enum_index );
       if( widen ) {
-         d = declaration{ word, kind, from_value };
+         d.type = word;
+         d.kind = kind;
       }
       else if( !fits ) {
-         reject( "property '" + name + "' of " + owner + " is " + d.type + "; it cannot also be " + word );
+         reject( "property '" + name + "' of " + owner_text( planner ) + " is " + d.type + "; it cannot also be " + word );
       }
    }
-   return { name, make_cell( v, d.kind, d.type, name ) };
+   return { &d, make_cell( v, d.kind, d.type, name ) };
+}
+
+// Puts a cell into a row at its column (a missing value clears it).
+void store( detail::row& r, const declaration& d, cell c )
+{
+   if( r.size() <= d.column ) {
+      r.resize( d.column + 1 );
+   }
+   r[ d.column ] = std::move( c );
+}
+
+// The cell of a declaration in a row, or nullptr when the row has no value.
+const cell* cell_at( const detail::row& r, const declaration& d ) noexcept
+{
+   return d.column < r.size() && r[ d.column ].is != cell::state::missing ? &r[ d.column ] : nullptr;
+}
+
+void append_real( std::string& out, double v, real_format f )
+{
+   if( std::isnan( v ) ) {
+      out += "nan";   // never glibc's "-nan": the reference stores that as text
+      return;
+   }
+   if( std::isinf( v ) ) {
+      out += v > 0 ? "inf" : "-inf";
+      return;
+   }
+   char buffer[ 64 ];
+   const auto result = f == real_format::ompl ? std::to_chars( buffer, buffer + sizeof( buffer ), v, std::chars_format::general, 6 ) : std::to_chars( buffer, buffer + sizeof( buffer ), v );
+   out.append( buffer, result.ptr );
 }
 
 std::string format_real( double v, real_format f )
 {
-   if( std::isnan( v ) ) {
-      return "nan";
-   }
-   if( std::isinf( v ) ) {
-      return v > 0 ? "inf" : "-inf";
-   }
-   char buffer[ 64 ];
-   const auto result = f == real_format::ompl ? std::to_chars( buffer, buffer + sizeof( buffer ), v, std::chars_format::general, 6 ) : std::to_chars( buffer, buffer + sizeof( buffer ), v );
-   return std::string( buffer, result.ptr );
+   std::string out;
+   append_real( out, v, f );
+   return out;
 }
 
-std::string text_of( const cell& c, real_format f )
+void append_cell( std::string& out, const cell& c, real_format f )
 {
-   return c.number ? format_real( c.real, f ) : c.text;
+   if( c.is == cell::state::number ) {
+      append_real( out, c.real, f );
+   }
+   else {
+      out += c.text;
+   }
+}
+
+// "<n> <words>\n"
+void append_count( std::string& out, std::size_t n, const char* words )
+{
+   out += std::to_string( n );
+   out += ' ';
+   out += words;
+   out += '\n';
+}
+
+// The declarations of a property set sorted by "name TYPE", as OMPL sorts them.
+std::vector< std::pair< std::string, const declaration* > > sorted( const property_set& s )
+{
+   std::vector< std::pair< std::string, const declaration* > > keys;
+   for( const auto& [ name, d ] : s.types ) {
+      keys.emplace_back( name + ' ' + d.type, &d );
+   }
+   std::sort( keys.begin(), keys.end(), []( const auto& a, const auto& b ) { return a.first < b.first; } );
+   return keys;
 }
 
 std::string host_name()
@@ -392,16 +471,17 @@ std::string local_date( std::chrono::system_clock::time_point t )
    return std::string( buffer, n );
 }
 
-count_line count( std::size_t n, const char* words )
+void check_block( const std::string& text, const char* what )
 {
-   return count_line{ std::to_string( n ), words, {} };
+   if( text.find( "|>>>" ) != std::string::npos ) {
+      reject( std::string( "the " ) + what + " text contains '|>>>', which would end its block" );
+   }
+   if( text.find( '\r' ) != std::string::npos || text.find( '\0' ) != std::string::npos ) {
+      reject( std::string( "the " ) + what + " text contains a carriage return or a NUL byte; use LF line ends" );
+   }
 }
 
-text_line text( std::string value )
-{
-   return text_line{ std::move( value ), {} };
-}
-
+// The reference reader ends a block only at a line that starts with "|>>>".
 std::string block_text( std::string t )
 {
    if( !t.empty() && t.back() != '\n' ) {
@@ -410,20 +490,11 @@ std::string block_text( std::string t )
    return t;
 }
 
-std::string key_of( const std::string& name, const declaration& d )
+void check_finite( double v, const char* what )
 {
-   return name + ' ' + d.type;
-}
-
-// (key "name TYPE", name) of a property set, sorted by key as OMPL sorts them.
-std::vector< std::pair< std::string, std::string > > sorted_keys( const property_set& s )
-{
-   std::vector< std::pair< std::string, std::string > > keys;
-   for( const auto& [ name, d ] : s.types ) {
-      keys.emplace_back( key_of( name, d ), name );
+   if( !std::isfinite( v ) ) {
+      reject( std::string( what ) + " must be a finite number" );
    }
-   std::sort( keys.begin(), keys.end() );
-   return keys;
 }
 
 }  // namespace
@@ -452,14 +523,8 @@ property_value property_value::enum_index( std::size_t index )
 
 run_recorder& run_recorder::set( const std::string& name, const property_value& value )
 {
-   auto [ property, c ] = admit( m_planner->run_properties, name, value, "planner '" + m_planner->name + "'" );
-   auto& values = m_planner->runs.at( m_index ).values;
-   if( !c.number && c.text.empty() ) {
-      values.erase( property );   // an empty value is a missing value
-   }
-   else {
-      values[ property ] = std::move( c );
-   }
+   auto [ declared, c ] = admit( m_planner->run_properties, name, value, &m_planner->name );
+   store( m_planner->runs.at( m_index ).values, *declared, std::move( c ) );
    return *this;
 }
 
@@ -491,21 +556,18 @@ run_recorder& run_recorder::add_progress( double time, property_list values )
 
 run_recorder& run_recorder::add_progress( double time, const property_vector& values )
 {
-   const std::string owner = "planner '" + m_planner->name + "'";
    if( !std::isfinite( time ) ) {
-      reject( "a progress sample of " + owner + " has a time that is not finite" );
+      reject( "a progress sample of " + owner_text( &m_planner->name ) + " has a time that is not finite" );
    }
    auto& run = m_planner->runs.at( m_index );
    if( !run.progress.empty() && !( time > run.progress.back().time ) ) {
-      reject( "progress samples of a run of " + owner + " must come in increasing time" );
+      reject( "progress samples of a run of " + owner_text( &m_planner->name ) + " must come in increasing time" );
    }
    detail::progress_sample sample;
    sample.time = time;
    for( const auto& [ key, value ] : values ) {
-      auto [ name, c ] = admit( m_planner->progress_properties, key, value, owner );
-      if( c.number || !c.text.empty() ) {
-         sample.values[ name ] = std::move( c );
-      }
+      auto [ declared, c ] = admit( m_planner->progress_properties, key, value, &m_planner->name );
+      store( sample.values, *declared, std::move( c ) );
    }
    run.progress.push_back( std::move( sample ) );
    return *this;
@@ -519,13 +581,10 @@ planner_recorder& planner_recorder::set_parameter( const std::string& name, cons
    if( name.find( " = " ) != std::string::npos ) {
       reject( "parameter name '" + name + "' contains \" = \"" );
    }
-   cell c;
-   c.number = value.type() == property_type::real;
-   c.real = value.real();
-   c.text = value.text();
-   if( has_control( c.text ) ) {
+   if( has_control( value.text() ) ) {
       reject( "the value of parameter '" + name + "' contains a newline or another control character" );
    }
+   cell c = value.type() == property_type::real ? number_cell( value.real() ) : cell{ cell::state::text, 0.0, value.text() };
    m_planner->parameters[ name ] = std::move( c );
    return *this;
 }
@@ -541,9 +600,8 @@ planner_recorder& planner_recorder::declare_progress_property( const std::string
    if( word.empty() ) {
       reject( "progress property '" + name_and_type + "' needs its type, as in 'best cost REAL'" );
    }
-   const value_kind kind = kind_of_type( word );
-   const property_value zero = kind == value_kind::real ? property_value( 0.0 ) : property_value( 0 );
-   admit( m_planner->progress_properties, name_and_type, zero, "planner '" + m_planner->name + "'" );
+   const property_value zero = kind_of_type( word ) == value_kind::real ? property_value( 0.0 ) : property_value( 0 );
+   admit( m_planner->progress_properties, name_and_type, zero, &m_planner->name );
    return *this;
 }
 
@@ -642,30 +700,17 @@ log_writer& log_writer::set_date( std::string date )
 
 log_writer& log_writer::set_property( const std::string& name, const property_value& value )
 {
-   auto [ property, c ] = admit( m->experiment_properties, name, value, "the experiment" );
-   if( !c.number && c.text.empty() ) {
-      reject( "experiment property '" + property + "' has an empty value" );
+   // Checked before the property is declared: a rejected call leaves no trace.
+   if( value.type() != property_type::real && value.text().empty() ) {
+      reject( "experiment property '" + name + "' has an empty value" );
    }
-   if( c.text.find( " = " ) != std::string::npos ) {
-      reject( "the value of experiment property '" + property + "' contains \" = \", which the reference reader splits on" );
+   if( value.text().find( " = " ) != std::string::npos ) {
+      reject( "the value of experiment property '" + name + "' contains \" = \", which the reference reader splits on" );
    }
-   m->experiment_values[ property ] = std::move( c );
+   auto [ declared, c ] = admit( m->experiment_properties, name, value, nullptr );
+   store( m->experiment_values, *declared, std::move( c ) );
    return *this;
 }
-
-namespace {
-
-void check_block( const std::string& text, const char* what )
-{
-   if( text.find( "|>>>" ) != std::string::npos ) {
-      reject( std::string( "the " ) + what + " text contains '|>>>', which would end its block" );
-   }
-   if( text.find( '\r' ) != std::string::npos || text.find( '\0' ) != std::string::npos ) {
-      reject( std::string( "the " ) + what + " text contains a carriage return or a NUL byte; use LF line ends" );
-   }
-}
-
-}  // namespace
 
 log_writer& log_writer::set_setup( std::string text )
 {
@@ -689,18 +734,14 @@ log_writer& log_writer::set_seed( std::uint64_t seed )
 
 log_writer& log_writer::set_time_limit( double seconds )
 {
-   if( !std::isfinite( seconds ) ) {
-      reject( "the time limit must be a finite number" );
-   }
+   check_finite( seconds, "the time limit" );
    m->time_limit = seconds;
    return *this;
 }
 
 log_writer& log_writer::set_memory_limit( double megabytes )
 {
-   if( !std::isfinite( megabytes ) ) {
-      reject( "the memory limit must be a finite number" );
-   }
+   check_finite( megabytes, "the memory limit" );
    m->memory_limit = megabytes;
    return *this;
 }
@@ -713,9 +754,7 @@ log_writer& log_writer::set_run_count( std::uint64_t runs )
 
 log_writer& log_writer::set_total_time( double seconds )
 {
-   if( !std::isfinite( seconds ) ) {
-      reject( "the total time must be a finite number" );
-   }
+   check_finite( seconds, "the total time" );
    m->total_time = seconds;
    return *this;
 }
@@ -781,128 +820,153 @@ std::size_t log_writer::planner_count() const noexcept
 std::string log_writer::to_string() const
 {
    const real_format f = m->reals;
-   const auto seconds_since_start = std::chrono::duration< double >( std::chrono::steady_clock::now() - m->created ).count();
+   const double seconds_since_start = std::chrono::duration< double >( std::chrono::steady_clock::now() - m->created ).count();
+
+   // What needs the whole experiment: every ENUM value inside its enum.
    std::map< std::string, std::size_t > enum_sizes;
    for( const auto& [ name, descriptions ] : m->enums ) {
       enum_sizes[ name ] = descriptions.size();
    }
-
-   document doc;
-   preamble& pre = doc.pre;
-   pre.library = text( m->library );
-   pre.version = text( m->version );
-   pre.experiment = text( m->experiment );
-   pre.experiment_property_count = count( m->experiment_values.size(), "experiment properties" );
-   for( const auto& [ key, name ] : sorted_keys( m->experiment_properties ) ) {
-      const auto& d = m->experiment_properties.types.at( name );
-      const auto value = m->experiment_values.find( name );
-      if( value != m->experiment_values.end() ) {
-         pre.experiment_properties.push_back( experiment_property{ name, d.type, text_of( value->second, f ), {} } );
+   for( const auto& p : m->planners ) {
+      for( const auto& [ name, d ] : p->run_properties.types ) {
+         if( d.kind != value_kind::enum_index ) {
+            continue;
+         }
+         const auto size = enum_sizes.find( name );
+         if( size == enum_sizes.end() ) {
+            reject( "ENUM property '" + name + "' of planner '" + p->name + "' has no enum: declare it with set_enum( \"" + name + "\", { ... } )" );
+         }
+         for( const auto& r : p->runs ) {
+            const cell* c = cell_at( r.values, d );
+            if( c != nullptr && ( c->text.size() > 9 || std::stoul( c->text ) >= size->second ) ) {
+               reject( "value " + c->text + " of ENUM property '" + name + "' of planner '" + p->name + "' is outside its enum of " + std::to_string( size->second ) + " values" );
+            }
+         }
       }
    }
-   pre.hostname = text( m->host );
-   pre.date = text( m->date );
-   pre.setup = multi_line_block{ m->setup, {} };
-   pre.cpuinfo = multi_line_block{ m->cpuinfo, {} };
-   pre.seed = text( std::to_string( m->seed ) );
-   pre.time_limit = text( format_real( m->time_limit, f ) );
-   pre.memory_limit = text( format_real( m->memory_limit, f ) );
+
+   std::string out;
+   out += m->library;
+   out += " version ";   // "OMPL version " when the version is empty, as OMPL 1.5 writes it
+   out += m->version;
+   out += "\nExperiment ";
+   out += m->experiment;
+   out += '\n';
+   const auto experiment_properties = sorted( m->experiment_properties );
+   append_count( out, experiment_properties.size(), "experiment properties" );
+   for( const auto& [ key, d ] : experiment_properties ) {
+      out += key;
+      out += " = ";
+      append_cell( out, m->experiment_values.at( d->column ), f );
+      out += '\n';
+   }
+   out += "Running on ";
+   out += m->host;
+   out += "\nStarting at ";
+   out += m->date;
+   out += "\n<<<|\n";
+   out += m->setup;
+   out += "|>>>\n<<<|\n";
+   out += m->cpuinfo;
+   out += "|>>>\n";
+   out += std::to_string( m->seed );
+   out += " is the random seed\n";
+   append_real( out, m->time_limit, f );
+   out += " seconds per run\n";
+   append_real( out, m->memory_limit, f );
+   out += " MB per run\n";
    std::size_t most_runs = 0;
    for( const auto& p : m->planners ) {
       most_runs = std::max( most_runs, p->runs.size() );
    }
-   pre.run_count = text( std::to_string( m->run_count ? *m->run_count : most_runs ) );
-   pre.total_time = text( format_real( m->total_time ? *m->total_time : seconds_since_start, f ) );
-   pre.enum_count = count( m->enums.size(), m->enums.size() == 1 ? "enum type" : "enum types" );
+   out += std::to_string( m->run_count ? *m->run_count : most_runs );
+   out += " runs per planner\n";
+   append_real( out, m->total_time ? *m->total_time : seconds_since_start, f );
+   out += " seconds spent to collect the data\n";
+   append_count( out, m->enums.size(), m->enums.size() == 1 ? "enum type" : "enum types" );
    for( const auto& [ name, descriptions ] : m->enums ) {
-      pre.enums.push_back( enum_decl{ name, descriptions, {} } );
+      out += name;
+      for( const auto& d : descriptions ) {
+         out += '|';
+         out += d;
+      }
+      out += '\n';
    }
-   pre.planner_count = count( m->planners.size(), "planners" );
+   append_count( out, m->planners.size(), "planners" );
 
    for( const auto& p : m->planners ) {
-      planner out;
-      out.header.name = text( p->name );
-      out.header.common_count = count( p->parameters.size(), "common properties" );
+      out += p->name;
+      out += '\n';
+      append_count( out, p->parameters.size(), "common properties" );
       for( const auto& [ name, value ] : p->parameters ) {
-         out.header.common.push_back( common_property{ name, text_of( value, f ), {} } );
+         out += name;
+         out += " = ";
+         append_cell( out, value, f );
+         out += '\n';
       }
-      const auto keys = sorted_keys( p->run_properties );
-      out.header.property_count = count( keys.size(), "properties for each run" );
-      for( const auto& [ key, name ] : keys ) {
-         const auto& d = p->run_properties.types.at( name );
-         out.header.properties.push_back( property_decl{ name, d.type, {} } );
-         if( d.kind == value_kind::enum_index ) {
-            const auto size = enum_sizes.find( name );
-            if( size == enum_sizes.end() ) {
-               reject( "ENUM property '" + name + "' of planner '" + p->name + "' has no enum: declare it with set_enum( \"" + name + "\", { ... } )" );
-            }
-            for( const auto& r : p->runs ) {
-               const auto c = r.values.find( name );
-               if( c != r.values.end() && ( c->second.text.size() > 9 || std::stoul( c->second.text ) >= size->second ) ) {
-                  reject( "value " + c->second.text + " of ENUM property '" + name + "' of planner '" + p->name + "' is outside its enum of " + std::to_string( size->second ) + " values" );
-               }
-            }
-         }
+      const auto properties = sorted( p->run_properties );
+      append_count( out, properties.size(), "properties for each run" );
+      for( const auto& key : properties ) {
+         out += key.first;
+         out += '\n';
       }
-      out.header.run_count = count( p->runs.size(), "runs" );
+      append_count( out, p->runs.size(), "runs" );
       for( const auto& r : p->runs ) {
-         run row;
-         for( const auto& [ key, name ] : keys ) {
-            const auto c = r.values.find( name );
-            row.values.push_back( c == r.values.end() ? std::string() : text_of( c->second, f ) );
+         for( const auto& key : properties ) {
+            if( const cell* c = cell_at( r.values, *key.second ) ) {
+               append_cell( out, *c, f );
+            }
+            out += "; ";
          }
-         out.runs.push_back( std::move( row ) );
+         out += '\n';
       }
 
       const bool any_sample = std::any_of( p->runs.begin(), p->runs.end(), []( const detail::run_data& r ) { return !r.progress.empty(); } );
       if( any_sample || !p->progress_properties.types.empty() ) {
          property_set progress = p->progress_properties;
-         progress.types.emplace( "time", declaration{ "REAL", value_kind::real, false } );
-         const auto progress_keys = sorted_keys( progress );
-         progress_block block;
-         block.header.property_count = count( progress_keys.size(), "progress properties for each run" );
-         for( const auto& [ key, name ] : progress_keys ) {
-            block.header.properties.push_back( property_decl{ name, progress.types.at( name ).type, {} } );
+         const declaration* time = &progress.types.emplace( "time", declaration{ "REAL", value_kind::real, false, progress.types.size() } ).first->second;
+         const auto names = sorted( progress );
+         append_count( out, names.size(), "progress properties for each run" );
+         for( const auto& key : names ) {
+            out += key.first;
+            out += '\n';
          }
-         block.header.run_count = count( p->runs.size(), "runs" );
+         append_count( out, p->runs.size(), "runs" );
          for( const auto& r : p->runs ) {
-            progress_run row;
             std::string previous_time;
-            for( const auto& s : r.progress ) {
+            for( const auto& sample : r.progress ) {
                // Two times that format alike would be one database key: keep them apart.
-               std::string time = format_real( s.time, f );
-               if( time == previous_time ) {
-                  time = format_real( s.time, real_format::shortest );
+               std::string t = format_real( sample.time, f );
+               if( t == previous_time ) {
+                  t = format_real( sample.time, real_format::shortest );
                }
-               previous_time = time;
-               progress_sample values;
-               for( const auto& [ key, name ] : progress_keys ) {
-                  if( name == "time" ) {
-                     values.push_back( time );
-                     continue;
+               for( const auto& key : names ) {
+                  if( key.second == time ) {
+                     out += t;
                   }
-                  const auto c = s.values.find( name );
-                  values.push_back( c == s.values.end() ? std::string() : text_of( c->second, f ) );
+                  else if( const cell* c = cell_at( sample.values, *key.second ) ) {
+                     append_cell( out, *c, f );
+                  }
+                  out += ',';
                }
-               row.samples.push_back( std::move( values ) );
+               out += ';';
+               previous_time = std::move( t );
             }
-            block.runs.push_back( std::move( row ) );
+            out += '\n';
          }
-         out.progress = std::move( block );
       }
-      doc.planners.push_back( std::move( out ) );
+      out += ".\n";
    }
 
-   std::string log = to_log_string( doc );
    // The last line of defence: what the validator rejects, or what would not
    // merge, is never written.
-   const validation_report report = validate_string( log, "<log_writer>" );
+   const validation_report report = validate_string( out, "<log_writer>" );
    for( const auto& d : report.diagnostics ) {
       if( d.is_error() || info( d.id ).breaks == impact::merge ) {
          reject( "the log would be rejected: line " + std::to_string( d.pos.line ) + ": " + d.message + " [" + std::string( code_text( d.id ) ) + "]" );
       }
    }
-   return log;
+   return out;
 }
 
 void log_writer::write( std::ostream& out ) const
