@@ -77,7 +77,9 @@ case "$mode" in
       configure_and_build "$root/build-sanitize" -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF || status=$?
       if ((status == 0)); then
         (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-          ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce") || status=$?
+          ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce" > ctest.log 2>&1) || status=$?
+        # Prefixed, so that the gating run's summary above stays the last word.
+        grep -E "tests passed|tests failed|\*\*\*|ERROR: (Address|Undefined|Leak)Sanitizer|runtime error" "$root/build-sanitize/ctest.log" | head -50 | sed 's/^/sanitize| /' >&2 || true
       fi
       echo "== sanitizer pass: $([[ $status == 0 ]] && echo passed || echo "FAILED (status $status)")" >&2
       if [[ "${SANITIZE_GATES:-}" == "true" ]]; then exit "$status"; fi
