@@ -474,6 +474,9 @@ export_summary export_to_sqlite( connection& from, const std::string& path, cons
       }
       db.execute( "COMMIT" );
    }
+   if( !options.experiment.empty() && summary.experiments == 0 ) {
+      return summary;   // no such experiment: no file
+   }
    if( const int fd = ::open( temporary.path.c_str(), O_RDONLY ); fd >= 0 ) {
       ::fsync( fd );   // synchronous = OFF above: make the file durable before it appears
       ::close( fd );
