@@ -59,8 +59,8 @@ def compare(db, table, csv_path, key_columns):
     except ImportError:
         return
     frame = pandas.read_csv(csv_path)
-    if table == "progress":
-        frame = frame[keep].reset_index(drop=True)
+    if table == "progress" and not all(keep):
+        frame = frame.loc[[k for k, kept in enumerate(keep) if kept]].reset_index(drop=True)
     if list(frame.columns) != header:
         problems.append(f"{table}: pandas columns {list(frame.columns)}")
     for c, name in enumerate(columns[skip:]):

@@ -580,8 +580,12 @@ TEST( Export, ReferenceDatabaseComesBackEqual )
    // Sets of logs merged into one database: one log; several with different columns and progress.
    std::vector< std::vector< fs::path > > sets;
    std::vector< fs::path > all;
+   // Each log alone for a few; all of them in one database (several experiments,
+   // columns added by later logs, progress, empty planners) covers the rest.
    for( const auto& r : reference_dbs() ) {
-      sets.push_back( { r.log } );
+      if( sets.size() < 3 ) {
+         sets.push_back( { r.log } );
+      }
       all.push_back( r.log );
    }
    ASSERT_FALSE( sets.empty() );
