@@ -42,6 +42,11 @@ const std::vector< expectation >& expectations()
    return all;
 }
 
+void PrintTo( const expectation& e, std::ostream* os )
+{
+   *os << e.fixture;
+}
+
 class each_layout : public ::testing::TestWithParam< expectation > {};
 
 TEST_P( each_layout, migrates_to_the_current_layout_and_a_second_time_changes_nothing )
