@@ -184,13 +184,15 @@ inline void write_file( const fs::path& path, const std::string& text )
 // Well formed and self-contained, per check_html.py (skips if python3 is missing).
 inline void expect_well_formed( const std::string& html, const fs::path& scratch )
 {
-   if( run_command( "command -v python3 >/dev/null 2>&1" ) != 0 ) {
+   // Debian's interpreter directly: version-manager shims cost seconds per call.
+   const std::string python = fs::exists( "/usr/bin/python3" ) ? "/usr/bin/python3" : "python3";
+   if( run_command( "command -v " + python + " >/dev/null 2>&1" ) != 0 ) {
       GTEST_SKIP() << "python3 not installed";
    }
    const fs::path file = scratch / "check.html";
    write_file( file, html );
    std::string output;
-   const int rc = run_command( "python3 " + shell_quote( ( benchlog::test::source_dir() / "tests" / "report" / "check_html.py" ).string() ) + " " + shell_quote( file.string() ) + " 2>&1", &output );
+   const int rc = run_command( python + " " + shell_quote( ( benchlog::test::source_dir() / "tests" / "report" / "check_html.py" ).string() ) + " " + shell_quote( file.string() ) + " 2>&1", &output );
    EXPECT_EQ( rc, 0 ) << output;
 }
 

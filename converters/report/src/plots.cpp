@@ -312,7 +312,7 @@ std::string box_plot( const std::vector< box_row >& rows, const std::string& axi
 
 std::string share_chart( const std::vector< share_row >& rows )
 {
-   const row_layout l = layout_rows( rows, 440, 112 );
+   const row_layout l = layout_rows( rows, 440, 74 );
    const scale x = make_scale( 0, 1, l.plot_left, l.plot_right, 0, true );
    svg_writer svg( l.width, l.height, "share of true values" );
    const double bottom = l.bottom( rows.size() );
@@ -327,15 +327,20 @@ std::string share_chart( const std::vector< share_row >& rows )
          continue;
       }
       const double share = static_cast< double >( r.trues ) / static_cast< double >( r.values );
-      svg.open( "g" ).tooltip( r.label + ": " + format_number( share * 100, 3 ) + "% true (" + std::to_string( r.trues ) + " of " + std::to_string( r.values ) + " values, " + std::to_string( r.runs - r.values ) + " missing)" );
-      svg.element( "rect", { { "x", l.plot_left }, { "y", cy - 8 }, { "width", std::max( 0.0, x( share ) - l.plot_left ) }, { "height", 16 }, { "fill", planner_colour( r.colour ) }, { "fill-opacity", 0.85 } } );
-      svg.close();
-      svg.text( l.plot_right + 8, cy + 4, format_number( share * 100, 3 ) + "% (" + std::to_string( r.trues ) + "/" + std::to_string( r.values ) + ")" );
-      if( r.values < r.runs ) {
-         svg.open( "g" ).tooltip( std::to_string( r.runs - r.values ) + " runs without a value" );
-         svg.text( l.width - 4, cy + 4, "?" + std::to_string( r.runs - r.values ), { { "fill", warning_colour }, { "text-anchor", "end" } } );
-         svg.close();
+      const double end = x( share );
+      const std::string pct = format_number( share * 100, 3 ) + "%";
+      svg.open( "g" ).tooltip( r.label + ": " + pct + " true (" + std::to_string( r.trues ) + " of " + std::to_string( r.values ) + " values, " + std::to_string( r.runs - r.values ) + " runs without a value)" );
+      svg.element( "rect", { { "x", l.plot_left }, { "y", cy - 8 }, { "width", std::max( 0.0, end - l.plot_left ) }, { "height", 16 }, { "fill", planner_colour( r.colour ) }, { "fill-opacity", 0.85 } } );
+      // The share beside the bar, or inside its end when the bar is long.
+      const double w = text_width( pct, 11 );
+      if( end + 4 + w <= l.plot_right ) {
+         svg.text( end + 4, cy + 4, pct, { { "font-size", 11 } } );
       }
+      else {
+         svg.text( end - 4, cy + 4, pct, { { "font-size", 11 }, { "text-anchor", "end" }, { "fill", luminance( planner_colour( r.colour ) ) < 0.45 ? "#fff" : "#111" } } );
+      }
+      svg.close();
+      count_annotation( svg, l.plot_right + 8, cy + 4, r.values, r.runs );
    }
    return svg.finish();
 }
@@ -410,12 +415,20 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
    const double left = 62;
    const double right = o.width - legend_width - 12;
    const double top = 14;
-   const double bottom = o.height - 44;
+   // Tall enough for the legend.
+   const double height = std::max( o.height, top + 6 + 17 * static_cast< double >( series.size() ) + 10 );
+   const double bottom = height - 44;
 
    double x_lo = std::numeric_limits< double >::infinity();
    double x_hi = -x_lo;
    double y_lo = x_lo;
    double y_hi = -x_lo;
+   bool non_negative = true;
+   for( const auto& s : series ) {
+      for( const auto& p : s.points ) {
+         non_negative = non_negative && ( std::isnan( p.y ) || p.y >= 0 );
+      }
+   }
    for( const auto& s : series ) {
       for( std::size_t i = 0; i < s.points.size(); ++i ) {
          const auto& p = s.points[ i ];
@@ -427,7 +440,8 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
          y_lo = std::min( y_lo, p.y );
          y_hi = std::max( y_hi, p.y );
          if( i < s.band_low.size() && std::isfinite( s.band_low[ i ] ) ) {
-            y_lo = std::min( y_lo, s.band_low[ i ] );
+            // A band of non-negative means is cut at zero (counts, costs).
+            y_lo = std::min( y_lo, non_negative ? std::max( 0.0, s.band_low[ i ] ) : s.band_low[ i ] );
             y_hi = std::max( y_hi, s.band_high[ i ] );
          }
       }
@@ -452,7 +466,7 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
    const scale x = make_scale( x_lo, x_hi, left, right, o.x_allow_log ? 100 : 0, false );
    const scale y = make_scale( y_lo, y_hi, bottom, top, 0, o.y_from_zero );
 
-   svg_writer svg( o.width, o.height, o.y_label + " over " + o.x_label );
+   svg_writer svg( o.width, height, o.y_label + " over " + o.x_label );
    x_axis( svg, x, top, bottom, o.x_label, false );
    y_axis( svg, y, left, right, o.y_label, o.y_percent );
    if( o.x_marker > 0 ) {
@@ -505,7 +519,8 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
                   k == i ? band.move( x( s.points[ k ].x ), y( high ) ) : band.line( x( s.points[ k ].x ), y( high ) );
                }
                for( std::size_t k = j; k-- > i; ) {
-                  const double low = std::isfinite( s.band_low[ k ] ) ? s.band_low[ k ] : s.points[ k ].y;
+                  double low = std::isfinite( s.band_low[ k ] ) ? s.band_low[ k ] : s.points[ k ].y;
+                  low = non_negative ? std::max( 0.0, low ) : low;
                   band.line( x( s.points[ k ].x ), y( low ) );
                }
                if( any && j - i > 1 ) {

@@ -78,7 +78,15 @@ bool version_less( const std::string& a, const std::string& b )
 
 std::string version_label( const std::string& version )
 {
-   return version.empty() ? std::string( "(no version)" ) : version;
+   if( version.empty() ) {
+      return "(no version)";
+   }
+   // OMPL 1.5.0-1.5.2 release builds write "OMPL version " without a number.
+   const std::string suffix = " version";
+   if( version.size() > suffix.size() && version.compare( version.size() - suffix.size(), suffix.size(), suffix ) == 0 ) {
+      return version + " (no number)";
+   }
+   return version;
 }
 
 std::string unit_suffix( const std::string& column )
@@ -388,6 +396,7 @@ td .n.few { color: var(--warn); font-weight: 600; }
 .bar > span { display: block; height: 100%; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(460px, 1fr)); gap: 14px; }
 .wide { display: grid; grid-template-columns: repeat(auto-fill, minmax(616px, 1fr)); gap: 14px; }
+figure.solve { max-width: 880px; }
 figure { margin: 0; background: var(--card); border: 1px solid #eee; border-radius: 6px; padding: 8px 8px 4px; overflow-x: auto; }
 figcaption { color: var(--muted); font-size: 12px; margin: 2px 4px 4px; }
 svg { display: block; font-family: "DejaVu Sans", "Liberation Sans", Arial, sans-serif; font-size: 12px; }
@@ -435,11 +444,11 @@ void report_builder::write_problem( std::size_t index, const problem& p )
    std::set< std::string > hosts;
    double time_limit = nan;
    double memory_limit = nan;
+   const auto host_column = static_cast< std::size_t >( std::find( m_db.experiment_columns.begin(), m_db.experiment_columns.end(), "hostname" ) - m_db.experiment_columns.begin() );
    for( auto e : p.experiments ) {
       const auto& x = m_db.experiments[ e ];
-      const auto host = std::find( m_db.experiment_columns.begin(), m_db.experiment_columns.end(), "hostname" );
-      if( host != m_db.experiment_columns.end() && x.cells[ static_cast< std::size_t >( host - m_db.experiment_columns.begin() ) ] ) {
-         hosts.insert( *x.cells[ static_cast< std::size_t >( host - m_db.experiment_columns.begin() ) ] );
+      if( host_column < x.cells.size() && x.cells[ host_column ] ) {
+         hosts.insert( *x.cells[ host_column ] );
       }
       if( is_usable( x.time_limit ) ) {
          time_limit = std::isnan( time_limit ) ? x.time_limit : std::max( time_limit, x.time_limit );
@@ -611,9 +620,9 @@ void report_builder::write_ecdf( const problem& p )
       o.x_marker = limit;
       o.x_marker_label = "time limit";
    }
-   o.width = 900;
+   o.width = 860;
    o.height = 320;
-   m_out += "<h3>Time to solve</h3>\n<figure>" + line_chart( series, o ) + "<figcaption>Empirical distribution of the solve time: the share of " + ( solved != nullptr ? "all runs solved within t seconds. Unsolved runs never count, so a curve ends at the planner's solved rate." : "runs with a time (no solved column: every run is counted as solved)." ) + " Steps are drawn at pixel resolution.</figcaption></figure>\n";
+   m_out += "<h3>Time to solve</h3>\n<figure class=\"solve\">" + line_chart( series, o ) + "<figcaption>Empirical distribution of the solve time: the share of " + ( solved != nullptr ? "all runs solved within t seconds. Unsolved runs never count, so a curve ends at the planner's solved rate." : "runs with a time (no solved column: every run is counted as solved)." ) + " Steps are drawn at pixel resolution.</figcaption></figure>\n";
 }
 
 void report_builder::write_attributes( const problem& p )
@@ -963,7 +972,7 @@ void report_builder::write_regression( const problem& p )
       }
       const bool percent = attribute.kind == attribute_kind::boolean;
       const std::string label = attribute_label( attribute.column ) + unit_suffix( attribute.column );
-      figures += "<figure data-regression=\"" + h( attribute.column ) + "\"><h4>" + h( label ) + " by version</h4>" + grouped_bar_chart( groups, series, ( percent ? "mean " : "mean " ) + label, percent ) + "</figure>\n";
+      figures += "<figure data-regression=\"" + h( attribute.column ) + "\"><h4>" + h( label ) + " by version</h4>" + grouped_bar_chart( groups, series, "mean " + label, percent ) + "</figure>\n";
    }
    if( figures.empty() ) {
       return;
