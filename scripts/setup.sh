@@ -20,7 +20,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpq-dev postgresql
   clang libclang-rt-14-dev
-  python3-jsonschema chromium
+  python3-jsonschema python3-pandas chromium
 )
 
 install_missing() {

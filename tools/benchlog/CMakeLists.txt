@@ -5,7 +5,7 @@ file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(benchlog_cli OBJECT command.cpp output.cpp ${benchlog_command_sources})
 target_include_directories(benchlog_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
   PRIVATE benchlog_warnings)
 # Libraries of converters/ that exist are linked in; a command uses only what it needs.
 foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::postgres benchlog::json benchlog::csv benchlog::migrate benchlog::report)
