@@ -1,1 +1,3 @@
 benchlog_add_test(robustness_tests SOURCES damaged_logs_test.cpp LIBRARIES benchlog::format LABELS robustness TIMEOUT 900)
+# Faults around benchlog merge/migrate, run as processes (BENCHLOG_EXE).
+benchlog_add_test(robustness_merge_faults_test SOURCES merge_faults_test.cpp LIBRARIES SQLite::SQLite3 LABELS robustness TIMEOUT 900)
