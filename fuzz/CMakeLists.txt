@@ -21,3 +21,22 @@ foreach(lib IN ITEMS benchlog::json benchlog::sqlite)
     endif()
   endif()
 endforeach()
+
+# A short run of each fuzzer on the seed corpus as a ctest test (label fuzz):
+# BENCHLOG_FUZZ_SECONDS each, new inputs go to a scratch copy of the corpus.
+set(BENCHLOG_FUZZ_SECONDS 60 CACHE STRING "Seconds per fuzzer in the ctest fuzz tests")
+if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
+  foreach(fuzzer IN ITEMS fuzz_parse fuzz_json fuzz_sqlite)
+    if(TARGET ${fuzzer})
+      set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+      if(fuzzer STREQUAL "fuzz_json")
+        set(seeds ${corpus}/json)
+      else()
+        set(seeds ${corpus}/log)
+      endif()
+      add_test(NAME ${fuzzer}_short_run
+        COMMAND sh -c "'${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.sh' '${corpus}' '$<TARGET_FILE:benchlog>' >/dev/null && mkdir -p '${corpus}/${fuzzer}-new' && exec '$<TARGET_FILE:${fuzzer}>' -max_total_time=${BENCHLOG_FUZZ_SECONDS} -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 '${corpus}/${fuzzer}-new' '${seeds}'")
+      set_tests_properties(${fuzzer}_short_run PROPERTIES LABELS "fuzz;no_sanitize" TIMEOUT 600)
+    endif()
+  endforeach()
+endif()
