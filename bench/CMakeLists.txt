@@ -24,3 +24,4 @@ endfunction()
 
 benchlog_add_benchmark(convert_benchmark SOURCES convert_benchmark.cpp LIBRARIES benchlog::json benchlog::csv benchlog::format)
 benchlog_add_benchmark(merge_benchmark SOURCES merge_benchmark.cpp LIBRARIES benchlog::sqlite benchlog::storage benchlog::format)
+benchlog_add_benchmark(validate_benchmark SOURCES validate_benchmark.cpp LIBRARIES benchlog::format)
