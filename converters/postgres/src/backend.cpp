@@ -124,7 +124,8 @@ struct analysis {
    bool select = false;
    std::optional< storage::table > table;
    // INSERT INTO t (c1, ...) VALUES ($1, ...) [ON CONFLICT DO NOTHING]
-   bool simple_insert = false;
+   bool simple_insert = false;   // with `rows` rows of parameters
+   std::size_t rows = 0;
    bool on_conflict_nothing = false;
    std::vector< std::string > columns;           // physical
    std::vector< std::string > logical_columns;   // as the writer named them
@@ -501,27 +502,36 @@ struct backend::state {
          return a;
       }
       ++i;
-      if( !next_is( "(" ) ) {
-         return a;
-      }
-      ++i;
+      // One or more rows of parameters, numbered in order: ($1, $2), ($3, $4) ...
       int expected = 1;
-      while( i < s.size() && s[ i ]->k == token::kind::param ) {
-         if( s[ i ]->number != expected ) {
+      for( ;; ) {
+         if( !next_is( "(" ) ) {
             return a;
          }
-         ++expected;
          ++i;
-         if( next_is( "," ) ) {
+         const int row_start = expected;
+         while( i < s.size() && s[ i ]->k == token::kind::param ) {
+            if( s[ i ]->number != expected ) {
+               return a;
+            }
+            ++expected;
             ++i;
-            continue;
+            if( next_is( "," ) ) {
+               ++i;
+               continue;
+            }
+            break;
          }
-         break;
+         if( !next_is( ")" ) || std::size_t( expected - row_start ) != names.size() ) {
+            return a;
+         }
+         ++i;
+         ++a.rows;
+         if( !next_is( "," ) ) {
+            break;
+         }
+         ++i;
       }
-      if( !next_is( ")" ) || std::size_t( expected - 1 ) != names.size() ) {
-         return a;
-      }
-      ++i;
       if( i + 3 < s.size() && word_is( *s[ i ], "ON" ) && word_is( *s[ i + 1 ], "CONFLICT" ) && word_is( *s[ i + 2 ], "DO" ) && word_is( *s[ i + 3 ], "NOTHING" ) ) {
          a.on_conflict_nothing = true;
          i += 4;
@@ -760,7 +770,7 @@ public:
       m_row = 0;
       params values;
       for( std::size_t i = 0; i < m_slots.size(); ++i ) {
-         values.push_back( render( m_slots[ i ], i < m_kinds.size() ? m_kinds[ i ] : pg_kind::text ) );
+         values.push_back( render( m_slots[ i ], m_kinds.empty() ? pg_kind::text : m_kinds[ i % m_kinds.size() ] ) );
       }
       if( m_state.in_log && !m_state.pg_txn && !m_a.select ) {
          backend::state::pending p;
@@ -819,16 +829,20 @@ class copy_statement : public statement_base {
 public:
    copy_statement( backend::state& s, analysis a ) : statement_base( s ), m_a( std::move( a ) ), m_fallback( s, m_a )
    {
+      bool has_runid = false;
+      bool has_time = false;
       for( std::size_t i = 0; i < m_a.columns.size(); ++i ) {
          m_kinds.push_back( m_state.kind_of_physical( *m_a.table, m_a.columns[ i ] ) );
          if( m_a.columns[ i ] == "runid" ) {
-            m_runid = int( i );
+            m_runid = i;
+            has_runid = true;
          }
          else if( detail::iequals( m_a.columns[ i ], "time" ) ) {
-            m_time = int( i );
+            m_time = i;
+            has_time = true;
          }
       }
-      m_dedup = m_a.table == storage::table::progress && m_a.on_conflict_nothing && m_runid >= 0 && m_time >= 0;
+      m_dedup = m_a.table == storage::table::progress && m_a.on_conflict_nothing && has_runid && has_time;
    }
 
    bool step() override
@@ -842,29 +856,33 @@ public:
          m_fallback.reset();
          return row;
       }
-      m_slots.resize( m_kinds.size() );
-      if( m_dedup && m_slots[ std::size_t( m_runid ) ].k == slot::kind::integer ) {
-         if( const auto t = time_key( m_slots[ std::size_t( m_time ) ] ) ) {
-            if( !m_state.progress_seen.insert( progress_key{ m_slots[ std::size_t( m_runid ) ].i, *t } ).second ) {
-               m_affected = 0;
-               return false;
-            }
-         }
-      }
+      const std::size_t width = m_kinds.size();
+      m_slots.resize( width * m_a.rows );
       if( m_generation != m_state.generation || m_group >= m_state.copies.size() ) {
          m_state.copies.push_back( { *m_a.table, m_a.logical_columns, {} } );
          m_group = m_state.copies.size() - 1;
          m_generation = m_state.generation;
       }
       std::string& out = m_state.copies[ m_group ].data;
-      for( std::size_t i = 0; i < m_kinds.size(); ++i ) {
-         if( i > 0 ) {
-            out += '\t';
+      m_affected = 0;
+      for( std::size_t r = 0; r < m_a.rows; ++r ) {
+         const slot* row = m_slots.data() + r * width;
+         if( m_dedup && row[ m_runid ].k == slot::kind::integer ) {
+            if( const auto t = time_key( row[ m_time ] ) ) {
+               if( !m_state.progress_seen.insert( progress_key{ row[ m_runid ].i, *t } ).second ) {
+                  continue;
+               }
+            }
          }
-         append_copy_value( out, m_slots[ i ], m_kinds[ i ] );
+         for( std::size_t i = 0; i < width; ++i ) {
+            if( i > 0 ) {
+               out += '\t';
+            }
+            append_copy_value( out, row[ i ], m_kinds[ i ] );
+         }
+         out += '\n';
+         ++m_affected;
       }
-      out += '\n';
-      m_affected = 1;
       return false;
    }
    std::int64_t affected_rows() override { return m_affected; }
@@ -896,8 +914,8 @@ private:
    analysis m_a;
    generic_statement m_fallback;   // outside a log: one INSERT per row
    std::vector< pg_kind > m_kinds;
-   int m_runid = -1;
-   int m_time = -1;
+   std::size_t m_runid = 0;
+   std::size_t m_time = 0;
    bool m_dedup = false;
    std::uint64_t m_generation = ~std::uint64_t( 0 );
    std::size_t m_group = 0;
