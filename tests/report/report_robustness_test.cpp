@@ -235,6 +235,8 @@ TEST( ReportCli, ExitCodesAndOutput )
    EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " --experiment nope -o - 2>&1", &output ), 1 ) << output;
    EXPECT_EQ( run_command( exe + " report 2>&1", &output ), 2 ) << output;
    EXPECT_EQ( run_command( exe + " report --help 2>&1", &output ), 0 ) << output;
+   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( db.string() ) + " 2>&1", &output ), 2 ) << output;
+   EXPECT_NO_THROW( report_string( db ) ) << "the database is untouched";
    // A failed report leaves no file behind.
    const fs::path failed = tmp / "failed.html";
    EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o " + shell_quote( failed.string() ) + " 2>/dev/null" ), 1 );

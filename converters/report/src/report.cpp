@@ -793,15 +793,18 @@ void report_builder::write_attributes( const problem& p )
       else {
          continue;
       }
+      // Notes on the whole column (all experiments), so odd data is never silent.
       std::string note;
+      const auto add_note = [ & ]( const std::string& text ) { note += ( note.empty() ? "" : "; " ) + text; };
+      const auto values = []( std::size_t n, const char* kind ) { return std::to_string( n ) + " " + kind + ( n == 1 ? " value" : " values" ) + " in the column counted as missing"; };
       if( attribute.word_booleans > 0 && attribute.kind == attribute_kind::boolean ) {
-         note = "true/false words read as 1/0";
+         add_note( "true/false words read as 1/0" );
       }
-      else if( attribute.text_values > 0 ) {
-         note = std::to_string( attribute.text_values ) + " text values in the column are counted as missing";
+      if( attribute.text_values > 0 ) {
+         add_note( values( attribute.text_values, "text" ) );
       }
-      else if( attribute.nonfinite_values > 0 ) {
-         note = std::to_string( attribute.nonfinite_values ) + " non-finite values (nan, inf, DBL_MAX) in the column are counted as missing";
+      if( attribute.nonfinite_values > 0 ) {
+         add_note( values( attribute.nonfinite_values, "nan/inf/DBL_MAX" ) );
       }
       if( attribute.kind == attribute_kind::numeric ) {
          double first = nan;

@@ -36,6 +36,11 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
       }
       // Write beside the target and rename: a failure never leaves half a report.
       const std::filesystem::path target( output );
+      std::error_code same_ec;
+      if( std::filesystem::equivalent( target, db_path, same_ec ) ) {
+         err << "benchlog report: error: the output '" << output << "' is the database itself\n";
+         return cli::exit_usage;
+      }
       const std::filesystem::path temporary = target.string() + ".tmp";
       {
          std::ofstream file( temporary, std::ios::binary | std::ios::trunc );
