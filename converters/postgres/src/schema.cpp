@@ -32,10 +32,20 @@ constexpr const char* tables =
    "  FOREIGN KEY (\"experimentid\") REFERENCES \"experiments\" (\"id\") ON DELETE CASCADE DEFERRABLE INITIALLY DEFERRED,\n"
    "  FOREIGN KEY (\"plannerid\") REFERENCES \"plannerConfigs\" (\"id\") ON DELETE CASCADE DEFERRABLE INITIALLY DEFERRED);\n"
    "CREATE INDEX IF NOT EXISTS \"benchlog_runs_experiment\" ON \"runs\" (\"experimentid\", \"id\");\n"
-   // UNIQUE, not PRIMARY KEY: SQLite's primary key lets time be NULL (progress without time).
+   // UNIQUE, not PRIMARY KEY: SQLite's primary key lets time be NULL (progress
+   // without time). No foreign key: checking one per sample (ten and more per run)
+   // halved the merge's speed, and a log's samples come in one transaction with
+   // their runs anyway. Deleting runs deletes their samples (the trigger below),
+   // as SQLite's ON DELETE CASCADE does.
    "CREATE TABLE IF NOT EXISTS \"progress\" (\n"
-   "  \"runid\" bigint, \"time\" double precision, UNIQUE (\"runid\", \"time\"),\n"
-   "  FOREIGN KEY (\"runid\") REFERENCES \"runs\" (\"id\") ON DELETE CASCADE DEFERRABLE INITIALLY DEFERRED);\n"
+   "  \"runid\" bigint, \"time\" double precision, UNIQUE (\"runid\", \"time\"));\n"
+   "CREATE OR REPLACE FUNCTION \"benchlog_progress_cascade\"() RETURNS trigger LANGUAGE plpgsql SET search_path FROM CURRENT AS $$\n"
+   "BEGIN\n"
+   "  DELETE FROM \"progress\" p USING \"benchlog_old_runs\" o WHERE p.\"runid\" = o.\"id\";\n"
+   "  RETURN NULL;\n"
+   "END $$;\n"
+   "CREATE OR REPLACE TRIGGER \"benchlog_progress_cascade\" AFTER DELETE ON \"runs\" REFERENCING OLD TABLE AS \"benchlog_old_runs\"\n"
+   "  FOR EACH STATEMENT EXECUTE FUNCTION \"benchlog_progress_cascade\"();\n"
    "CREATE TABLE IF NOT EXISTS \"benchlog_logs\" (\n"
    "  \"hash\" text PRIMARY KEY, \"file\" text, \"merged_at\" text, \"experimentid\" bigint,\n"
    "  FOREIGN KEY (\"experimentid\") REFERENCES \"experiments\" (\"id\") ON DELETE CASCADE DEFERRABLE INITIALLY DEFERRED);\n"
