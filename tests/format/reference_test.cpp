@@ -2,7 +2,7 @@
 // it reads every valid fixture we do not warn about, with the runs we count, and it
 // fails (or hangs) on exactly the fixtures whose warnings say it will (spec/errors.md,
 // impact "reference"): W401, W403, W404, W415 (without --moveit), W416, W422, and
-// W402 on the last block.
+// W402 on the last block; and it hangs on a missing "|>>>" (E104).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -124,6 +124,12 @@ TEST( reference_reader, agrees_with_the_warnings_on_every_valid_fixture )
          jobs.push_back( j );
       }
    }
+   // And the reference loops forever on a missing "|>>>", which benchlog reports (E104).
+   job unclosed;
+   unclosed.log = fixtures_dir() / "invalid" / "missing-block-end.log";
+   unclosed.db = dir / "missing-block-end.db";
+   unclosed.expected = verdict::hangs;
+   jobs.push_back( unclosed );
    run_reference( jobs, dir );
    std::size_t read_count = 0;
    std::size_t failed_count = 0;
