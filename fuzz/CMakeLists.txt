@@ -4,6 +4,15 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "BENCHLOG_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
 endif()
 
+# The libraries under test get coverage instrumentation and the sanitizers too (or
+# libFuzzer sees only the entry point); everything linking them gets the runtimes.
+foreach(lib IN ITEMS benchlog_format benchlog_json benchlog_storage benchlog_sqlite)
+  if(TARGET ${lib})
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+    target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
+  endif()
+endforeach()
+
 function(benchlog_add_fuzzer name)
   add_executable(${name} ${ARGN})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
