@@ -77,19 +77,36 @@ TEST_P( one_log, same_database_as_the_reference )
 
 INSTANTIATE_TEST_SUITE_P( logs, one_log, ::testing::ValuesIn( candidate_logs() ), []( const ::testing::TestParamInfo< fs::path >& p ) { return test_name( p.param ); } );
 
-// The logs the reference reads in one mode, read one by one into a scratch database.
+// The valid logs (benchlog validate) the reference reads in one mode. It says
+// "Processing FILE" before each log, so the last one named when it fails is the one
+// it cannot read; the probe goes on after it with the rest.
 std::vector< fs::path > readable_logs( readable mode, const std::vector< fs::path >& from )
 {
    temp_dir scratch;
-   std::vector< fs::path > out;
-   for( const auto& log : from ) {
-      const fs::path db = scratch / "probe.db";
-      fs::remove( db );
-      if( reference( db, { log }, mode == readable::moveit_mode ).status == 0 ) {
-         out.push_back( log );
+   std::vector< fs::path > remaining;
+   for( const auto& l : from ) {
+      if( ( mode == readable::moveit_mode || !reference_would_hang( l ) ) && run( { benchlog_exe().string(), "validate", "-q", l.string() } ).status == 0 ) {
+         remaining.push_back( l );
       }
    }
-   return out;
+   std::vector< fs::path > readable;
+   while( !remaining.empty() ) {
+      fs::remove( scratch / "probe.db" );
+      const process_result r = reference( scratch / "probe.db", remaining, mode == readable::moveit_mode );
+      if( r.status == 0 ) {
+         readable.insert( readable.end(), remaining.begin(), remaining.end() );
+         break;
+      }
+      const std::size_t at = r.out.rfind( "Processing " );
+      const std::string failed = at == std::string::npos ? std::string() : r.out.substr( at + 11, r.out.find( '\n', at ) - at - 11 );
+      const auto it = std::find_if( remaining.begin(), remaining.end(), [ & ]( const fs::path& p ) { return p.string() == failed; } );
+      if( it == remaining.end() ) {
+         break;
+      }
+      readable.insert( readable.end(), remaining.begin(), it );
+      remaining.erase( remaining.begin(), it + 1 );
+   }
+   return readable;
 }
 
 void many_logs( readable mode, const std::vector< fs::path >& from )

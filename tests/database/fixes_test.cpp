@@ -164,6 +164,9 @@ TEST( fixes, enum_values_a_later_log_adds_are_stored )
    if( have_reference() ) {
       ASSERT_EQ( reference( dir / "ref.db", { dir / "nine.log", dir / "ten.log" } ).status, 0 );
       EXPECT_EQ( database( dir / "ref.db" ).scalar( "SELECT count(*) FROM enums" ), 9 );
+      const comparison c = compare( dir / "ours.db", dir / "ref.db" );
+      EXPECT_TRUE( c.unexplained.empty() ) << describe( c );
+      EXPECT_EQ( c.fixes.at( fix::later_enum_values ), 1u );
    }
 }
 

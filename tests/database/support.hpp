@@ -124,10 +124,39 @@ inline process_result merge( const std::vector< std::string >& args )
    return run( argv );
 }
 
-// ompl_benchmark_statistics -d DB [--moveit] LOG...; the status of the script.
+// True when the reference would never return on the log: a "<<<|" block whose
+// terminator never starts a line (it reads on at the end of the file forever).
+inline bool reference_would_hang( const fs::path& log )
+{
+   std::istringstream in( read_file( log ) );
+   std::string line;
+   bool open = false;
+   while( std::getline( in, line ) ) {
+      if( !open && line.rfind( "<<<|", 0 ) == 0 ) {
+         open = true;
+      }
+      else if( open && line.rfind( "|>>>", 0 ) == 0 ) {
+         open = false;
+      }
+   }
+   return open;
+}
+
+// ompl_benchmark_statistics -d DB [--moveit] LOG...; the status of the script
+// (124 without running it when it would hang). Python without site packages (-S):
+// the script needs none, and it starts several times faster.
 inline process_result reference( const fs::path& db, const std::vector< fs::path >& logs, bool moveit = false, bool append = false, bool mysql = false )
 {
-   std::vector< std::string > argv = { "/usr/bin/timeout", "60", "/usr/bin/python3", reference_script(), "-d", db.string() };
+   if( !moveit ) {
+      for( const auto& l : logs ) {
+         if( reference_would_hang( l ) ) {
+            process_result r;
+            r.status = 124;
+            return r;
+         }
+      }
+   }
+   std::vector< std::string > argv = { "/usr/bin/timeout", "30", "/usr/bin/python3", "-S", reference_script(), "-d", db.string() };
    if( moveit ) {
       argv.push_back( "--moveit" );
    }
@@ -281,7 +310,7 @@ inline const std::vector< std::string >& reference_tables()
 }
 
 // Which deliberate fix explains a difference (spec/database.md, "Deliberate fixes").
-enum class fix { none, whole_name, boolean_words, nonfinite, comma_decimal, safe_type };
+enum class fix { none, whole_name, boolean_words, nonfinite, comma_decimal, safe_type, later_enum_values };
 
 inline const char* to_string( fix f )
 {
@@ -296,6 +325,8 @@ inline const char* to_string( fix f )
          return "comma decimal -> number";
       case fix::safe_type:
          return "declared type from the whitelist";
+      case fix::later_enum_values:
+         return "enum values a later log adds";
       case fix::none:
          break;
    }
@@ -408,6 +439,29 @@ inline comparison compare( const fs::path& ours_path, const fs::path& ref_path )
          out.unexplained.push_back( name + " column " + std::to_string( c ) + ": '" + a.columns[ c ].name + "' " + a.columns[ c ].type + ", the reference has '" + b.columns[ c ].name + "' " + b.columns[ c ].type );
       }
       if( !columns_ok ) {
+         continue;
+      }
+      if( name == "enums" && a.rows.size() > b.rows.size() ) {
+         // The reference keeps the values of the first log naming an enum; benchlog adds
+         // the values later logs have beyond those (a row of ours the reference lacks, for
+         // an enum name the reference has). Every reference row must be there unchanged.
+         std::vector< std::vector< cell > > extra;
+         for( const auto& row : a.rows ) {
+            if( std::find( b.rows.begin(), b.rows.end(), row ) == b.rows.end() ) {
+               extra.push_back( row );
+            }
+         }
+         const bool all_kept = std::all_of( b.rows.begin(), b.rows.end(), [ & ]( const auto& row ) { return std::find( a.rows.begin(), a.rows.end(), row ) != a.rows.end(); } );
+         const bool later = std::all_of( extra.begin(), extra.end(), [ & ]( const auto& row ) {
+            return std::any_of( b.rows.begin(), b.rows.end(), [ & ]( const auto& r ) { return r[ 0 ] == row[ 0 ] && r[ 1 ].i < row[ 1 ].i; } ) &&
+                   std::none_of( b.rows.begin(), b.rows.end(), [ & ]( const auto& r ) { return r[ 0 ] == row[ 0 ] && r[ 1 ] == row[ 1 ]; } );
+         } );
+         if( all_kept && later && extra.size() == a.rows.size() - b.rows.size() ) {
+            out.fixes[ fix::later_enum_values ] += extra.size();
+         }
+         else {
+            out.unexplained.push_back( "enums: rows the reference lacks that no fix explains" );
+         }
          continue;
       }
       if( a.rows.size() != b.rows.size() ) {
