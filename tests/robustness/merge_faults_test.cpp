@@ -132,7 +132,9 @@ snapshot take_snapshot( const fs::path& db )
 {
    snapshot s;
    sqlite3* c = nullptr;
-   if( sqlite3_open_v2( ( "file:" + db.string() + "?mode=ro" ).c_str(), &c, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr ) != SQLITE_OK ) {
+   // Read-write (never create): after a SIGKILL the next connection rolls the hot journal back, as any reader would.
+   const int flags = fs::exists( db ) && ( fs::status( db ).permissions() & fs::perms::owner_write ) != fs::perms::none ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
+   if( sqlite3_open_v2( db.c_str(), &c, flags, nullptr ) != SQLITE_OK ) {
       s.integrity = "cannot open";
       sqlite3_close( c );
       return s;
@@ -269,7 +271,7 @@ TEST( merge_faults, sigkill_during_a_large_merge )
    const std::size_t runs = 100000;
    write_file( dir / "big.log", big_log( runs ) );
    int killed_midway = 0;
-   for( const int delay_ms : { 100, 300, 600 } ) {
+   for( const int delay_ms : { 5, 20, 60, 150, 300 } ) {
       const process p = start( { "merge", "-q", "-d", db.string(), ( dir / "big.log" ).string() }, dir / "out" );
       std::this_thread::sleep_for( std::chrono::milliseconds( delay_ms ) );
       ::kill( p.pid, SIGKILL );
