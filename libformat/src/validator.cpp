@@ -477,7 +477,7 @@ struct validator::impl {
             add( code::unreadable_by_reference, first_line, "MoveIt legacy log without seed and memory limit: the reference reader cannot read it" );
             break;
          case dialect::moveit_benchmark_suite:
-            add( code::unreadable_by_reference, pre.metadata.front().pos, "extra header lines (moveit_benchmark_suite): the reference reader fails at 'Unable to read experiment name'" );
+            add( code::unreadable_by_reference, pre.metadata.empty() ? first_line : pre.metadata.front().pos, "extra header lines (moveit_benchmark_suite): the reference reader fails at 'Unable to read experiment name'" );
             break;
          default:
             if( !pre.setup ) {

@@ -156,7 +156,8 @@ inline process_result reference( const fs::path& db, const std::vector< fs::path
          }
       }
    }
-   std::vector< std::string > argv = { "/usr/bin/timeout", "30", "/usr/bin/python3", "-S", reference_script(), "-d", db.string() };
+   // Generous: the corpus in one call takes the script tens of seconds on a busy machine.
+   std::vector< std::string > argv = { "/usr/bin/timeout", "300", "/usr/bin/python3", "-S", reference_script(), "-d", db.string() };
    if( moveit ) {
       argv.push_back( "--moveit" );
    }
