@@ -29,6 +29,29 @@ public:
       // Static: the writer keeps the text alive until step() returns.
       check( sqlite3_bind_text( m_stmt, index, value.empty() ? "" : value.data(), int( value.size() ), SQLITE_STATIC ) );
    }
+   void bind_values( int first, const storage::bound_value* values, std::size_t count ) override
+   {
+      int rc = SQLITE_OK;
+      for( std::size_t k = 0; k < count && rc == SQLITE_OK; ++k ) {
+         const storage::bound_value& v = values[ k ];
+         const int index = first + int( k );
+         switch( v.k ) {
+            case storage::bound_value::kind::null:
+               rc = sqlite3_bind_null( m_stmt, index );
+               break;
+            case storage::bound_value::kind::integer:
+               rc = sqlite3_bind_int64( m_stmt, index, v.i );
+               break;
+            case storage::bound_value::kind::real:
+               rc = sqlite3_bind_double( m_stmt, index, v.r );
+               break;
+            case storage::bound_value::kind::text:
+               rc = sqlite3_bind_text( m_stmt, index, v.s.empty() ? "" : v.s.data(), int( v.s.size() ), SQLITE_STATIC );
+               break;
+         }
+      }
+      check( rc );
+   }
    bool step() override
    {
       const int rc = sqlite3_step( m_stmt );
@@ -99,9 +122,20 @@ std::string backend::placeholder( int /*index*/ ) const
 
 void backend::begin()
 {
+   // The writer inserts only rows whose parents it inserted or found in the same
+   // transaction, and deletes nothing: checking the foreign keys would repeat
+   // those lookups (a sixth of the writer's time). Off for the transaction only
+   // (the pragma is a no-op inside one), on again after it.
+   detail::exec( m_db, "PRAGMA foreign_keys = OFF" );
    // IMMEDIATE takes the write lock now, waiting up to the busy timeout; a
    // deferred transaction would fail with SQLITE_BUSY at its first write.
-   detail::exec( m_db, "BEGIN IMMEDIATE" );
+   try {
+      detail::exec( m_db, "BEGIN IMMEDIATE" );
+   }
+   catch( ... ) {
+      sqlite3_exec( m_db, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr );
+      throw;
+   }
    m_in_transaction = true;
    m_next.clear();
 }
@@ -111,6 +145,7 @@ void backend::commit()
    detail::exec( m_db, "COMMIT" );
    m_in_transaction = false;
    m_next.clear();
+   detail::exec( m_db, "PRAGMA foreign_keys = ON" );
 }
 
 void backend::rollback() noexcept
@@ -120,6 +155,7 @@ void backend::rollback() noexcept
    }
    m_in_transaction = false;
    m_next.clear();
+   sqlite3_exec( m_db, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr );
 }
 
 std::unique_ptr< storage::statement > backend::prepare( const std::string& sql )

@@ -87,6 +87,28 @@ std::string safe_type( std::string_view word )
    return "NUMERIC";
 }
 
+void statement::bind_values( int first, const bound_value* values, std::size_t count )
+{
+   for( std::size_t k = 0; k < count; ++k ) {
+      const bound_value& v = values[ k ];
+      const int index = first + int( k );
+      switch( v.k ) {
+         case bound_value::kind::null:
+            bind_null( index );
+            break;
+         case bound_value::kind::integer:
+            bind_int( index, v.i );
+            break;
+         case bound_value::kind::real:
+            bind_double( index, v.r );
+            break;
+         case bound_value::kind::text:
+            bind_text( index, v.s );
+            break;
+      }
+   }
+}
+
 std::int64_t backend::find_or_insert( table t, const std::vector< std::string >& key_columns, const std::vector< std::string >& key )
 {
    const std::string name = quote_identifier( table_name( t ) );

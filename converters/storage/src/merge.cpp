@@ -17,18 +17,20 @@ namespace {
 
 using namespace detail;
 
-bool contains_ignore_case( const std::vector< std::string >& names, std::string_view name )
+bool iequals( std::string_view a, std::string_view b )
 {
-   for( const auto& n : names ) {
-      if( n.size() == name.size() && std::equal( n.begin(), n.end(), name.begin(), []( char a, char b ) {
-             a = ( a >= 'A' && a <= 'Z' ) ? char( a + 32 ) : a;
-             b = ( b >= 'A' && b <= 'Z' ) ? char( b + 32 ) : b;
-             return a == b;
-          } ) ) {
-         return true;
-      }
-   }
-   return false;
+   return a.size() == b.size() && std::equal( a.begin(), a.end(), b.begin(), []( char x, char y ) {
+             x = ( x >= 'A' && x <= 'Z' ) ? char( x + 32 ) : x;
+             y = ( y >= 'A' && y <= 'Z' ) ? char( y + 32 ) : y;
+             return x == y;
+          } );
+}
+
+// SQLite's affinity rules (datatype3.html 3.1): BLOB when the type has none of
+// INT, CHAR, CLOB, TEXT, REAL, FLOA, DOUB and contains BLOB, or is empty.
+bool blob_affinity( std::string_view type )
+{
+   return safe_type( type ).empty();
 }
 
 std::string utc_now()
@@ -151,22 +153,31 @@ private:
    void load_columns()
    {
       for( const table t : { table::experiments, table::runs, table::progress } ) {
-         auto& names = m_columns[ t ];
-         names.clear();
-         for( auto& c : m_db.table_columns( t ) ) {
-            names.push_back( std::move( c.name ) );
-         }
+         m_columns[ t ] = m_db.table_columns( t );
       }
    }
 
+   const column_info* find_column( table t, std::string_view name ) const
+   {
+      const auto& columns = m_columns.at( t );
+      const auto it = std::find_if( columns.begin(), columns.end(), [ & ]( const column_info& c ) { return iequals( c.name, name ); } );
+      return it == columns.end() ? nullptr : &*it;
+   }
+
+   // Adds the missing columns. Then notes, per column, whether an integer may be
+   // bound instead of its canonical text: the same stored value for every type
+   // affinity but none (a column without a type keeps text as text).
    void ensure_columns( table t, const std::vector< column_spec >& columns )
    {
-      auto& names = m_columns[ t ];
+      m_integer_ok.clear();
       for( const auto& c : columns ) {
-         if( !contains_ignore_case( names, c.name ) ) {
+         const column_info* existing = find_column( t, c.name );
+         if( existing == nullptr ) {
             m_db.add_column( t, c.name, c.type );
-            names.push_back( c.name );
+            m_columns[ t ].push_back( column_info{ c.name, c.type } );
+            existing = &m_columns[ t ].back();
          }
+         m_integer_ok.push_back( !blob_affinity( existing->declared_type ) );
       }
    }
 
@@ -293,8 +304,8 @@ private:
       m_keep = p.keep;
    }
 
-   // Binds the cells of one row from parameter `first` on; each distinct column once.
-   void bind_cells( statement& s, const rows_message& rows, std::size_t begin, std::size_t width, int first )
+   // The values of one row's cells, each distinct column once, from `out` on.
+   void fill_cells( bound_value* out, const rows_message& rows, std::size_t begin, std::size_t width )
    {
       const std::size_t declared = m_keep.size();
       const std::size_t n = std::min( width, declared );
@@ -304,48 +315,69 @@ private:
             continue;
          }
          const cell& c = rows.cells[ begin + j ];
-         const int index = first + place;
+         bound_value& v = out[ place ];
          switch( c.k ) {
             case cell::kind::null:
-               s.bind_null( index );
+               v.k = bound_value::kind::null;
                break;
             case cell::kind::text:
-               s.bind_text( index, std::string_view( rows.arena.data() + c.offset, c.size ) );
+               v.k = bound_value::kind::text;
+               v.s = std::string_view( rows.arena.data() + c.offset, c.size );
                break;
             case cell::kind::zero:
-               s.bind_int( index, 0 );
-               break;
             case cell::kind::one:
-               s.bind_int( index, 1 );
+               v.k = bound_value::kind::integer;
+               v.i = c.k == cell::kind::one ? 1 : 0;
+               break;
+            case cell::kind::integer:
+               if( m_integer_ok[ std::size_t( place ) ] ) {
+                  v.k = bound_value::kind::integer;
+                  v.i = c.i;
+               }
+               else {
+                  v.k = bound_value::kind::text;
+                  v.s = std::string_view( rows.arena.data() + c.offset, c.size );
+               }
                break;
          }
       }
       for( std::size_t j = n; j < declared; ++j ) {
          if( m_keep[ j ] >= 0 ) {
-            s.bind_null( first + m_keep[ j ] );
+            out[ m_keep[ j ] ].k = bound_value::kind::null;
          }
       }
+   }
+
+   static bound_value integer( std::int64_t i )
+   {
+      bound_value v;
+      v.k = bound_value::kind::integer;
+      v.i = i;
+      return v;
    }
 
    void run_rows( const rows_message& rows, log_result& r )
    {
       inserts& set = *m_insert;
+      const std::size_t per_row = std::size_t( set.per_row );
       std::size_t i = 0;
       std::size_t at = 0;
       while( i < rows.rows ) {
          const bool many = set.many && rows.rows - i >= set.batch;
          statement& s = many ? *set.many : *set.one;
          const std::size_t count = many ? set.batch : 1;
+         m_values.resize( count * per_row );
          for( std::size_t k = 0; k < count; ++k, ++i ) {
-            const int first = int( k ) * set.per_row;
+            bound_value* row = m_values.data() + k * per_row;
             const std::int64_t id = m_db.next_id( table::runs );
-            s.bind_int( first + 1, id );
-            s.bind_int( first + 2, m_experiment );
-            s.bind_int( first + 3, m_planner );
-            bind_cells( s, rows, at, rows.widths[ i ], first + 4 );
+            row[ 0 ] = integer( id );
+            row[ 1 ] = integer( m_experiment );
+            row[ 2 ] = integer( m_planner );
+            fill_cells( row + 3, rows, at, rows.widths[ i ] );
             at += rows.widths[ i ];
             m_run_ids.push_back( id );
          }
+         s.bind_values( 1, m_values.data(), count * per_row );
          s.step();
          s.reset();
       }
@@ -355,6 +387,7 @@ private:
    void progress_rows( const rows_message& rows, log_result& r )
    {
       inserts& set = *m_insert;
+      const std::size_t per_row = std::size_t( set.per_row );
       std::size_t i = 0;
       std::size_t at = 0;
       const auto known = [ & ]( std::size_t from, std::size_t count ) {
@@ -375,12 +408,14 @@ private:
          }
          statement& s = many ? *set.many : *set.one;
          const std::size_t count = many ? set.batch : 1;
+         m_values.resize( count * per_row );
          for( std::size_t k = 0; k < count; ++k, ++i ) {
-            const int first = int( k ) * set.per_row;
-            s.bind_int( first + 1, m_run_ids[ rows.run_index[ i ] ] );
-            bind_cells( s, rows, at, rows.widths[ i ], first + 2 );
+            bound_value* row = m_values.data() + k * per_row;
+            row[ 0 ] = integer( m_run_ids[ rows.run_index[ i ] ] );
+            fill_cells( row + 1, rows, at, rows.widths[ i ] );
             at += rows.widths[ i ];
          }
+         s.bind_values( 1, m_values.data(), count * per_row );
          s.step();
          const auto inserted = std::uint64_t( s.affected_rows() );
          r.progress_rows += inserted;
@@ -446,7 +481,8 @@ private:
 
    backend& m_db;
    const merge_options& m_options;
-   std::map< table, std::vector< std::string > > m_columns;
+   std::map< table, std::vector< column_info > > m_columns;
+   std::vector< bool > m_integer_ok;   // per distinct column of the current planner or progress block
    std::map< std::string, inserts > m_inserts;
    bool m_skip = false;
    bool m_in_transaction = false;
@@ -456,6 +492,7 @@ private:
    inserts* m_insert = nullptr;
    std::vector< int > m_keep;
    std::vector< std::int64_t > m_run_ids;
+   std::vector< bound_value > m_values;
 };
 
 }  // namespace

@@ -85,11 +85,13 @@ struct progress_message {
    std::vector< int > keep;
 };
 
-// A cell of a row: text in the arena, or NULL, or a boolean fixed to 0/1.
+// A cell of a row: text in the arena, or NULL, or a boolean fixed to 0/1, or an
+// integer in canonical form (its text is kept too: see writer::fill_cells).
 struct cell {
-   enum class kind : std::uint8_t { null, text, zero, one } k = kind::null;
+   enum class kind : std::uint8_t { null, text, zero, one, integer } k = kind::null;
    std::uint32_t size = 0;
    std::size_t offset = 0;
+   std::int64_t i = 0;
 };
 
 struct rows_message {

@@ -96,8 +96,9 @@ std::string join( const std::vector< std::string_view >& parts, std::size_t coun
 enum class rule : std::uint8_t {
    text,      // '', nan, inf -> NULL (the reference), anything else as text
    numeric,   // also every other non-finite spelling -> NULL (fix)
-   boolean,   // also true/false -> 1/0 (fix)
-   real,      // also comma decimals -> '.' decimals (fix)
+   integer,   // numeric; canonical integers are handed over as integers too
+   boolean,   // integer; also true/false -> 1/0 (fix)
+   real,      // numeric; also comma decimals -> '.' decimals (fix)
 };
 
 rule rule_of( std::string_view type_word )
@@ -109,7 +110,7 @@ rule rule_of( std::string_view type_word )
          return rule::real;
       case value_kind::integer:
       case value_kind::enum_index:
-         return rule::numeric;
+         return rule::integer;
       case value_kind::text:
          return rule::text;
       case value_kind::unknown:
@@ -157,7 +158,28 @@ struct mapped {
    cell::kind k;
    std::string_view text;
    bool rewritten = false;   // text is a comma decimal with the comma to be replaced
+   std::int64_t i = 0;
 };
+
+// "0" or [-][1-9][0-9]* with at most 18 digits: the text SQLite would turn into
+// exactly this integer, and that it writes back for it.
+bool canonical_integer( std::string_view t, std::int64_t& out ) noexcept
+{
+   const bool negative = !t.empty() && t.front() == '-';
+   const std::string_view digits = negative ? t.substr( 1 ) : t;
+   if( digits.empty() || digits.size() > 18 || ( digits.front() == '0' && ( digits.size() > 1 || negative ) ) ) {
+      return false;
+   }
+   std::int64_t v = 0;
+   for( const char c : digits ) {
+      if( !is_digit( c ) ) {
+         return false;
+      }
+      v = v * 10 + ( c - '0' );
+   }
+   out = negative ? -v : v;
+   return true;
+}
 
 mapped map_cell( std::string_view t, rule r ) noexcept
 {
@@ -170,6 +192,10 @@ mapped map_cell( std::string_view t, rule r ) noexcept
       return { cell::kind::text, t };
    }
    if( starts_like_number ) {
+      std::int64_t i = 0;
+      if( ( r == rule::integer || r == rule::boolean ) && canonical_integer( t, i ) ) {
+         return { cell::kind::integer, t, false, i };
+      }
       if( r == rule::real && std::memchr( t.data(), ',', t.size() ) != nullptr && interpret( t, value_kind::real ).comma_decimal ) {
          return { cell::kind::text, t, true };
       }
@@ -203,6 +229,7 @@ value map_value( std::string_view t, rule r, bool empty_is_text )
          return value::integer( 0 );
       case cell::kind::one:
          return value::integer( 1 );
+      case cell::kind::integer:   // bound as text, like the reference (experiment columns are few)
       case cell::kind::text:
          break;
    }
@@ -597,7 +624,8 @@ private:
       const mapped m = map_cell( t, r );
       cell c;
       c.k = m.k;
-      if( m.k == cell::kind::text ) {
+      c.i = m.i;
+      if( m.k == cell::kind::text || m.k == cell::kind::integer ) {
          c.offset = m_rows.arena.size();
          c.size = std::uint32_t( m.text.size() );
          m_rows.arena.append( m.text.data(), m.text.size() );

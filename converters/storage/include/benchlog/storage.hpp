@@ -65,10 +65,22 @@ struct column_info {
    std::string declared_type;   // as the back end reports it (SQLite: PRAGMA table_info's type)
 };
 
+// A value for statement::bind_values(); text is not copied.
+struct bound_value {
+   enum class kind : std::uint8_t { null, integer, real, text };
+   kind k = kind::null;
+   std::int64_t i = 0;
+   double r = 0.0;
+   std::string_view s;
+};
+
 // A prepared statement. Parameters are numbered from 1, result columns from 0.
 class statement {
 public:
    virtual ~statement() = default;
+   // Binds values[0], values[1], ... to parameters first, first + 1, ...: the writer
+   // binds a row (or a batch of rows) with one call. The default calls bind_* for each.
+   virtual void bind_values( int first, const bound_value* values, std::size_t count );
    // Text is not copied: it must stay valid until step() returns.
    virtual void bind_null( int index ) = 0;
    virtual void bind_int( int index, std::int64_t value ) = 0;
