@@ -469,10 +469,18 @@ void BM_benchlog_merge_in_process( benchmark::State& state )
    state.SetBytesProcessed( std::int64_t( state.iterations() ) * std::int64_t( fs::file_size( log ) ) );
 }
 
+// Eight logs with one and two parser threads (plus the writer). With the database
+// on tmpfs (second argument 1) the commits cost no disk flush, which shows the
+// cores at work; on disk, each log's commit waits for fdatasync.
 void BM_many_logs( benchmark::State& state )
 {
    const auto& logs = eight_logs();
-   const fs::path db = work_dir() / "many.db";
+   const bool memory = state.range( 1 ) != 0;
+   if( memory && !fs::is_directory( "/dev/shm" ) ) {
+      state.SkipWithError( "no /dev/shm" );
+      return;
+   }
+   const fs::path db = memory ? fs::path( "/dev/shm" ) / ( "benchlog-many-" + std::to_string( ::getpid() ) + ".db" ) : work_dir() / "many.db";
    const std::string jobs = std::to_string( state.range( 0 ) );
    for( auto _ : state ) {
       state.PauseTiming();
@@ -489,15 +497,16 @@ void BM_many_logs( benchmark::State& state )
       }
       state.SetIterationTime( r.seconds );
       state.counters[ "cores_used" ] = r.cpu_seconds / r.seconds;
-      record( "8 logs, -j " + jobs, r.seconds, r.cpu_seconds );
+      record( "8 logs, -j " + jobs + ( memory ? ", tmpfs" : "" ), r.seconds, r.cpu_seconds );
    }
+   remove_db( db );
 }
 
 BENCHMARK( BM_bare_insert )->UseManualTime()->Unit( benchmark::kMillisecond )->Iterations( 5 );
 BENCHMARK( BM_benchlog_merge )->UseManualTime()->Unit( benchmark::kMillisecond )->Iterations( 5 );
 BENCHMARK( BM_benchlog_merge_in_process )->UseManualTime()->Unit( benchmark::kMillisecond )->Iterations( 3 );
 BENCHMARK( BM_reference )->UseManualTime()->Unit( benchmark::kMillisecond )->Iterations( 2 );
-BENCHMARK( BM_many_logs )->Arg( 1 )->Arg( 2 )->UseManualTime()->Unit( benchmark::kMillisecond )->Iterations( 3 );
+BENCHMARK( BM_many_logs )->Args( { 1, 0 } )->Args( { 2, 0 } )->Args( { 1, 1 } )->Args( { 2, 1 } )->UseManualTime()->Unit( benchmark::kMillisecond )->Iterations( 3 );
 
 // Through /usr/bin/time: a child spawned by this (large) process would report
 // this process's resident set, which Linux carries over into the child at exec.
@@ -535,8 +544,12 @@ void summary()
    if( r.count( "bare insert" ) && r.count( "benchlog" ) ) {
       std::printf( "benchlog / bare insert:   %.2fx wall              (target: at most 1.5x)\n", r[ "benchlog" ].seconds / r[ "bare insert" ].seconds );
    }
-   if( r.count( "8 logs, -j 1" ) && r.count( "8 logs, -j 2" ) ) {
-      std::printf( "8 logs, -j 1 / -j 2:      %.2fx wall; cores used with -j 2: %.2f\n", r[ "8 logs, -j 1" ].seconds / r[ "8 logs, -j 2" ].seconds, r[ "8 logs, -j 2" ].cpu / r[ "8 logs, -j 2" ].seconds );
+   for( const char* where : { "", ", tmpfs" } ) {
+      const std::string one = std::string( "8 logs, -j 1" ) + where;
+      const std::string two = std::string( "8 logs, -j 2" ) + where;
+      if( r.count( one ) && r.count( two ) ) {
+         std::printf( "%-25s %.2fx wall; cores used (cpu/wall): %.2f with -j 1, %.2f with -j 2\n", ( one + " / -j 2:" ).c_str(), r[ one ].seconds / r[ two ].seconds, r[ one ].cpu / r[ one ].seconds, r[ two ].cpu / r[ two ].seconds );
+      }
    }
    if( std::getenv( "BENCHLOG_MERGE_SKIP_RSS" ) == nullptr ) {
       const long small = peak_rss_kib( log_20mb() );
