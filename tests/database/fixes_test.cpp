@@ -226,6 +226,13 @@ TEST( fixes, hostile_names_change_nothing_but_their_quoted_column )
       EXPECT_EQ( experiments.columns.size(), 15u );
       EXPECT_EQ( d.scalar( "SELECT count(*) FROM sqlite_master WHERE sql LIKE '%CHECK%'" ), 0 );
    }
+   // As a run property the second name cannot even be declared (';' starts the rows):
+   // the log is invalid and rejected, the database stays as it was.
+   const std::string before = read_file( db );
+   std::string drop = replace( two_planners(), "6 properties for each run\ngraph states INTEGER\n", "7 properties for each run\ntime REAL); DROP TABLE experiments; --\ngraph states INTEGER\n" );
+   const process_result refused = merge_text( dir, "drop.log", replace( drop, "Experiment base", "Experiment drop" ), db );
+   EXPECT_EQ( refused.status, 1 ) << refused.err;
+   EXPECT_EQ( read_file( db ), before );
    // A later, ordinary log still merges (the reference's CHECK(0) column would refuse every row).
    const process_result again = merge( { "-d", db.string(), ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() } );
    ASSERT_EQ( again.status, 0 ) << again.err;

@@ -2,8 +2,6 @@
 // threads (bounded), the writer takes the logs in the order given, one
 // transaction each (spec/database.md, "Merging").
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <ctime>
 #include <map>
 #include <thread>

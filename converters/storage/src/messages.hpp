@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <deque>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -109,7 +108,6 @@ struct planner_end_message {};
 struct end_message {
    validation_report report;
    bool parsed = false;
-   std::uint64_t progress_duplicates_hint = 0;
 };
 
 using message = std::variant< hash_message, experiment_message, planner_message, progress_message, rows_message, planner_end_message, end_message >;
@@ -160,11 +158,6 @@ public:
       std::lock_guard< std::mutex > lock( m_mutex );
       m_cancelled = true;
       m_space.notify_all();
-   }
-   bool is_cancelled()
-   {
-      std::lock_guard< std::mutex > lock( m_mutex );
-      return m_cancelled;
    }
    // Row buffers go back to the parser, so that their memory is reused, not refaulted.
    void recycle( rows_message&& rows )

@@ -12,7 +12,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <set>
 #include <utility>
 
 #include "benchlog/parser.hpp"
