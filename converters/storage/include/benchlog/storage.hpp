@@ -13,10 +13,15 @@
 //    takes the locks it needs, see find_or_insert() and add_column()).
 //  - prepare(sql): the writer's SQL uses only what SQLite and PostgreSQL share:
 //    identifiers quoted with quote_identifier(), parameters written as
-//    placeholder(i), `INSERT ... ON CONFLICT DO NOTHING`, no RETURNING.
+//    placeholder(i), `INSERT ... ON CONFLICT DO NOTHING`, multi-row
+//    `VALUES (...), (...)` (at most 64 rows, 2000 parameters), no RETURNING.
 //  - Values are bound, never spliced. Numbers of a log are bound as text, so
 //    that the column's type converts them as the reference's inserts do
-//    (SQLite: column affinity; PostgreSQL: the type's input function).
+//    (SQLite: column affinity; PostgreSQL: the type's input function); only
+//    booleans fixed to 0/1, ids, and integers in canonical form ("0", "-12")
+//    for columns whose declared type has an affinity are bound as integers
+//    (the same stored value, without the conversion). Rows go through
+//    statement::bind_values(), one call per row or batch.
 //  - Ids are explicit: the writer asks next_id() for every new row and inserts
 //    the id itself, so a back end may hand out ids in batches (sequences).
 //  - Statements stay valid until the back end is destroyed; the writer caches them
