@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <ctime>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "benchlog/storage.hpp"
@@ -84,10 +85,19 @@ public:
       try {
          while( in.pop( m ) ) {
             if( auto* h = std::get_if< hash_message >( &m ) ) {
+               // First (then nothing is parsed for a duplicate) or after the rows.
                r.sha256 = h->sha256;
                m_size = h->size;
-               if( !m_options.allow_duplicates && !r.sha256.empty() && known( r.sha256 ) ) {
+               if( !m_skip && !m_options.allow_duplicates && !r.sha256.empty() && known( r.sha256 ) ) {
+                  if( m_in_transaction ) {
+                     m_db.rollback();
+                     m_in_transaction = false;
+                  }
                   r.outcome = log_outcome::duplicate;
+                  r.runs = 0;
+                  r.progress_rows = 0;
+                  r.progress_duplicates = 0;
+                  r.experiment_id = 0;
                   m_skip = true;
                   in.cancel();
                }
@@ -522,6 +532,19 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
    }
    const auto display = [ & ]( std::size_t k ) { return files[ k ] == "-" ? std::string( "<stdin>" ) : files[ k ]; };
 
+   // Logs of a name merged before are hashed before they are parsed, so that a
+   // second `merge *.log` skips them at once; others are hashed while parsing.
+   std::set< std::string > merged_names;
+   try {
+      auto names = db.prepare( "SELECT \"file\" FROM \"benchlog_logs\"" );
+      while( names->step() ) {
+         merged_names.insert( names->column_text( 0 ) );
+      }
+   }
+   catch( const database_error& ) {
+      // No benchlog_logs: nothing merged before.
+   }
+
    // Parsers claim logs in order, at most `jobs` ahead of the writer, so that
    // memory stays bounded however many logs there are.
    std::mutex schedule;
@@ -542,7 +565,7 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
                }
                k = next++;
             }
-            read_log( files[ k ], display( k ), *channels[ k ] );
+            read_log( files[ k ], display( k ), merged_names.count( display( k ) ) > 0, *channels[ k ] );
          }
       } );
    }

@@ -190,8 +190,10 @@ private:
    bool m_cancelled = false;
 };
 
-// Parses and validates one log on the calling thread and sends it down `out`
-// (always ending with an end_message, unless cancelled).
-void read_log( const std::string& path, const std::string& display_name, channel& out );
+// Parses and validates one log on the calling thread and sends it down `out`,
+// always ending with an end_message. The hash_message comes first when the log is
+// read from standard input or `hash_first` (a log of that name was merged before:
+// likely the same, skipped without parsing it), else last, computed while parsing.
+void read_log( const std::string& path, const std::string& display_name, bool hash_first, channel& out );
 
 }  // namespace benchlog::storage::detail

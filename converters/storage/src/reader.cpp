@@ -386,7 +386,9 @@ constexpr std::size_t cell_limit = 32768;
 
 class log_reader : public handler {
 public:
-   explicit log_reader( channel& out ) : m_out( out )
+   // With `hash`, the log's bytes are hashed as the parser goes past them and the
+   // hash is sent at the end (the log was not hashed before parsing).
+   log_reader( channel& out, sha256* hash ) : m_out( out ), m_hash( hash )
    {
       m_rows.arena.reserve( arena_limit + ( 64u << 10 ) );
       m_rows.cells.reserve( cell_limit + 4096 );
@@ -466,6 +468,18 @@ public:
    {
       flush();
       m_out.push( planner_end_message{}, 64 );
+   }
+
+   void on_end( const layout& /*lines*/ ) override
+   {
+      flush();
+      if( m_hash != nullptr ) {
+         hash_upto( m_input.size() );
+         hash_message h;
+         h.sha256 = m_hash->finish_hex();
+         h.size = m_input.size();
+         m_out.push( std::move( h ), 128 );
+      }
    }
 
    void finish()
@@ -641,12 +655,23 @@ private:
       if( m_rows.arena.size() >= arena_limit || m_rows.cells.size() >= cell_limit ) {
          flush();
       }
-      if( m_release && byte > m_released + ( 8u << 20 ) ) {
-         // Keep the resident set flat: the rows behind are copied already.
-         const std::size_t upto = ( byte - ( 1u << 20 ) ) / m_page * m_page;
-         ::madvise( const_cast< char* >( m_input.data() ) + m_released, upto - m_released, MADV_DONTNEED );
-         m_released = upto;
+      if( m_hash != nullptr && byte > m_hashed + ( 4u << 20 ) ) {
+         hash_upto( byte );
       }
+      if( m_release && byte > m_released + ( 8u << 20 ) ) {
+         // Keep the resident set flat: the rows behind are copied (and hashed) already.
+         const std::size_t upto = std::min( m_hash != nullptr ? m_hashed : byte, byte - ( 1u << 20 ) ) / m_page * m_page;
+         if( upto > m_released ) {
+            ::madvise( const_cast< char* >( m_input.data() ) + m_released, upto - m_released, MADV_DONTNEED );
+            m_released = upto;
+         }
+      }
+   }
+
+   void hash_upto( std::size_t byte )
+   {
+      m_hash->update( m_input.data() + m_hashed, byte - m_hashed );
+      m_hashed = byte;
    }
 
    void flush()
@@ -674,6 +699,8 @@ private:
    }
 
    channel& m_out;
+   sha256* m_hash;
+   std::size_t m_hashed = 0;
    std::string_view m_input;
    bool m_release = false;
    std::size_t m_released = 0;
@@ -759,24 +786,30 @@ bool spool_stdin( spooled_stdin& spool, hash_message& out )
 
 }  // namespace
 
-void read_log( const std::string& path, const std::string& display_name, channel& out )
+void read_log( const std::string& path, const std::string& display_name, bool hash_first, channel& out )
 {
    try {
       spooled_stdin spool;
-      hash_message hash;
       std::string source = path;
+      sha256 incremental;
+      bool hashed = false;
       if( path == "-" ) {
+         hash_message hash;
          if( spool_stdin( spool, hash ) ) {
             source = spool.path;
          }
+         out.push( std::move( hash ), 128 );
+         hashed = true;
       }
-      else {
+      else if( hash_first ) {
+         hash_message hash;
          hash_file( path, hash );
+         out.push( std::move( hash ), 128 );
+         hashed = true;
       }
-      out.push( hash_message( hash ), 128 );
 
       validator check( display_name );
-      log_reader reader( out );
+      log_reader reader( out, hashed ? nullptr : &incremental );
       tee_handler both( { &check, &reader } );
       const parse_result parsed = parse_file( source, both );
       reader.finish();
