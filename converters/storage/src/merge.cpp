@@ -523,7 +523,9 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
    if( n == 0 ) {
       return summary;
    }
-   unsigned jobs = options.jobs != 0 ? options.jobs : std::max( 1u, std::thread::hardware_concurrency() );
+   // By default one parser per core besides the writer's: the writer is the
+   // slower side, more parsers would only take its core.
+   unsigned jobs = options.jobs != 0 ? options.jobs : std::max( 2u, std::thread::hardware_concurrency() ) - 1;
    jobs = unsigned( std::min< std::size_t >( jobs, n ) );
 
    std::vector< std::unique_ptr< channel > > channels;

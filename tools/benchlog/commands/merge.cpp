@@ -127,7 +127,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    app.add_flag( "--views", views, "recreate the views bestPlannerConfigsPerExperiment and bestPlannerConfigs (done after every merge anyway)" );
    app.add_option( "--mysql", mysql, "also write the database as a MySQL dump to FILE (ompl_benchmark_statistics -m)" );
    app.add_flag( "--allow-duplicates", allow_duplicates, "merge a log even if the same content was merged before" );
-   app.add_option( "-j,--jobs", jobs, "parser threads (default: one per core)" )->check( CLI::Range( 1u, 256u ) );
+   app.add_option( "-j,--jobs", jobs, "parser threads besides the writer (default: one per core but the writer's)" )->check( CLI::Range( 1u, 256u ) );
    app.add_flag( "-q,--quiet", quiet, "print errors only: no summary, notes, warnings or progress" );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;

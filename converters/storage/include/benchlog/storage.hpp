@@ -154,7 +154,7 @@ std::string safe_type( std::string_view type_word );
 
 struct merge_options {
    bool allow_duplicates = false;   // merge a log whose content hash is already recorded
-   unsigned jobs = 0;               // parser threads; 0 = hardware concurrency
+   unsigned jobs = 0;               // parser threads; 0 = one per core besides the writer's (at least 1)
    bool views = true;               // recreate the views after merging (the reference always does)
    std::size_t queue_bytes = 4u << 20;   // per log: how far a parser may run ahead of the writer
 };
