@@ -6,6 +6,7 @@
 #include "benchlog/storage.hpp"
 
 #if defined( __x86_64__ ) && ( defined( __GNUC__ ) || defined( __clang__ ) )
+#include <cpuid.h>
 #include <immintrin.h>
 #define BENCHLOG_SHA_NI 1
 #endif
@@ -70,7 +71,7 @@ void blocks_portable( std::uint32_t* state, const std::uint8_t* p, std::size_t c
 #ifdef BENCHLOG_SHA_NI
 // The SHA extensions keep the state as two vectors ABEF and CDGH and do two
 // rounds per instruction; the message schedule takes four words at a time.
-__attribute__( ( target( "sha,sse4.1" ) ) ) void blocks_sha_ni( std::uint32_t* state, const std::uint8_t* p, std::size_t count ) noexcept
+__attribute__( ( target( "sha,sse4.1,ssse3" ) ) ) void blocks_sha_ni( std::uint32_t* state, const std::uint8_t* p, std::size_t count ) noexcept
 {
    const __m128i byte_swap = _mm_set_epi64x( 0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL );
    __m128i dcba = _mm_loadu_si128( reinterpret_cast< const __m128i* >( state ) );
@@ -116,9 +117,19 @@ __attribute__( ( target( "sha,sse4.1" ) ) ) void blocks_sha_ni( std::uint32_t* s
    _mm_storeu_si128( reinterpret_cast< __m128i* >( state + 4 ), hgfe );
 }
 
+// CPUID: leaf 7 EBX bit 29 (SHA), leaf 1 ECX bit 19 (SSE4.1), SSSE3 (bit 9) for the byte shuffle.
 bool have_sha_ni() noexcept
 {
-   static const bool yes = __builtin_cpu_supports( "sha" ) && __builtin_cpu_supports( "sse4.1" );
+   static const bool yes = [] {
+      unsigned a = 0, b = 0, c = 0, d = 0;
+      if( __get_cpuid( 1, &a, &b, &c, &d ) == 0 || ( c & ( 1u << 19 ) ) == 0 || ( c & ( 1u << 9 ) ) == 0 ) {
+         return false;
+      }
+      if( __get_cpuid_count( 7, 0, &a, &b, &c, &d ) == 0 ) {
+         return false;
+      }
+      return ( b & ( 1u << 29 ) ) != 0;
+   }();
    return yes;
 }
 #endif
