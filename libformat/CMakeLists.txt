@@ -1,5 +1,6 @@
 # benchlog::format: grammar, data model, streaming parser, validator, writer.
 add_library(benchlog_format
+  src/columns.cpp
   src/diagnostic.cpp
   src/dialect.cpp
   src/document.cpp

@@ -1,5 +1,6 @@
 // The semantic rules of spec/format.md section 4, checked over parser events.
 #include "benchlog/validator.hpp"
+#include "benchlog/columns.hpp"
 #include "benchlog/value.hpp"
 
 #include <algorithm>
@@ -154,38 +155,6 @@ std::string readable_message( std::string_view text )
 bool has_control( std::string_view t ) noexcept
 {
    return std::any_of( t.begin(), t.end(), []( char c ) { const auto u = static_cast< unsigned char >( c ); return ( u < 0x20 && c != '\t' ) || u == 0x7f; } );
-}
-
-// The column a run or progress property becomes in the reference database.
-std::string run_column_name( const std::string& name )
-{
-   std::string out;
-   bool pending = false;
-   for( char c : name ) {
-      if( c == ' ' || c == '\t' ) {
-         pending = !out.empty();
-         continue;
-      }
-      if( pending ) {
-         out += '_';
-         pending = false;
-      }
-      out += c;
-   }
-   return out;
-}
-
-// The column an experiment property becomes: words run together, '-' -> '_'.
-std::string experiment_column_name( const std::string& name )
-{
-   std::string out;
-   for( char c : name ) {
-      if( c == ' ' || c == '\t' ) {
-         continue;
-      }
-      out += c == '-' ? '_' : c;
-   }
-   return out;
 }
 
 // True when the reference's unquoted "ALTER TABLE ... ADD <name> <type>" fails on it.

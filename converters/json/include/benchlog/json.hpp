@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "benchlog/columns.hpp"   // run_column_name, experiment_column_name
 #include "benchlog/diagnostic.hpp"
 #include "benchlog/model.hpp"
 #include "benchlog/parser.hpp"
@@ -84,12 +85,5 @@ namespace benchlog {
 // Sends a document to a handler as the parser would have (positions as stored,
 // cells as views into the document); on_begin gets an empty input.
 void replay( const document& doc, handler& h, const std::string& name = "-" );
-
-// The column a run or progress property becomes in the database of
-// ompl_benchmark_statistics: words joined by '_' ("solution length" -> "solution_length").
-std::string run_column_name( std::string_view name );
-// The column an experiment property becomes: words run together, '-' -> '_'
-// ("wall height" -> "wallheight", "n - k" -> "n_k").
-std::string experiment_column_name( std::string_view name );
 
 }  // namespace benchlog
