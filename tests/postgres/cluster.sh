@@ -49,7 +49,8 @@ case "$command" in
       exit 1
     }
     # Settings only a throwaway cluster may have (fsync off); the rest is default.
-    settings="-k $dir -c listen_addresses= -p 5432 -c fsync=off -c full_page_writes=off -c max_connections=60"
+    # Commit timestamps give the tests the order in which concurrent merges committed.
+    settings="-k $dir -c listen_addresses= -p 5432 -c fsync=off -c full_page_writes=off -c max_connections=60 -c track_commit_timestamp=on"
     for s in "$@"; do settings="$settings -c $s"; done
     as_owner "$bin/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 -o "$settings" start >/dev/null || {
       cat "$dir/server.log" >&2

@@ -440,4 +440,28 @@ inline std::int64_t scalar( const std::string& uri, const std::string& sql )
    return v;
 }
 
+// The first column of every row, as text.
+inline std::vector< std::string > column( const std::string& uri, const std::string& sql )
+{
+   std::vector< std::string > out;
+   PGconn* c = PQconnectdb( uri.c_str() );
+   if( PQstatus( c ) == CONNECTION_OK ) {
+      PGresult* r = PQexec( c, sql.c_str() );
+      if( PQresultStatus( r ) == PGRES_TUPLES_OK ) {
+         for( int i = 0; i < PQntuples( r ); ++i ) {
+            out.emplace_back( PQgetvalue( r, i, 0 ) );
+         }
+      }
+      else {
+         ADD_FAILURE() << PQerrorMessage( c ) << " in " << sql;
+      }
+      PQclear( r );
+   }
+   else {
+      ADD_FAILURE() << PQerrorMessage( c );
+   }
+   PQfinish( c );
+   return out;
+}
+
 }  // namespace benchlog::test::pg

@@ -2,6 +2,7 @@
 // cluster, tests/postgres/cluster.sh): the same database as the SQLite path,
 // concurrent writers, a killed writer, a restarted server, a refused connection.
 #include <chrono>
+#include <iterator>
 #include <set>
 #include <thread>
 
@@ -103,17 +104,19 @@ TEST( Postgres, HostileNamesAndValues )
 }
 
 // Eight processes merge overlapping sets of the logs at once: every log is there
-// exactly once, planner configurations are not duplicated, and the export is the
-// SQLite merge's database as a set of experiments, planners and runs.
-// Disabled: failed once in a clean run (the runs exported after eight concurrent writers differed
-// from a sequential SQLite merge as a set); open in issue 9 until the cause is found.
-TEST( Postgres, DISABLED_EightConcurrentWritersOverlapping )
+// exactly once, planner configurations are not duplicated, and the export is, as a
+// set of experiments, planners and runs, the database one SQLite merge of the logs
+// builds in the order the writers committed them. The order matters and is not
+// known in advance: the first log with a column gives it its spelling and declared
+// type, and so the storage class of later values (ompl-1.1-untyped-expprops.log
+// declares num_obstacles without a type, the others INTEGER). The test cluster
+// records commit timestamps (cluster.sh), which give that order.
+TEST( Postgres, EightConcurrentWritersOverlapping )
 {
    BENCHLOG_NEED_POSTGRES();
    const auto logs = fixture_logs();
    const auto dir = scratch( "concurrent" );
    const std::string uri = cluster::shared().create_database( "concurrent" );
-   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) ).code, 0 );
 
    std::set< std::string > covered;
    std::vector< pid_t > writers;
@@ -140,22 +143,29 @@ TEST( Postgres, DISABLED_EightConcurrentWritersOverlapping )
    EXPECT_EQ( scalar( uri, "SELECT count(*) - count(DISTINCT (name, settings)) FROM \"plannerConfigs\"" ), 0 );
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM \"plannerConfigs\" p WHERE NOT EXISTS (SELECT 1 FROM benchlog_planner_uses u WHERE u.plannerid = p.id)" ), 0 );
 
+   const auto order = column( uri, "SELECT file FROM benchlog_logs ORDER BY pg_xact_commit_timestamp(xmin), hash" );
+   ASSERT_EQ( std::set< std::string >( order.begin(), order.end() ), covered );
+   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, order ) ).code, 0 );
    ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).code, 0 );
    const auto expected = runs_as_set( dir / "sqlite.db" );
    const auto actual = runs_as_set( dir / "export.db" );
    ASSERT_EQ( expected.size(), actual.size() );
-   EXPECT_TRUE( expected == actual );
+   std::vector< std::string > missing;
+   std::vector< std::string > extra;
+   std::set_difference( expected.begin(), expected.end(), actual.begin(), actual.end(), std::back_inserter( missing ) );
+   std::set_difference( actual.begin(), actual.end(), expected.begin(), expected.end(), std::back_inserter( extra ) );
+   EXPECT_TRUE( missing.empty() && extra.empty() ) << missing.size() << " runs differ; the first expected one:\n"
+                                                   << ( missing.empty() ? "" : missing.front() ) << "\nthe first exported one:\n"
+                                                   << ( extra.empty() ? "" : extra.front() );
    sqlite_file a( dir / "sqlite.db" );
    sqlite_file b( dir / "export.db" );
    for( const std::string table : { "experiments", "runs", "progress" } ) {
-      auto ca = a.column_names( table );
-      auto cb = b.column_names( table );
-      std::sort( ca.begin(), ca.end() );
-      std::sort( cb.begin(), cb.end() );
-      EXPECT_EQ( ca, cb ) << table;
+      // Names and declared types; the order of the columns follows the commits too.
+      const auto info = "SELECT name, type FROM pragma_table_info('" + table + "') ORDER BY cid";
+      EXPECT_EQ( a.rows( info ), b.rows( info ) ) << table;
    }
-   EXPECT_EQ( a.rows( "SELECT count(*) FROM plannerConfigs" ), b.rows( "SELECT count(*) FROM plannerConfigs" ) );
    EXPECT_EQ( a.rows( "SELECT name, settings FROM plannerConfigs ORDER BY 1, 2" ), b.rows( "SELECT name, settings FROM plannerConfigs ORDER BY 1, 2" ) );
+   EXPECT_EQ( a.rows( "SELECT name, value, description FROM enums ORDER BY 1, 2" ), b.rows( "SELECT name, value, description FROM enums ORDER BY 1, 2" ) );
 }
 
 // A writer killed with SIGKILL while it sends a large log: that log is absent
