@@ -6,6 +6,7 @@
 #include <libpq-fe.h>
 #include <signal.h>
 #include <sqlite3.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -78,6 +79,17 @@ inline int wait_for( pid_t pid )
    int status = 0;
    while( ::waitpid( pid, &status, 0 ) < 0 ) {
    }
+   return WIFEXITED( status ) ? WEXITSTATUS( status ) : 128 + WTERMSIG( status );
+}
+
+// As wait_for(); also the peak resident memory of the process in KiB.
+inline int wait_for( pid_t pid, long& max_rss_kib )
+{
+   int status = 0;
+   struct rusage usage {};
+   while( ::wait4( pid, &status, 0, &usage ) < 0 ) {
+   }
+   max_rss_kib = usage.ru_maxrss;
    return WIFEXITED( status ) ? WEXITSTATUS( status ) : 128 + WTERMSIG( status );
 }
 
@@ -415,6 +427,28 @@ inline void write_big_log( const fs::path& path, const std::string& experiment, 
      << runs << " runs\n";
    for( std::size_t i = 0; i < runs; ++i ) {
       o << ( i % 3 != 0 ? "1" : "0" ) << "; 0." << ( i % 997 + 1 ) << "; " << i << ".25; " << i * 7 << "; \n";
+   }
+   o << ".\n";
+}
+
+// As write_big_log(), with `samples` progress samples per run (best cost, time).
+inline void write_progress_log( const fs::path& path, const std::string& experiment, std::size_t runs, std::size_t samples )
+{
+   std::ofstream o( path );
+   o << "OMPL version 1.6.0\nExperiment " << experiment << "\n0 experiment properties\nRunning on host\nStarting at 2024-01-01 00:00:00\n"
+     << "<<<|\nsetup\n|>>>\n<<<|\ncpu\n|>>>\n1 is the random seed\n5 seconds per run\n4096 MB per run\n"
+     << runs << " runs per planner\n1.0 seconds spent to collect the data\n0 enum types\n1 planners\ngeometric_RRTstar\n1 common properties\nrange = 0\n"
+     << "4 properties for each run\nbest cost REAL\niterations INTEGER\nsolved BOOLEAN\ntime REAL\n"
+     << runs << " runs\n";
+   for( std::size_t i = 0; i < runs; ++i ) {
+      o << 1.5 + double( i % 101 ) / 7 << "; " << i * 3 << "; " << ( i % 5 != 0 ? 1 : 0 ) << "; 0." << ( i * 37 ) % 100000 + 1 << "; \n";
+   }
+   o << "2 progress properties for each run\nbest cost REAL\ntime REAL\n" << runs << " runs\n";
+   for( std::size_t i = 0; i < runs; ++i ) {
+      for( std::size_t s = 0; s < samples; ++s ) {
+         o << 2.0 - double( s ) / 10 << ',' << 0.05 * double( s + 1 ) << ",;";
+      }
+      o << '\n';
    }
    o << ".\n";
 }

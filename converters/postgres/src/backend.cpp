@@ -10,6 +10,7 @@
 
 #include "benchlog/value.hpp"
 #include "detail.hpp"
+#include "spool.hpp"
 
 namespace benchlog::postgres {
 
@@ -354,10 +355,13 @@ struct backend::state {
    struct copy_group {
       storage::table table;
       std::vector< std::string > columns;   // as the writer named them
-      std::string data;
+      spool data;
    };
    std::vector< copy_group > copies;
+   // Progress samples of the current run (a run's samples come together): a second
+   // one at the same time is dropped.
    std::unordered_set< progress_key, progress_key_hash > progress_seen;
+   std::int64_t progress_run = 0;
    std::optional< pending > logs_insert;
 
    void clear_log()
@@ -376,6 +380,7 @@ struct backend::state {
       statements.clear();
       copies.clear();
       progress_seen.clear();
+      progress_run = 0;
       logs_insert.reset();
    }
 
@@ -625,10 +630,10 @@ struct backend::state {
          copy( command + ") FROM STDIN", g.data );
       }
       if( !uses.empty() ) {
-         std::string data;
+         spool data;
          for( const auto& u : uses ) {
             const auto m = moved.find( u.planner );
-            data += std::to_string( u.experiment ) + '\t' + std::to_string( u.position ) + '\t' + std::to_string( m == moved.end() ? u.planner : m->second ) + '\n';
+            data.text() += std::to_string( u.experiment ) + '\t' + std::to_string( u.position ) + '\t' + std::to_string( m == moved.end() ? u.planner : m->second ) + '\n';
          }
          copy( "COPY \"benchlog_planner_uses\" (\"experimentid\", \"position\", \"plannerid\") FROM STDIN", data );
       }
@@ -669,17 +674,13 @@ struct backend::state {
       }
    }
 
-   void copy( const std::string& command, const std::string& data )
+   void copy( const std::string& command, const spool& data )
    {
       {
          result r( PQexec( pg(), command.c_str() ) );
          detail::check( pg(), r, PGRES_COPY_IN, "while running: " + command );
       }
-      constexpr std::size_t chunk = 1u << 20;
-      bool ok = true;
-      for( std::size_t at = 0; ok && at < data.size(); at += chunk ) {
-         ok = PQputCopyData( pg(), data.data() + at, int( std::min( chunk, data.size() - at ) ) ) == 1;
-      }
+      const bool ok = data.replay( [ & ]( const char* bytes, std::size_t size ) { return PQputCopyData( pg(), bytes, int( size ) ) == 1; } );
       PQputCopyEnd( pg(), ok ? nullptr : "benchlog: sending failed" );
       result failed;
       while( PGresult* r = PQgetResult( pg() ) ) {
@@ -863,11 +864,16 @@ public:
          m_group = m_state.copies.size() - 1;
          m_generation = m_state.generation;
       }
-      std::string& out = m_state.copies[ m_group ].data;
+      spool& data = m_state.copies[ m_group ].data;
+      std::string& out = data.text();
       m_affected = 0;
       for( std::size_t r = 0; r < m_a.rows; ++r ) {
          const slot* row = m_slots.data() + r * width;
          if( m_dedup && row[ m_runid ].k == slot::kind::integer ) {
+            if( row[ m_runid ].i != m_state.progress_run ) {
+               m_state.progress_seen.clear();
+               m_state.progress_run = row[ m_runid ].i;
+            }
             if( const auto t = time_key( row[ m_time ] ) ) {
                if( !m_state.progress_seen.insert( progress_key{ row[ m_runid ].i, *t } ).second ) {
                   continue;
@@ -881,6 +887,7 @@ public:
             append_copy_value( out, row[ i ], m_kinds[ i ] );
          }
          out += '\n';
+         data.row_done();
          ++m_affected;
       }
       return false;
