@@ -1,0 +1,553 @@
+// I/O faults injected under benchlog's own SQLite connections (fault_vfs.hpp): the
+// k-th write, sync, truncate, read or delete of a merge or a migration fails, for
+// every k the operation reaches (a dense sample where there are many). After each
+// fault the files are reopened without faults: PRAGMA integrity_check is ok and the
+// database is exactly as before or holds the whole log (or, for migrate, finishes
+// to the same result), the API reported the failure as an error (no other
+// exception, no crash), and the next faultless merge or migration succeeds.
+#include <gtest/gtest.h>
+
+#include <sqlite3.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "benchlog/migrate.hpp"
+#include "benchlog/sqlite.hpp"
+#include "benchlog/storage.hpp"
+#include "fault_vfs.hpp"
+#include "test_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using benchlog::test::fault_counts;
+using benchlog::test::fault_op;
+using benchlog::test::fault_plan;
+
+class temp_dir {
+public:
+   temp_dir()
+   {
+      // In memory when possible: every commit syncs.
+      const fs::path base = fs::is_directory( "/dev/shm" ) ? fs::path( "/dev/shm" ) : fs::temp_directory_path();
+      std::string pattern = ( base / "benchlog-vfs-faults-XXXXXX" ).string();
+      if( ::mkdtemp( pattern.data() ) == nullptr ) {
+         throw std::runtime_error( "mkdtemp failed" );
+      }
+      m_path = pattern;
+   }
+   ~temp_dir()
+   {
+      std::error_code ec;
+      fs::remove_all( m_path, ec );
+   }
+   temp_dir( const temp_dir& ) = delete;
+   temp_dir& operator=( const temp_dir& ) = delete;
+   fs::path operator/( const std::string& name ) const { return m_path / name; }
+
+private:
+   fs::path m_path;
+};
+
+std::string slurp( const fs::path& p )
+{
+   std::ifstream in( p, std::ios::binary );
+   std::ostringstream s;
+   s << in.rdbuf();
+   return s.str();
+}
+
+void write_file( const fs::path& p, const std::string& text )
+{
+   std::ofstream( p, std::ios::binary | std::ios::trunc ) << text;
+}
+
+// The database and whatever SQLite keeps beside it.
+const char* const side_files[] = { "", "-journal", "-wal", "-shm" };
+
+void remove_database( const fs::path& db )
+{
+   for( const char* suffix : side_files ) {
+      std::error_code ec;
+      fs::remove( db.string() + suffix, ec );
+   }
+}
+
+void copy_database( const fs::path& from, const fs::path& to )
+{
+   remove_database( to );
+   for( const char* suffix : side_files ) {
+      if( fs::exists( from.string() + suffix ) ) {
+         fs::copy_file( from.string() + suffix, to.string() + suffix );
+      }
+   }
+}
+
+// What "exactly as before" compares: integrity, the schema, and every row of every
+// table (the merge and migration timestamps left out), read through the real VFS
+// (the shim's counts stay those of the code under test). Opened read-write: the next
+// connection rolls a hot journal back or recovers the WAL, as any reader would.
+struct state {
+   bool exists = false;
+   std::string integrity;
+   std::string schema;                          // tables, indexes, user_version
+   std::string views;                           // the reference's two views
+   std::map< std::string, std::string > rows;   // table -> its rows as text
+   bool same_data( const state& o ) const { return exists == o.exists && schema == o.schema && rows == o.rows; }
+   bool operator==( const state& o ) const { return same_data( o ) && views == o.views; }
+};
+
+state read_state( const fs::path& db )
+{
+   state s;
+   s.exists = fs::exists( db );
+   if( !s.exists ) {
+      return s;
+   }
+   sqlite3* c = nullptr;
+   if( sqlite3_open_v2( db.c_str(), &c, SQLITE_OPEN_READWRITE, "unix" ) != SQLITE_OK ) {
+      s.integrity = std::string( "cannot open: " ) + sqlite3_errmsg( c );
+      sqlite3_close( c );
+      return s;
+   }
+   auto each = [ & ]( const std::string& sql, const std::function< void( sqlite3_stmt* ) >& f ) {
+      sqlite3_stmt* st = nullptr;
+      if( sqlite3_prepare_v2( c, sql.c_str(), -1, &st, nullptr ) != SQLITE_OK ) {
+         s.integrity += " [" + sql + ": " + sqlite3_errmsg( c ) + "]";
+         return;
+      }
+      while( sqlite3_step( st ) == SQLITE_ROW ) {
+         f( st );
+      }
+      sqlite3_finalize( st );
+   };
+   auto text = []( sqlite3_stmt* st, int i ) {
+      const auto* t = sqlite3_column_text( st, i );
+      return t == nullptr ? std::string( "NULL" ) : std::string( reinterpret_cast< const char* >( t ) );
+   };
+   each( "PRAGMA integrity_check", [ & ]( sqlite3_stmt* st ) { s.integrity += text( st, 0 ); } );
+   std::vector< std::string > tables;
+   each( "SELECT type, name, sql FROM sqlite_master ORDER BY type, name", [ & ]( sqlite3_stmt* st ) {
+      ( text( st, 0 ) == "view" ? s.views : s.schema ) += text( st, 0 ) + " " + text( st, 1 ) + ": " + text( st, 2 ) + "\n";
+      if( text( st, 0 ) == "table" ) {
+         tables.push_back( text( st, 1 ) );
+      }
+   } );
+   each( "PRAGMA user_version", [ & ]( sqlite3_stmt* st ) { s.schema += "user_version " + text( st, 0 ) + "\n"; } );
+   for( const auto& t : tables ) {
+      std::string& rows = s.rows[ t ];
+      each( "SELECT * FROM \"" + t + "\"", [ & ]( sqlite3_stmt* st ) {
+         for( int i = 0; i < sqlite3_column_count( st ); ++i ) {
+            const std::string column = sqlite3_column_name( st, i );
+            rows += column == "merged_at" || column == "applied_at" ? std::string( "-" ) : text( st, i );
+            rows += '|';
+         }
+         rows += '\n';
+      } );
+   }
+   sqlite3_close( c );
+   return s;
+}
+
+// The first line where two states differ, for failure messages.
+std::string first_difference( const state& a, const state& b )
+{
+   auto first_line = []( const std::string& x, const std::string& y ) {
+      const auto at = std::size_t( std::mismatch( x.begin(), x.end(), y.begin(), y.end() ).first - x.begin() );
+      const std::size_t from = x.rfind( '\n', at == 0 ? 0 : at - 1 );
+      const std::size_t start = from == std::string::npos ? 0 : from + 1;
+      return "'" + x.substr( start, 160 ) + "' vs '" + y.substr( start, 160 ) + "'";
+   };
+   if( a.schema != b.schema ) {
+      return "schema: " + first_line( a.schema, b.schema );
+   }
+   if( a.views != b.views ) {
+      return "views: " + first_line( a.views, b.views );
+   }
+   for( const auto& [ table, rows ] : a.rows ) {
+      const auto other = b.rows.find( table );
+      if( other == b.rows.end() ) {
+         return "table " + table + " missing";
+      }
+      if( rows != other->second ) {
+         return "table " + table + ": " + first_line( rows, other->second );
+      }
+   }
+   return a.rows.size() != b.rows.size() ? "a table more" : "none";
+}
+
+std::string describe( const state& s )
+{
+   std::string out = s.exists ? "integrity " + s.integrity + ";" : "no file";
+   for( const auto& [ table, rows ] : s.rows ) {
+      out += " " + table + ":" + std::to_string( std::count( rows.begin(), rows.end(), '\n' ) );
+   }
+   return out;
+}
+
+// How the code under test ended.
+struct outcome {
+   bool failed = false;       // it reported a failure (summary or database_error)
+   bool unexpected = false;   // an exception other than the documented ones escaped
+   bool merged = false;       // merge: the log's result is "merged"
+   bool duplicate = false;    // merge: already in the database
+   std::string message;
+};
+
+struct merge_setup {
+   int cache_pages = 0;   // PRAGMA cache_size for the writer's connection (0: SQLite's default)
+};
+
+// What `benchlog merge` does with one log (and `--views`), through the public API.
+outcome merge_one( const fs::path& db, const fs::path& log, const merge_setup& setup, bool views = false )
+{
+   outcome o;
+   try {
+      benchlog::sqlite::connection c( db.string() );
+      if( setup.cache_pages > 0 ) {
+         c.execute( "PRAGMA cache_size = " + std::to_string( setup.cache_pages ) );
+      }
+      benchlog::sqlite::backend b( c );
+      b.begin();
+      b.ensure_schema();
+      b.commit();
+      benchlog::storage::merge_options options;
+      options.jobs = 1;
+      const auto summary = benchlog::storage::merge_logs( b, { log.string() }, options );
+      o.failed = summary.database_failed;
+      o.message = summary.database_error;
+      o.merged = summary.logs.size() == 1 && summary.logs.front().outcome == benchlog::storage::log_outcome::merged;
+      o.duplicate = summary.logs.size() == 1 && summary.logs.front().outcome == benchlog::storage::log_outcome::duplicate;
+      if( views && !o.failed && !o.merged ) {
+         b.update_views();
+      }
+      if( !o.failed && !o.merged && !o.duplicate ) {
+         o.unexpected = true;
+         o.message = "the log was not merged and no database failure was reported";
+      }
+   }
+   catch( const benchlog::storage::database_error& e ) {
+      o.failed = true;
+      o.message = e.what();
+   }
+   catch( const std::exception& e ) {
+      o.unexpected = true;
+      o.message = e.what();
+   }
+   return o;
+}
+
+outcome migrate_one( const fs::path& db )
+{
+   outcome o;
+   try {
+      benchlog::migrate::migrate_file( db.string() );
+   }
+   catch( const benchlog::migrate::error& e ) {
+      o.failed = true;
+      o.message = e.what();
+   }
+   catch( const std::exception& e ) {
+      o.unexpected = true;
+      o.message = e.what();
+   }
+   return o;
+}
+
+struct fault_kind {
+   const char* name;
+   fault_op op;
+   int code;
+   bool sticky;
+};
+
+// The faults swept: a dead or full disk (sticky), a one-off error (transient).
+const fault_kind fault_kinds[] = {
+   { "write EIO, sticky", fault_op::write, SQLITE_IOERR_WRITE, true },
+   { "write EIO, once", fault_op::write, SQLITE_IOERR_WRITE, false },
+   { "write torn + SQLITE_FULL, sticky", fault_op::write, SQLITE_FULL, true },
+   { "fsync EIO, sticky", fault_op::sync, SQLITE_IOERR_FSYNC, true },
+   { "fsync EIO, once", fault_op::sync, SQLITE_IOERR_FSYNC, false },
+   { "truncate EIO, sticky", fault_op::truncate, SQLITE_IOERR_TRUNCATE, true },
+   { "read EIO, sticky", fault_op::read, SQLITE_IOERR_READ, true },
+   { "read EIO, once", fault_op::read, SQLITE_IOERR_READ, false },
+   { "short read (zero-filled), once", fault_op::read, SQLITE_IOERR_SHORT_READ, false },
+   { "delete EIO, sticky", fault_op::remove, SQLITE_IOERR_DELETE, true },
+   { "delete EIO, once", fault_op::remove, SQLITE_IOERR_DELETE, false },
+};
+
+// The fault points: every k up to n + 1 (one past the last call: no fault), or
+// `limit` points spread evenly over them.
+std::vector< std::uint64_t > fault_points( std::uint64_t n, std::uint64_t limit )
+{
+   std::vector< std::uint64_t > out;
+   const std::uint64_t step = n + 1 <= limit ? 1 : ( n + limit ) / limit;
+   for( std::uint64_t k = 1; k <= n + 1; k += step ) {
+      out.push_back( k );
+   }
+   if( out.back() != n + 1 ) {
+      out.push_back( n + 1 );
+   }
+   return out;
+}
+
+// Totals of a sweep, for the report and spec/robustness.md.
+struct tally {
+   int points = 0;
+   int reported = 0;          // the API reported a failure
+   int injected_silent = 0;   // a fault was injected but the merge succeeded (SQLite recovered)
+   int as_before = 0;
+   int whole = 0;
+   int stale_views = 0;       // the whole log, the views of before: their update failed after the log's commit
+};
+
+void print( const std::string& scenario, const std::string& kind, std::uint64_t calls, const tally& t, const char* unit = "calls" )
+{
+   std::cout << "[ vfs      ] " << scenario << ", " << kind << ": " << calls << " " << unit << ", " << t.points << " points, " << t.reported << " failures reported, "
+             << t.injected_silent << " recovered by SQLite, " << t.as_before << " as before, " << t.whole << " with the whole log";
+   if( t.stale_views > 0 ) {
+      std::cout << " (" << t.stale_views << " of them with the views not recreated)";
+   }
+   std::cout << "\n";
+}
+
+std::string big_log( std::size_t runs )
+{
+   std::string text = "Experiment spill\nRunning on faulthost\nStarting at 2026-12-13T03:00:00.000000\n<<<|\n|>>>\n"
+                      "5 seconds per run\n1 seconds spent to collect the data\n1 planners\ngeometric_RRT\n0 common properties\n"
+                      "3 properties for each run\nsolved BOOLEAN\ntime REAL\nmemory INTEGER\n" +
+                      std::to_string( runs ) + " runs\n";
+   for( std::size_t i = 0; i < runs; ++i ) {
+      text += std::to_string( i % 2 ) + "; 0." + std::to_string( 100000 + i ) + "; " + std::to_string( i * 7 ) + "; \n";
+   }
+   return text + ".\n";
+}
+
+enum class start { new_file, one_log, one_log_wal };
+
+struct scenario {
+   const char* name;
+   start from;
+   merge_setup setup;
+   bool big;                  // the spill log (pages written to the database before commit)
+   std::uint64_t max_points;  // per fault kind
+};
+
+void sweep_merge( const scenario& sc )
+{
+   benchlog::test::install_fault_vfs();
+   temp_dir dir;
+   const fs::path initial = dir / "initial.db";
+   const fs::path db = dir / "target.db";
+   const fs::path log = dir / "log.log";
+   if( sc.big ) {
+      write_file( log, big_log( 3000 ) );
+   }
+   else {
+      fs::copy_file( benchlog::test::fixtures_dir() / "valid" / "produce-default.log", log );
+   }
+   if( sc.from != start::new_file ) {
+      const fs::path good = benchlog::test::fixtures_dir() / "valid" / "ompl-1.6-two-planners.log";
+      ASSERT_TRUE( merge_one( initial, good, {} ).merged );
+      if( sc.from == start::one_log_wal ) {
+         sqlite3* c = nullptr;
+         ASSERT_EQ( sqlite3_open_v2( initial.c_str(), &c, SQLITE_OPEN_READWRITE, "unix" ), SQLITE_OK );
+         ASSERT_EQ( sqlite3_exec( c, "PRAGMA journal_mode = WAL", nullptr, nullptr, nullptr ), SQLITE_OK );
+         sqlite3_close( c );
+      }
+   }
+   // "As before": for a new file, also what a failure may leave of it: an empty
+   // file (opened, nothing written) or the layout without a log (the CLI commits
+   // the schema first, so that the file is a database even if no log merges).
+   std::vector< state > before{ read_state( initial ) };
+   if( sc.from == start::new_file ) {
+      write_file( db, "" );
+      before.push_back( read_state( db ) );
+      remove_database( db );
+      benchlog::sqlite::connection c( db.string() );
+      benchlog::sqlite::backend b( c );
+      b.begin();
+      b.ensure_schema();
+      b.commit();
+      before.push_back( read_state( db ) );
+   }
+
+   // The faultless merge: what "whole" is, and how many calls each operation gets.
+   copy_database( initial, db );
+   benchlog::test::arm_faults( {} );
+   const outcome clean = merge_one( db, log, sc.setup );
+   const fault_counts calls = benchlog::test::current_fault_counts();
+   benchlog::test::disarm_faults();
+   ASSERT_TRUE( clean.merged ) << clean.message;
+   const state whole = read_state( db );
+   ASSERT_EQ( whole.integrity, "ok" );
+   ASSERT_TRUE( std::find( before.begin(), before.end(), whole ) == before.end() );
+
+   auto check_point = [ & ]( const fault_plan& plan, const std::string& what, tally& t ) {
+      copy_database( initial, db );
+      benchlog::test::arm_faults( plan );
+      const outcome o = merge_one( db, log, sc.setup );
+      const fault_counts after_counts = benchlog::test::current_fault_counts();
+      benchlog::test::disarm_faults();
+      ++t.points;
+      const std::string where = std::string( sc.name ) + ", " + what + " at " + benchlog::test::format_fault_plan( plan );
+      ASSERT_FALSE( o.unexpected ) << where << ": " << o.message;
+      const state s = read_state( db );
+      ASSERT_EQ( s.integrity, "ok" ) << where;
+      if( o.failed ) {
+         ++t.reported;
+         ASSERT_FALSE( o.message.empty() ) << where << ": a failure without a message";
+      }
+      else if( after_counts.injected > 0 ) {
+         ++t.injected_silent;
+      }
+      if( std::find( before.begin(), before.end(), s ) != before.end() && !o.merged ) {
+         ++t.as_before;
+      }
+      else if( s == whole ) {
+         ++t.whole;
+      }
+      else if( o.failed && s.same_data( whole ) && std::any_of( before.begin(), before.end(), [ & ]( const state& b ) { return b.views == s.views; } ) ) {
+         // The log committed, then recreating the views (their own transaction) failed:
+         // reported, and the views are those of before until the next merge or --views.
+         ++t.whole;
+         ++t.stale_views;
+      }
+      else {
+         FAIL() << where << ": neither as before nor with the whole log (" << ( o.failed ? "failure reported: " + o.message : std::string( "success reported" ) ) << ")\n  before: " << describe( before.front() ) << "\n  whole:  " << describe( whole ) << "\n  now:    " << describe( s ) << "\n  differs from whole in " << first_difference( s, whole );
+      }
+      // Still usable: the next faultless merge (with --views: a log already merged
+      // adds nothing, so nothing else recreates the views) leaves the whole log.
+      const outcome again = merge_one( db, log, sc.setup, true );
+      ASSERT_FALSE( again.failed || again.unexpected ) << where << ": the next merge failed: " << again.message;
+      const state repaired = read_state( db );
+      ASSERT_TRUE( repaired == whole ) << where << ": the next merge did not leave the whole log: " << first_difference( repaired, whole );
+   };
+
+   for( const auto& kind : fault_kinds ) {
+      tally t;
+      for( const std::uint64_t k : fault_points( calls[ kind.op ], sc.max_points ) ) {
+         fault_plan plan;
+         plan.op = kind.op;
+         plan.nth = k;
+         plan.code = kind.code;
+         plan.sticky = kind.sticky;
+         check_point( plan, kind.name, t );
+         if( ::testing::Test::HasFatalFailure() ) {
+            return;
+         }
+      }
+      print( sc.name, kind.name, calls[ kind.op ], t );
+   }
+   // A full disk by bytes: the write that crosses the budget is torn.
+   tally t;
+   const std::uint64_t step = std::max< std::uint64_t >( 1, calls.bytes_written / sc.max_points );
+   for( std::uint64_t budget = 0; budget <= calls.bytes_written; budget += step ) {
+      fault_plan plan;
+      plan.write_budget = budget;
+      check_point( plan, "disk full after N bytes", t );
+      if( ::testing::Test::HasFatalFailure() ) {
+         return;
+      }
+   }
+   print( sc.name, "disk full after N bytes", calls.bytes_written, t, "bytes" );
+}
+
+}  // namespace
+
+TEST( vfs_faults, merge_into_a_new_database )
+{
+   sweep_merge( { "new database", start::new_file, {}, false, 150 } );
+}
+
+TEST( vfs_faults, merge_into_a_database_with_one_log )
+{
+   sweep_merge( { "database with one log", start::one_log, {}, false, 150 } );
+}
+
+TEST( vfs_faults, merge_into_a_database_in_wal_mode )
+{
+   sweep_merge( { "database with one log, WAL", start::one_log_wal, {}, false, 150 } );
+}
+
+// A small page cache: the transaction spills pages into the database file before
+// its commit, so a rollback has to restore them from the journal.
+TEST( vfs_faults, merge_with_cache_spill )
+{
+   sweep_merge( { "database with one log, cache spill", start::one_log, { 8 }, true, 100 } );
+}
+
+// migrate_file upgrades in place, step by step: after a fault, the database passes
+// integrity_check, is in a layout migrate knows (the steps before the fault
+// committed, the one in flight rolled back), and the next migration finishes with
+// the result of a faultless one.
+TEST( vfs_faults, migrate )
+{
+   benchlog::test::install_fault_vfs();
+   for( const char* fixture : { "ompl-1.x", "moveit-legacy" } ) {
+      temp_dir dir;
+      const fs::path initial = dir / "initial.db";
+      const fs::path db = dir / "target.db";
+      {
+         sqlite3* c = nullptr;
+         ASSERT_EQ( sqlite3_open_v2( initial.c_str(), &c, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "unix" ), SQLITE_OK );
+         const std::string sql = slurp( benchlog::test::fixtures_dir() / "db" / ( std::string( fixture ) + ".sql" ) );
+         ASSERT_EQ( sqlite3_exec( c, sql.c_str(), nullptr, nullptr, nullptr ), SQLITE_OK ) << sqlite3_errmsg( c );
+         sqlite3_close( c );
+      }
+      copy_database( initial, db );
+      benchlog::test::arm_faults( {} );
+      const outcome clean = migrate_one( db );
+      const fault_counts calls = benchlog::test::current_fault_counts();
+      benchlog::test::disarm_faults();
+      ASSERT_FALSE( clean.failed || clean.unexpected ) << clean.message;
+      const state migrated = read_state( db );
+      ASSERT_EQ( migrated.integrity, "ok" );
+      const state original = read_state( initial );
+
+      for( const auto& kind : fault_kinds ) {
+         tally t;
+         for( const std::uint64_t k : fault_points( calls[ kind.op ], 120 ) ) {
+            fault_plan plan;
+            plan.op = kind.op;
+            plan.nth = k;
+            plan.code = kind.code;
+            plan.sticky = kind.sticky;
+            copy_database( initial, db );
+            benchlog::test::arm_faults( plan );
+            const outcome o = migrate_one( db );
+            const fault_counts after_counts = benchlog::test::current_fault_counts();
+            benchlog::test::disarm_faults();
+            ++t.points;
+            const std::string where = std::string( fixture ) + ", " + kind.name + " at " + benchlog::test::format_fault_plan( plan );
+            ASSERT_FALSE( o.unexpected ) << where << ": " << o.message;
+            const state s = read_state( db );
+            ASSERT_EQ( s.integrity, "ok" ) << where;
+            if( o.failed ) {
+               ++t.reported;
+               const auto layout = benchlog::migrate::detect_file( db.string() ).kind;
+               ASSERT_NE( layout, benchlog::migrate::layout::unknown ) << where << ": " << o.message;
+            }
+            else {
+               t.injected_silent += after_counts.injected > 0 ? 1 : 0;
+               ASSERT_TRUE( s == migrated ) << where << ": success reported, but not the migrated database";
+            }
+            t.as_before += s == original ? 1 : 0;
+            t.whole += s == migrated ? 1 : 0;
+            const outcome again = migrate_one( db );
+            ASSERT_FALSE( again.failed || again.unexpected ) << where << ": the next migration failed: " << again.message;
+            ASSERT_TRUE( read_state( db ) == migrated ) << where << ": the next migration did not give the faultless result";
+         }
+         print( std::string( "migrate " ) + fixture, kind.name, calls[ kind.op ], t );
+      }
+   }
+}
