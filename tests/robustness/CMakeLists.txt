@@ -1,5 +1,7 @@
 benchlog_add_test(robustness_tests SOURCES damaged_logs_test.cpp LIBRARIES benchlog::format LABELS robustness TIMEOUT 900)
 # Faults around benchlog merge/migrate, run as processes (BENCHLOG_EXE).
-benchlog_add_test(robustness_merge_faults_test SOURCES merge_faults_test.cpp LIBRARIES SQLite::SQLite3 LABELS robustness TIMEOUT 900)
+benchlog_add_test(robustness_merge_faults_test SOURCES merge_faults_test.cpp LIBRARIES benchlog::format SQLite::SQLite3 LABELS robustness TIMEOUT 900)
 # I/O faults under benchlog's own connections: a shim VFS (fault_vfs.cpp) registered as SQLite's default.
 benchlog_add_test(robustness_vfs_faults_test SOURCES vfs_faults_test.cpp fault_vfs.cpp LIBRARIES benchlog::sqlite benchlog::storage benchlog::migrate SQLite::SQLite3 LABELS robustness TIMEOUT 900)
+# Thousands of damaged logs through the storage writer in process, into one database.
+benchlog_add_test(robustness_damaged_merge_test SOURCES damaged_merge_test.cpp LIBRARIES benchlog::format benchlog::sqlite benchlog::storage SQLite::SQLite3 LABELS robustness TIMEOUT 900)

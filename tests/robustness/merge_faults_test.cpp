@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "benchlog/validator.hpp"
 #include "damage.hpp"
 #include "test_paths.hpp"
 
@@ -259,6 +260,33 @@ TEST( merge_faults, damaged_logs_merge_whole_or_not_at_all )
    EXPECT_GT( merged, 0 );
    EXPECT_GT( rejected, rounds / 4 );
    std::cout << "[ faults   ] " << rounds << " damaged logs merged: " << merged << " merged, " << rejected << " rejected, no trace of any rejected one\n";
+}
+
+// (a') Damaged logs through `benchlog validate` as a process: exit 0 or 1 only (no
+// signal, no hang), and the verdict of the validator in process.
+TEST( merge_faults, damaged_logs_through_validate )
+{
+   const auto seeds = seed_logs();
+   ASSERT_FALSE( seeds.empty() );
+   temp_dir dir;
+   std::mt19937_64 rng( 7002 );
+   const int rounds = sanitized ? 60 : 300;
+   int valid = 0;
+   for( int round = 0; round < rounds; ++round ) {
+      std::string what;
+      const std::string damaged = benchlog::test::damage( seeds[ std::size_t( round ) % seeds.size() ], rng, what );
+      const fs::path log = dir / "damaged.log";
+      write_file( log, damaged );
+      const int code = run( { "validate", "-q", log.string() }, dir / "out", std::chrono::seconds( 30 ) );
+      ASSERT_TRUE( code == 0 || code == 1 ) << "round " << round << " (" << what << "): exit " << code << "\n"
+                                            << slurp( dir / "out" ).substr( 0, 2000 );
+      const bool in_process = benchlog::validate_file( log.string() ).valid();
+      ASSERT_EQ( code == 0, in_process ) << "round " << round << " (" << what << "): exit " << code << " but the validator in process says " << ( in_process ? "valid" : "invalid" );
+      valid += code == 0 ? 1 : 0;
+   }
+   EXPECT_GT( valid, 0 );
+   EXPECT_LT( valid, rounds * 3 / 4 );
+   std::cout << "[ faults   ] " << rounds << " damaged logs validated as processes: " << valid << " valid, " << rounds - valid << " invalid\n";
 }
 
 // (b) SIGKILL in the middle of a large merge: the log is in the database whole or not at all.
