@@ -5,6 +5,7 @@
 #   scripts/setup.sh test   install what is missing, build, run the whole test suite (ctest)
 # Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and
 # a second test run under AddressSanitizer + UndefinedBehaviorSanitizer.
+# CI=true or FUZZ=true: a short fuzzing run (FUZZ_SECONDS per fuzzer, default 60) that fails on a crash.
 set -euo pipefail
 
 mode="${1:-demo}"
@@ -69,6 +70,31 @@ case "$mode" in
   test)
     configure_and_build "$build" "${werror[@]}"
     (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
+    if [[ "${CI:-}" == "true" || "${FUZZ:-}" == "true" ]]; then
+      # A short fuzzing run (fuzz/README.md): each libFuzzer target FUZZ_SECONDS (default
+      # 60) on the seed corpus, with clang; a crash, a leak or a timeout fails the run.
+      # Only the fuzz targets and the libraries they test are built (the seeds' JSON
+      # comes from the benchlog just built).
+      fuzz_build="$root/build-fuzz-ci"
+      echo "== fuzzing: fuzz_parse, fuzz_json, fuzz_sqlite, ${FUZZ_SECONDS:-60} s each ($fuzz_build)" >&2
+      cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBENCHLOG_FUZZ=ON \
+        -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF >/dev/null
+      cmake --build "$fuzz_build" -j "$jobs" --target fuzz_parse fuzz_json fuzz_sqlite >/dev/null
+      "$root/fuzz/make_corpus.sh" "$fuzz_build/corpus" "$build/bin/benchlog" >&2
+      for fuzzer in parse json sqlite; do
+        seeds="$fuzz_build/corpus/log"
+        if [[ $fuzzer == json ]]; then seeds="$fuzz_build/corpus/json"; fi
+        mkdir -p "$fuzz_build/corpus/new-$fuzzer" "$fuzz_build/crashes"
+        if ! "$fuzz_build/bin/fuzz_$fuzzer" -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+          -print_final_stats=1 -artifact_prefix="$fuzz_build/crashes/$fuzzer-" \
+          "$fuzz_build/corpus/new-$fuzzer" "$seeds" > "$fuzz_build/fuzz_$fuzzer.log" 2>&1; then
+          tail -n 60 "$fuzz_build/fuzz_$fuzzer.log" | sed 's/^/fuzz| /' >&2
+          echo "== fuzzing: fuzz_$fuzzer FAILED, reproducer in $fuzz_build/crashes/ (replay: $fuzz_build/bin/fuzz_$fuzzer FILE)" >&2
+          exit 1
+        fi
+        echo "== fuzzing: fuzz_$fuzzer passed: $(grep -E '^stat::number_of_executed_units' "$fuzz_build/fuzz_$fuzzer.log" | sed 's/.*: *//') executions, $(grep -oE 'cov: [0-9]+' "$fuzz_build/fuzz_$fuzzer.log" | tail -n 1)" >&2
+      done
+    fi
     if [[ "${CI:-}" == "true" || "${SANITIZE:-}" == "true" ]]; then
       # Informational until a session has seen it pass: its result is printed, it
       # does not decide CI (spec/robustness.md). SANITIZE_GATES=true makes it decide.
