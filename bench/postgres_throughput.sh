@@ -19,7 +19,7 @@ trap 'sh "$root/tests/postgres/cluster.sh" stop "$state" || true; rm -rf "$work"
 sh "$root/tests/postgres/cluster.sh" start "$state" fsync=on full_page_writes=on synchronous_commit=on max_wal_size=4GB >/dev/null
 socket="$(sed -n 1p "$state")"
 user="$(sed -n 2p "$state")"
-admin() { psql -X -q -h "$socket" -p 5432 -U "$user" -d postgres -c "$1" >/dev/null; }
+admin() { PGOPTIONS='-c client_min_messages=warning' psql -X -q -h "$socket" -p 5432 -U "$user" -d postgres -c "$1" >/dev/null; }
 
 python3 - "$work" "$logs" "$runs" <<'EOF'
 import sys
@@ -46,6 +46,20 @@ mb=$(du -cm "${files[@]}" | tail -1 | cut -f1)
 echo "workload: $logs logs, $total_runs runs, $((total_runs * 10)) progress rows, ${mb} MB; $(nproc) cores"
 
 now() { date +%s.%N; }
+# CPU seconds used by the server so far: the postmaster and its children, those that
+# have exited (cutime, cstime) and those still running (utime, stime).
+postmaster="$(head -1 "$socket/data/postmaster.pid")"
+server_cpu() {
+  local ticks; ticks=$(getconf CLK_TCK)
+  # cat, not awk, opens the files: a backend may exit between pgrep and the read.
+  { cat "/proc/$postmaster/stat" $(pgrep -P "$postmaster" | sed 's|.*|/proc/&/stat|') 2>/dev/null || true; } | awk -v pm="$postmaster" -v hz="$ticks" '
+    { pid = $1; sub(/^.*\) /, ""); split($0, f, " ")
+      if (pid == pm) t += f[12] + f[13] + f[14] + f[15]; else t += f[12] + f[13] }
+    END { printf "%.2f", t / hz }'
+}
+# CPU seconds of the writers: the children this shell has waited for.
+# (`times` in the shell itself: in a pipe or $( ) it would see a fresh subshell.)
+client_cpu() { times >"$work/times"; tail -1 "$work/times" | awk '{ split($0, f, /[ms ]+/); printf "%.2f", f[1] * 60 + f[2] + f[3] * 60 + f[4] }'; }
 best() { printf '%s\n' "$@" | sort -g | head -1; }
 
 sqlite_times=()
@@ -60,6 +74,8 @@ printf 'sqlite      1 writer : %6.2f s  %8.0f runs/s\n' "$t" "$(echo "$total_run
 
 for writers in 1 2 4; do
   times=()
+  server=()
+  client=()
   for round in 1 2; do
     db="bench_${writers}_${round}"
     admin "DROP DATABASE IF EXISTS $db"
@@ -67,6 +83,8 @@ for writers in 1 2 4; do
     uri="postgresql:///$db?host=$socket&port=5432&user=$user"
     "$benchlog" migrate -q "$uri"
     t0=$(now)
+    s0=$(server_cpu)
+    client_cpu >"$work/c0"
     pids=()
     for ((w = 0; w < writers; ++w)); do
       mine=()
@@ -76,9 +94,16 @@ for writers in 1 2 4; do
     done
     for p in "${pids[@]}"; do wait "$p"; done
     times+=("$(echo "$(now) - $t0" | bc)")
+    server+=("$(echo "$(server_cpu) - $s0" | bc)")
+    client_cpu >"$work/c1"
+    client+=("$(echo "$(cat "$work/c1") - $(cat "$work/c0")" | bc)")
     got=$(psql -X -At -h "$socket" -p 5432 -U "$user" -d "$db" -c "SELECT count(*) FROM runs")
     [[ "$got" == "$total_runs" ]] || { echo "postgres: $got runs, expected $total_runs" >&2; exit 1; }
   done
   t=$(best "${times[@]}")
-  printf 'postgresql  %d writer%s: %6.2f s  %8.0f runs/s\n' "$writers" "$([[ $writers == 1 ]] && echo ' ' || echo s)" "$t" "$(echo "$total_runs / $t" | bc -l)"
+  sc=$(best "${server[@]}")
+  cc=$(best "${client[@]}")
+  printf 'postgresql  %d writer%s: %6.2f s  %8.0f runs/s  (server %5.2f CPU s, writers %5.2f CPU s: %4.2f cores busy)\n' "$writers" \
+    "$([[ $writers == 1 ]] && echo ' ' || echo s)" "$t" "$(echo "$total_runs / $t" | bc -l)" "$sc" "$cc" "$(echo "($sc + $cc) / $t" | bc -l)"
 done
+echo "load average after the run: $(cut -d' ' -f1-3 /proc/loadavg)"
