@@ -78,7 +78,7 @@ case "$mode" in
       fuzz_build="$root/build-fuzz-ci"
       echo "== fuzzing: fuzz_parse, fuzz_json, fuzz_sqlite, ${FUZZ_SECONDS:-60} s each ($fuzz_build)" >&2
       cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBENCHLOG_FUZZ=ON \
-        -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF >/dev/null
+        -DCMAKE_CXX_COMPILER=clang++ -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF >/dev/null
       cmake --build "$fuzz_build" -j "$jobs" --target fuzz_parse fuzz_json fuzz_sqlite >/dev/null
       "$root/fuzz/make_corpus.sh" "$fuzz_build/corpus" "$build/bin/benchlog" >&2
       for fuzzer in parse json sqlite; do

@@ -5,3 +5,5 @@ benchlog_add_test(robustness_merge_faults_test SOURCES merge_faults_test.cpp LIB
 benchlog_add_test(robustness_vfs_faults_test SOURCES vfs_faults_test.cpp fault_vfs.cpp LIBRARIES benchlog::sqlite benchlog::storage benchlog::migrate SQLite::SQLite3 LABELS robustness TIMEOUT 900)
 # Thousands of damaged logs through the storage writer in process, into one database.
 benchlog_add_test(robustness_damaged_merge_test SOURCES damaged_merge_test.cpp LIBRARIES benchlog::format benchlog::sqlite benchlog::storage SQLite::SQLite3 LABELS robustness TIMEOUT 900)
+# fuzz/regressions/* (what the fuzzers once crashed on) through the ordinary build.
+benchlog_add_test(robustness_fuzz_regressions_test SOURCES fuzz_regressions_test.cpp LIBRARIES benchlog::format benchlog::json benchlog::sqlite benchlog::storage SQLite::SQLite3 LABELS robustness)
