@@ -65,6 +65,11 @@ extern "C" int LLVMFuzzerTestOneInput( const std::uint8_t* data, std::size_t siz
    }
    benchlog::sqlite::connection c( ":memory:" );
    benchlog::sqlite::backend db( c );
+   // As `benchlog merge` does: the layout first, so that a rejected log is checked
+   // against existing (empty) tables.
+   db.begin();
+   db.ensure_schema();
+   db.commit();
    benchlog::storage::merge_options options;
    options.jobs = 1;
    const benchlog::storage::merge_summary summary = benchlog::storage::merge_logs( db, { path }, options );
