@@ -76,6 +76,7 @@ for writers in 1 2 4; do
   times=()
   server=()
   client=()
+  waits=()
   for round in 1 2; do
     db="bench_${writers}_${round}"
     admin "DROP DATABASE IF EXISTS $db"
@@ -85,6 +86,11 @@ for writers in 1 2 4; do
     t0=$(now)
     s0=$(server_cpu)
     client_cpu >"$work/c0"
+    # Every 0.2 s: how many writers' backends are working, and how many wait for a lock.
+    ( while :; do psql -X -At -h "$socket" -p 5432 -U "$user" -d postgres -c \
+        "SELECT count(*) FILTER (WHERE state = 'active'), count(*) FILTER (WHERE wait_event_type = 'Lock') FROM pg_stat_activity WHERE datname = '$db' AND pid <> pg_backend_pid()" 2>/dev/null || true
+        sleep 0.2; done >"$work/samples" ) &
+    sampler=$!
     pids=()
     for ((w = 0; w < writers; ++w)); do
       mine=()
@@ -94,6 +100,9 @@ for writers in 1 2 4; do
     done
     for p in "${pids[@]}"; do wait "$p"; done
     times+=("$(echo "$(now) - $t0" | bc)")
+    kill "$sampler" 2>/dev/null || true
+    wait "$sampler" 2>/dev/null || true
+    waits+=("$(awk -F'|' '$1 > 0 { n++; if ($2 > 0) w++ } END { printf "%d of %d", w, n }' "$work/samples")")
     server+=("$(echo "$(server_cpu) - $s0" | bc)")
     client_cpu >"$work/c1"
     client+=("$(echo "$(cat "$work/c1") - $(cat "$work/c0")" | bc)")
@@ -103,7 +112,7 @@ for writers in 1 2 4; do
   t=$(best "${times[@]}")
   sc=$(best "${server[@]}")
   cc=$(best "${client[@]}")
-  printf 'postgresql  %d writer%s: %6.2f s  %8.0f runs/s  (server %5.2f CPU s, writers %5.2f CPU s: %4.2f cores busy)\n' "$writers" \
-    "$([[ $writers == 1 ]] && echo ' ' || echo s)" "$t" "$(echo "$total_runs / $t" | bc -l)" "$sc" "$cc" "$(echo "($sc + $cc) / $t" | bc -l)"
+  printf 'postgresql  %d writer%s: %6.2f s  %8.0f runs/s  (server %5.2f CPU s, writers %5.2f CPU s: %4.2f cores busy; samples with a writer waiting for a lock: %s)\n' "$writers" \
+    "$([[ $writers == 1 ]] && echo ' ' || echo s)" "$t" "$(echo "$total_runs / $t" | bc -l)" "$sc" "$cc" "$(echo "($sc + $cc) / $t" | bc -l)" "${waits[-1]}"
 done
 echo "load average after the run: $(cut -d' ' -f1-3 /proc/loadavg)"

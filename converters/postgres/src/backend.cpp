@@ -651,6 +651,25 @@ struct backend::state {
    // leaves no column behind, as in SQLite.
    void add_columns()
    {
+      // Most often another writer has added them meanwhile (logs of one campaign have
+      // the same columns): then there is nothing to wait for. Columns are never
+      // dropped, so one seen now is there at commit.
+      bool missing = false;
+      for( const auto t : { storage::table::experiments, storage::table::runs, storage::table::progress } ) {
+         bool reloaded = false;
+         for( const auto& n : new_columns ) {
+            if( n.table == t && !missing ) {
+               if( !reloaded ) {
+                  reload( t );
+                  reloaded = true;
+               }
+               missing = find_column( t, n.name ) == nullptr;
+            }
+         }
+      }
+      if( !missing ) {
+         return;
+      }
       detail::exec( pg(), "SELECT pg_advisory_xact_lock(" + std::to_string( detail::lock_class ) + ", " + std::to_string( detail::lock_schema ) + ")", PGRES_TUPLES_OK );
       for( const auto t : { storage::table::experiments, storage::table::runs, storage::table::progress } ) {
          bool reloaded = false;
