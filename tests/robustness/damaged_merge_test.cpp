@@ -91,6 +91,19 @@ std::uint64_t runs_in( const benchlog::document& doc )
    return n;
 }
 
+// Under the sanitizers every log takes several times longer: fewer rounds there.
+#if defined( __SANITIZE_ADDRESS__ )
+constexpr bool sanitized = true;
+#elif defined( __has_feature )
+#if __has_feature( address_sanitizer )
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
+#else
+constexpr bool sanitized = false;
+#endif
+
 }  // namespace
 
 TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
@@ -115,7 +128,7 @@ TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
    options.views = false;             // recreated once at the end, as a merge of many logs does
 
    std::mt19937_64 rng( 20261214 );
-   const int rounds = 3000;
+   const int rounds = sanitized ? 800 : 3000;
    std::size_t merged = 0;
    std::size_t rejected = 0;
    std::size_t valid_but_rejected = 0;
