@@ -93,6 +93,7 @@ struct state {
    std::string schema;                          // tables, indexes, user_version
    std::string views;                           // the reference's two views
    std::map< std::string, std::string > rows;   // table -> its rows as text
+   std::map< std::string, long long > counts;   // table -> rows (for messages)
    bool same_data( const state& o ) const { return exists == o.exists && schema == o.schema && rows == o.rows; }
    bool operator==( const state& o ) const { return same_data( o ) && views == o.views; }
 };
@@ -143,6 +144,7 @@ inline state read_state( const fs::path& db )
             rows += '|';
          }
          rows += '\n';
+         ++s.counts[ t ];
       } );
    }
    sqlite3_close( c );
@@ -179,8 +181,8 @@ inline std::string first_difference( const state& a, const state& b )
 inline std::string describe( const state& s )
 {
    std::string out = s.exists ? "integrity " + s.integrity + ";" : "no file";
-   for( const auto& [ table, rows ] : s.rows ) {
-      out += " " + table + ":" + std::to_string( std::count( rows.begin(), rows.end(), '\n' ) );
+   for( const auto& [ table, n ] : s.counts ) {
+      out += " " + table + ":" + std::to_string( n );
    }
    return out;
 }
