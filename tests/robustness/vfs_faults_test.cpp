@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <sqlite3.h>
+#include <stdlib.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -355,5 +356,113 @@ TEST( vfs_faults, migrate )
          }
          print( std::string( "migrate " ) + fixture, kind.name, calls[ kind.op ], t );
       }
+   }
+}
+
+// merge_database_file (`benchlog merge -d DB source.db`): the source is migrated in a
+// temporary copy, then its rows go into the target in one transaction with the views.
+// After a fault the target is as before or holds the whole source, and the source is
+// byte for byte unchanged.
+TEST( vfs_faults, merge_a_database_into_a_database_with_one_log )
+{
+   benchlog::test::install_fault_vfs();
+   temp_dir dir;
+   const fs::path source = dir / "source.db";
+   const fs::path initial = dir / "initial.db";
+   const fs::path db = dir / "target.db";
+   {
+      sqlite3* c = nullptr;
+      ASSERT_EQ( sqlite3_open_v2( source.c_str(), &c, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "unix" ), SQLITE_OK );
+      const std::string sql = benchlog::test::read_bytes( benchlog::test::fixtures_dir() / "db" / "ompl-1.x.sql" );
+      ASSERT_EQ( sqlite3_exec( c, sql.c_str(), nullptr, nullptr, nullptr ), SQLITE_OK ) << sqlite3_errmsg( c );
+      sqlite3_close( c );
+   }
+   const std::string source_bytes = benchlog::test::read_bytes( source );
+   // The source's migrated copy goes to TMPDIR: here too (memory), or every step syncs to disk.
+   const char* old_tmpdir = std::getenv( "TMPDIR" );
+   const bool had_tmpdir = old_tmpdir != nullptr;
+   const std::string saved_tmpdir = had_tmpdir ? old_tmpdir : "";
+   ::setenv( "TMPDIR", ( dir / "" ).c_str(), 1 );
+   struct restore_tmpdir {
+      bool had;
+      std::string value;
+      ~restore_tmpdir()
+      {
+         if( had ) {
+            ::setenv( "TMPDIR", value.c_str(), 1 );
+         }
+         else {
+            ::unsetenv( "TMPDIR" );
+         }
+      }
+   } restore{ had_tmpdir, saved_tmpdir };
+   ASSERT_TRUE( merge_one( initial, benchlog::test::fixtures_dir() / "valid" / "ompl-1.6-two-planners.log", {} ).merged );
+   const state before = read_state( initial );
+
+   auto merge_database = [ & ]() {
+      outcome o;
+      try {
+         benchlog::migrate::merge_database_file( db.string(), source.string() );
+      }
+      catch( const benchlog::migrate::error& e ) {
+         o.failed = true;
+         o.message = e.what();
+      }
+      catch( const std::exception& e ) {
+         o.unexpected = true;
+         o.message = e.what();
+      }
+      return o;
+   };
+   copy_database( initial, db );
+   benchlog::test::arm_faults( {} );
+   const outcome clean = merge_database();
+   const fault_counts calls = benchlog::test::current_fault_counts();
+   benchlog::test::disarm_faults();
+   ASSERT_FALSE( clean.failed || clean.unexpected ) << clean.message;
+   const state whole = read_state( db );
+   ASSERT_EQ( whole.integrity, "ok" );
+   ASSERT_FALSE( whole == before );
+
+   for( const auto& kind : fault_kinds ) {
+      tally t;
+      for( const std::uint64_t k : fault_points( calls[ kind.op ], 120 ) ) {
+         fault_plan plan;
+         plan.op = kind.op;
+         plan.nth = k;
+         plan.code = kind.code;
+         plan.sticky = kind.sticky;
+         copy_database( initial, db );
+         benchlog::test::arm_faults( plan );
+         const outcome o = merge_database();
+         const fault_counts after_counts = benchlog::test::current_fault_counts();
+         benchlog::test::disarm_faults();
+         ++t.points;
+         const std::string where = std::string( kind.name ) + " at " + benchlog::test::format_fault_plan( plan );
+         ASSERT_FALSE( o.unexpected ) << where << ": " << o.message;
+         ASSERT_EQ( benchlog::test::read_bytes( source ), source_bytes ) << where << ": the source changed";
+         const state s = read_state( db );
+         ASSERT_EQ( s.integrity, "ok" ) << where;
+         if( o.failed ) {
+            ++t.reported;
+         }
+         else {
+            t.injected_silent += after_counts.injected > 0 ? 1 : 0;
+            ASSERT_TRUE( s == whole ) << where << ": success reported, but not the merged database: " << first_difference( s, whole );
+         }
+         if( s == before ) {
+            ++t.as_before;
+         }
+         else if( s == whole ) {
+            ++t.whole;
+         }
+         else {
+            FAIL() << where << ": neither as before nor with the whole source (" << o.message << ")\n  before: " << describe( before ) << "\n  whole:  " << describe( whole ) << "\n  now:    " << describe( s ) << "\n  differs from whole in " << first_difference( s, whole );
+         }
+         const outcome again = merge_database();
+         ASSERT_FALSE( again.failed || again.unexpected ) << where << ": the next merge failed: " << again.message;
+         ASSERT_TRUE( read_state( db ) == whole ) << where << ": the next merge did not give the faultless result";
+      }
+      print( "merge a database", kind.name, calls[ kind.op ], t );
    }
 }
