@@ -110,7 +110,11 @@ TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
 {
    const auto inputs = seeds();
    ASSERT_FALSE( inputs.empty() ) << "no seed logs found";
-   const fs::path base = fs::is_directory( "/dev/shm" ) ? fs::path( "/dev/shm" ) : fs::temp_directory_path();
+   // The database grows to about 32 MB (megabyte lines in merged logs): in memory only
+   // where there is ample room (a container's /dev/shm may be 64 MB).
+   std::error_code ec;
+   const bool roomy_shm = fs::is_directory( "/dev/shm" ) && fs::space( "/dev/shm", ec ).available > ( std::uintmax_t( 512 ) << 20 );
+   const fs::path base = roomy_shm ? fs::path( "/dev/shm" ) : fs::temp_directory_path();
    std::string pattern = ( base / "benchlog-damaged-merge-XXXXXX" ).string();
    ASSERT_NE( ::mkdtemp( pattern.data() ), nullptr );
    const fs::path dir = pattern;
@@ -166,7 +170,9 @@ TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
          ASSERT_NE( r.first_error(), nullptr ) << where << ": rejected without an error diagnostic";
          ASSERT_TRUE( after == before ) << where << ": a rejected log left a trace";
          // The merge may refuse more than the validator (values SQLite cannot store), never less.
-         valid_but_rejected += reference.report.valid() ? 1 : 0;
+         if( reference.report.valid() && ++valid_but_rejected <= 3 ) {
+            std::cout << "[ damaged  ] " << where << ": valid for the validator, refused by the merge: " << r.first_error()->message.substr( 0, 300 ) << "\n";
+         }
       }
       if( round % 500 == 499 ) {
          ASSERT_EQ( integrity( c.get() ), "ok" ) << "after " << where;
@@ -181,6 +187,5 @@ TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
    EXPECT_GT( rejected, std::size_t( rounds / 4 ) );
    std::cout << "[ damaged  ] " << rounds << " damaged logs merged in process: " << merged << " merged, " << rejected << " rejected (" << valid_but_rejected
              << " of them valid for the validator); database " << fs::file_size( db_path ) << " bytes\n";
-   std::error_code ec;
    fs::remove_all( dir, ec );
 }
