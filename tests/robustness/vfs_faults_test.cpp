@@ -254,10 +254,14 @@ void sweep_merge( const scenario& sc )
          }
       }
       print( sc.name, kind.name, calls[ kind.op ], t );
+      if( kind.op == fault_op::write && kind.sticky ) {
+         EXPECT_GT( t.reported, 0 ) << kind.name << ": no fault reached the code under test";
+      }
    }
-   // A full disk by bytes: the write that crosses the budget is torn.
+   // A full disk by bytes: the write that crosses the budget is torn. 64 budgets put
+   // one inside every page write (the steps are below the 4 KiB page).
    tally t;
-   const std::uint64_t step = std::max< std::uint64_t >( 1, calls.bytes_written / sc.max_points );
+   const std::uint64_t step = std::max< std::uint64_t >( 1, calls.bytes_written / 64 );
    for( std::uint64_t budget = 0; budget <= calls.bytes_written; budget += step ) {
       fault_plan plan;
       plan.write_budget = budget;
@@ -355,6 +359,9 @@ TEST( vfs_faults, migrate )
             ASSERT_TRUE( read_state( db ) == migrated ) << where << ": the next migration did not give the faultless result";
          }
          print( std::string( "migrate " ) + fixture, kind.name, calls[ kind.op ], t );
+         if( kind.op == fault_op::write && kind.sticky ) {
+            EXPECT_GT( t.reported, 0 ) << kind.name << ": no fault reached the code under test";
+         }
       }
    }
 }
@@ -464,5 +471,8 @@ TEST( vfs_faults, merge_a_database_into_a_database_with_one_log )
          ASSERT_TRUE( read_state( db ) == whole ) << where << ": the next merge did not give the faultless result";
       }
       print( "merge a database", kind.name, calls[ kind.op ], t );
+      if( kind.op == fault_op::write && kind.sticky ) {
+         EXPECT_GT( t.reported, 0 ) << kind.name << ": no fault reached the code under test";
+      }
    }
 }
