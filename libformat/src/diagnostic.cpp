@@ -82,6 +82,7 @@ const std::vector< code_info > table = {
    { code::untyped_run_property, "W422", s::warning, i::merge, "a run property has no type", "write '<name> <TYPE>'" },
    { code::zero_runs, "W423", s::warning, i::style, "a planner has no runs", "remove the planner or give it runs" },
    { code::seed_not_integer, "W424", s::warning, i::style, "the random seed is not an integer", "write the seed as a decimal integer" },
+   { code::cr_line_ends, "W425", s::warning, i::style, "the lines end with a lone CR (classic Mac OS)", "write LF line ends" },
 };
 
 void escape_into( std::string& out, char c )

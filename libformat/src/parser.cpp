@@ -582,7 +582,7 @@ diagnostic syntax_diagnostic( const pegtl::parse_error& e, const parse_state& s,
 }
 
 template< typename Input >
-parse_result run_parser( Input& in, std::string_view whole, const std::string& name, handler& h, const parse_options& options )
+parse_result run_parser( Input& in, std::string_view whole, const std::string& name, handler& h, const parse_options& options, bool cr_copy = false )
 {
    parse_result result;
    parse_state state( h, options, whole );
@@ -593,6 +593,7 @@ parse_result run_parser( Input& in, std::string_view whole, const std::string& n
       const std::size_t lf = whole.find( '\n' );
       lines.crlf = lf != std::string_view::npos && lf > 0 && whole[ lf - 1 ] == '\r';
       lines.final_newline = !whole.empty() && whole.back() == '\n';
+      lines.cr = cr_copy;
       h.on_end( lines );
       result.ok = true;
    }
@@ -608,6 +609,83 @@ parse_result io_failure( const std::string& name, const std::string& why )
    parse_result r;
    r.diagnostics.push_back( make_diagnostic( code::io_error, why, name, {}, {} ) );
    return r;
+}
+
+// An unlinked-on-destruction temporary file in $TMPDIR (or /tmp), for input the
+// parser must map but cannot map where it is.
+struct temp_file {
+   explicit temp_file( const char* stem )
+   {
+      const char* tmpdir = std::getenv( "TMPDIR" );
+      path = std::string( tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp" ) + "/" + stem + "-XXXXXX";
+      fd = ::mkstemp( path.data() );
+   }
+   ~temp_file()
+   {
+      if( fd >= 0 ) {
+         ::close( fd );
+         ::unlink( path.c_str() );
+      }
+   }
+   temp_file( const temp_file& ) = delete;
+   temp_file& operator=( const temp_file& ) = delete;
+
+   bool write( const char* data, std::size_t size )
+   {
+      for( std::size_t done = 0; done < size; ) {
+         const ssize_t w = ::write( fd, data + done, size - done );
+         if( w < 0 && errno == EINTR ) {
+            continue;
+         }
+         if( w <= 0 ) {
+            return false;
+         }
+         done += std::size_t( w );
+      }
+      return true;
+   }
+
+   std::string path;
+   int fd = -1;
+};
+
+// Lines that end with a lone CR (classic Mac OS), told by the first line end.
+// Python's universal newlines read them as LF, and so does the reference reader.
+bool cr_line_ends( std::string_view whole ) noexcept
+{
+   const std::size_t end = whole.find_first_of( "\r\n" );
+   return end != std::string_view::npos && whole[ end ] == '\r' && ( end + 1 == whole.size() || whole[ end + 1 ] != '\n' );
+}
+
+// Such a log is parsed from a copy whose lone CRs are LFs: byte for byte the same
+// length, so every position in a diagnostic is that of the original. CR LF pairs
+// stay as they are (the grammar reads them as line ends too).
+parse_result parse_cr_copy( std::string_view whole, const std::string& name, handler& h, const parse_options& options )
+{
+   temp_file copy( "benchlog-cr" );
+   if( copy.fd < 0 ) {
+      return io_failure( name, fmt::format( "cannot create a temporary file for a log with CR line ends: {}", std::strerror( errno ) ) );
+   }
+   std::string chunk;
+   constexpr std::size_t chunk_size = std::size_t( 1 ) << 16;
+   for( std::size_t at = 0; at < whole.size(); at += chunk_size ) {
+      chunk.assign( whole.substr( at, chunk_size ) );
+      for( std::size_t i = 0; i < chunk.size(); ++i ) {
+         if( chunk[ i ] == '\r' && ( at + i + 1 == whole.size() || whole[ at + i + 1 ] != '\n' ) ) {
+            chunk[ i ] = '\n';
+         }
+      }
+      if( !copy.write( chunk.data(), chunk.size() ) ) {
+         return io_failure( name, fmt::format( "cannot write a temporary file for a log with CR line ends: {}", std::strerror( errno ) ) );
+      }
+   }
+   try {
+      pegtl::mmap_input<> in( copy.path, name );
+      return run_parser( in, std::string_view( in.begin(), in.size() ), name, h, options, true );
+   }
+   catch( const std::system_error& e ) {
+      return io_failure( name, fmt::format( "cannot read: {}", e.code().message() ) );
+   }
 }
 
 parse_result empty_input( const std::string& name )
@@ -660,6 +738,9 @@ parse_result parse_string( std::string_view text, const std::string& name, handl
    if( text.size() > options.max.max_input_size ) {
       return io_failure( name, fmt::format( "input of {} bytes exceeds the limit of {} bytes", text.size(), options.max.max_input_size ) );
    }
+   if( cr_line_ends( text ) ) {
+      return parse_cr_copy( text, name, h, options );
+   }
    pegtl::memory_input<> in( text.data(), text.size(), name );
    return run_parser( in, text, name, h, options );
 }
@@ -692,7 +773,11 @@ parse_result parse_file( const std::string& path, handler& h, const parse_option
    }
    try {
       pegtl::mmap_input<> in( path );
-      return run_parser( in, std::string_view( in.begin(), in.size() ), path, h, options );
+      const std::string_view whole( in.begin(), in.size() );
+      if( cr_line_ends( whole ) ) {
+         return parse_cr_copy( whole, path, h, options );
+      }
+      return run_parser( in, whole, path, h, options );
    }
    catch( const std::system_error& e ) {
       return io_failure( path, fmt::format( "cannot read: {}", e.code().message() ) );
@@ -703,21 +788,10 @@ parse_result parse_stream( std::istream& stream, const std::string& name, handle
 {
    // Spool to an unlinked temporary file so that the parser can map it: the
    // heap stays small however long the stream is.
-   const char* tmpdir = std::getenv( "TMPDIR" );
-   std::string pattern = std::string( tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp" ) + "/benchlog-stdin-XXXXXX";
-   const int fd = ::mkstemp( pattern.data() );
-   if( fd < 0 ) {
+   temp_file spooled( "benchlog-stdin" );
+   if( spooled.fd < 0 ) {
       return io_failure( name, fmt::format( "cannot create a temporary file: {}", std::strerror( errno ) ) );
    }
-   struct cleanup {
-      int fd;
-      std::string path;
-      ~cleanup()
-      {
-         ::close( fd );
-         ::unlink( path.c_str() );
-      }
-   } guard{ fd, pattern };
    std::vector< char > buffer( 1 << 16 );
    std::uint64_t total = 0;
    while( stream ) {
@@ -727,20 +801,20 @@ parse_result parse_stream( std::istream& stream, const std::string& name, handle
       if( total > options.max.max_input_size ) {
          return io_failure( name, fmt::format( "input exceeds the limit of {} bytes", options.max.max_input_size ) );
       }
-      for( std::size_t done = 0; done < n; ) {
-         const ssize_t w = ::write( fd, buffer.data() + done, n - done );
-         if( w < 0 ) {
-            return io_failure( name, fmt::format( "cannot spool standard input: {}", std::strerror( errno ) ) );
-         }
-         done += std::size_t( w );
+      if( !spooled.write( buffer.data(), n ) ) {
+         return io_failure( name, fmt::format( "cannot spool standard input: {}", std::strerror( errno ) ) );
       }
    }
    if( total == 0 ) {
       return empty_input( name );
    }
    try {
-      pegtl::mmap_input<> in( pattern, name );
-      return run_parser( in, std::string_view( in.begin(), in.size() ), name, h, options );
+      pegtl::mmap_input<> in( spooled.path, name );
+      const std::string_view whole( in.begin(), in.size() );
+      if( cr_line_ends( whole ) ) {
+         return parse_cr_copy( whole, name, h, options );
+      }
+      return run_parser( in, whole, name, h, options );
    }
    catch( const std::system_error& e ) {
       return io_failure( name, fmt::format( "cannot read: {}", e.code().message() ) );

@@ -713,6 +713,9 @@ struct validator::impl {
       if( lines.crlf ) {
          add( code::crlf_line_ends, position{ 1, 1, 0 }, "lines end with CR LF" );
       }
+      if( lines.cr ) {
+         add( code::cr_line_ends, position{ 1, 1, 0 }, "lines end with a lone CR (classic Mac OS); read as LF, as the reference reads them" );
+      }
       if( !lines.final_newline ) {
          const std::size_t start = input.rfind( '\n' ) == std::string_view::npos ? 0 : input.rfind( '\n' ) + 1;
          const std::size_t line = std::size_t( std::count( input.begin(), input.end(), '\n' ) ) + 1;

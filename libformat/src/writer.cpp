@@ -1,5 +1,6 @@
 #include "benchlog/writer.hpp"
 
+#include <algorithm>
 #include <ostream>
 #include <sstream>
 
@@ -10,14 +11,27 @@ namespace {
 class line_writer {
 public:
    line_writer( std::ostream& out, const document& doc, const write_options& options )
-      : m_out( out ), m_eol( options.keep_layout && doc.lines.crlf ? "\r\n" : "\n" ) {}
+      : m_out( out ), m_eol( !options.keep_layout ? "\n" : doc.lines.cr ? "\r" : doc.lines.crlf ? "\r\n" : "\n" ) {}
 
    std::ostream& out() { return m_out; }
    void end() { m_out << m_eol; }
    void line( const std::string& a ) { m_out << a << m_eol; }
    void line( const std::string& a, const char* b ) { m_out << a << b << m_eol; }
    void count( const count_line& c ) { m_out << c.count << ' ' << c.words << m_eol; }
-   void block( const multi_line_block& b ) { m_out << "<<<|" << m_eol << b.text << "|>>>" << m_eol; }
+   void block( const multi_line_block& b )
+   {
+      m_out << "<<<|" << m_eol;
+      if( m_eol[ 0 ] == '\r' && m_eol[ 1 ] == '\0' ) {
+         // The block's text was read with its lone CRs as LFs.
+         std::string text = b.text;
+         std::replace( text.begin(), text.end(), '\n', '\r' );
+         m_out << text;
+      }
+      else {
+         m_out << b.text;
+      }
+      m_out << "|>>>" << m_eol;
+   }
    void property( const property_decl& p )
    {
       m_out << p.name;

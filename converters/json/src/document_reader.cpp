@@ -655,6 +655,9 @@ document document_of( const node& root )
       if( const node* crlf = layout->find( "crlf" ) ) {
          doc.lines.crlf = expect( *crlf, node::kind::boolean, "/layout/crlf" ).b;
       }
+      if( const node* cr = layout->find( "cr" ) ) {
+         doc.lines.cr = expect( *cr, node::kind::boolean, "/layout/cr" ).b;
+      }
       if( const node* final_newline = layout->find( "final_newline" ) ) {
          doc.lines.final_newline = expect( *final_newline, node::kind::boolean, "/layout/final_newline" ).b;
       }

@@ -495,6 +495,9 @@ void document_writer::on_end( const layout& lines )
    if( lines.crlf ) {
       m->top_layout.emplace_back( "crlf", "" );
    }
+   if( lines.cr ) {
+      m->top_layout.emplace_back( "cr", "" );
+   }
    if( !lines.final_newline ) {
       m->top_layout.emplace_back( "final_newline", "" );
    }
@@ -503,7 +506,7 @@ void document_writer::on_end( const layout& lines )
       object_writer o( out );
       for( const auto& [ k, v ] : m->top_layout ) {
          o.key( k );
-         if( k == "crlf" ) {
+         if( k == "crlf" || k == "cr" ) {
             out.put( "true" );
          }
          else if( k == "final_newline" ) {

@@ -742,6 +742,40 @@ bool hash_file( const std::string& path, hash_message& out )
    return ok;
 }
 
+// True when the file's first line ends with a lone CR: the parser then reads a copy
+// with LF line ends (spec/format.md), so the log's hash must come from the file.
+bool cr_line_ends( const std::string& path )
+{
+   const int fd = ::open( path.c_str(), O_RDONLY | O_CLOEXEC );
+   if( fd < 0 ) {
+      return false;
+   }
+   std::vector< char > buffer( 1u << 16 );
+   bool cr = false;
+   for( std::size_t read_so_far = 0; read_so_far < ( std::size_t( 16 ) << 20 ); ) {
+      const ssize_t n = ::read( fd, buffer.data(), buffer.size() );
+      if( n < 0 && errno == EINTR ) {
+         continue;
+      }
+      if( n <= 0 ) {
+         break;
+      }
+      const std::string_view chunk( buffer.data(), std::size_t( n ) );
+      const std::size_t end = chunk.find_first_of( "\r\n" );
+      if( end != std::string_view::npos ) {
+         char next = '\0';
+         if( chunk[ end ] == '\r' && end + 1 == chunk.size() && ::read( fd, &next, 1 ) != 1 ) {
+            next = '\0';
+         }
+         cr = chunk[ end ] == '\r' && ( end + 1 < chunk.size() ? chunk[ end + 1 ] != '\n' : next != '\n' );
+         break;
+      }
+      read_so_far += std::size_t( n );
+   }
+   ::close( fd );
+   return cr;
+}
+
 // Standard input, copied to an unlinked-on-exit temporary file while hashing it.
 struct spooled_stdin {
    std::string path;
@@ -801,7 +835,7 @@ void read_log( const std::string& path, const std::string& display_name, bool ha
          out.push( std::move( hash ), 128 );
          hashed = true;
       }
-      else if( hash_first ) {
+      else if( hash_first || cr_line_ends( path ) ) {
          hash_message hash;
          hash_file( path, hash );
          out.push( std::move( hash ), 128 );

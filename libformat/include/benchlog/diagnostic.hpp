@@ -94,6 +94,7 @@ enum class code {
    untyped_run_property,      // W422
    zero_runs,                 // W423
    seed_not_integer,          // W424
+   cr_line_ends,              // W425
 };
 
 struct code_info {

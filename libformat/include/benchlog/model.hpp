@@ -161,6 +161,7 @@ struct planner {
 // How the bytes were laid out, so that the writer can reproduce them.
 struct layout {
    bool crlf = false;             // lines end with "\r\n"
+   bool cr = false;               // lines end with a lone "\r" (read as "\n"; W425)
    bool final_newline = true;     // the last line ends with a newline
 };
 
