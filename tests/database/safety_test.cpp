@@ -225,6 +225,37 @@ TEST( safety, a_killed_merge_leaves_the_database_as_it_was )
    EXPECT_EQ( database( db ).scalar( "SELECT count(*) FROM benchlog_logs" ), 1 );
 }
 
+// Interrupted (SIGINT, SIGTERM, SIGHUP) while --replace builds the new database:
+// the old one stays as it was and the temporary database and its journal go.
+TEST( safety, an_interrupted_replace_leaves_no_temporary_file )
+{
+   temp_dir dir;
+   const fs::path db = dir / "bench.db";
+   ASSERT_EQ( merge( { "-q", "-d", db.string(), fixture( "ompl-2.0.log" ).string() } ).status, 0 );
+   const std::string before = read_file( db );
+   const fs::path big = long_log( dir, "big.log", 400000, "big" );
+   for( const int signal_number : { SIGTERM, SIGINT, SIGHUP } ) {
+      const pid_t pid = spawn( { benchlog_exe().string(), "merge", "-q", "--replace", "-d", db.string(), big.string() }, dir / "r.out", dir / "r.err" );
+      // Wait until the temporary database is being written.
+      bool building = false;
+      for( int i = 0; i < 3000 && !building; ++i ) {
+         std::this_thread::sleep_for( std::chrono::milliseconds( 5 ) );
+         for( const auto& e : fs::directory_iterator( dir.path() ) ) {
+            const auto name = e.path().filename().string();
+            building = building || ( name.find( ".benchlog-" ) != std::string::npos && name.find( "-journal" ) != std::string::npos );
+         }
+      }
+      ::kill( pid, signal_number );
+      const int status = wait_for( pid );
+      EXPECT_TRUE( building ) << "the merge ended before it could be interrupted";
+      EXPECT_EQ( status, 128 + signal_number ) << read_file( dir / "r.err" );
+      EXPECT_EQ( read_file( db ), before );
+      for( const auto& e : fs::directory_iterator( dir.path() ) ) {
+         EXPECT_EQ( e.path().filename().string().find( ".benchlog-" ), std::string::npos ) << e.path() << " left after signal " << signal_number;
+      }
+   }
+}
+
 TEST( safety, standard_input )
 {
    temp_dir dir;

@@ -1,6 +1,8 @@
 #include "output.hpp"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -9,6 +11,70 @@
 #include <unistd.h>
 
 namespace benchlog::cli {
+
+namespace {
+
+// The paths to remove on a signal: written before a slot is published, read by the
+// handler, so only atomics and unlink() (async-signal-safe) are used there.
+constexpr int max_interrupt_paths = 32;
+std::atomic< const char* > interrupt_paths[ max_interrupt_paths ];
+
+extern "C" void remove_and_reraise( int signal_number )
+{
+   for( auto& slot : interrupt_paths ) {
+      if( const char* path = slot.exchange( nullptr ) ) {
+         ::unlink( path );
+      }
+   }
+   std::signal( signal_number, SIG_DFL );
+   std::raise( signal_number );
+}
+
+void install_interrupt_handlers()
+{
+   static const bool installed = [] {
+      struct sigaction action {};
+      action.sa_handler = remove_and_reraise;
+      sigemptyset( &action.sa_mask );
+      for( const int signal_number : { SIGINT, SIGTERM, SIGHUP } ) {
+         struct sigaction previous {};
+         // A signal the caller ignores (nohup) stays ignored.
+         if( ::sigaction( signal_number, nullptr, &previous ) == 0 && previous.sa_handler != SIG_IGN ) {
+            ::sigaction( signal_number, &action, nullptr );
+         }
+      }
+      return true;
+   }();
+   (void)installed;
+}
+
+}  // namespace
+
+removed_on_interrupt::removed_on_interrupt( const std::string& path, bool sqlite )
+{
+   install_interrupt_handlers();
+   const char* suffixes[ 4 ] = { "", "-journal", "-wal", "-shm" };
+   for( int k = 0; k < ( sqlite ? 4 : 1 ); ++k ) {
+      m_paths[ k ] = path + suffixes[ k ];
+      for( int i = 0; i < max_interrupt_paths; ++i ) {
+         const char* expected = nullptr;
+         if( interrupt_paths[ i ].compare_exchange_strong( expected, m_paths[ k ].c_str() ) ) {
+            m_slots[ k ] = i;
+            break;
+         }
+      }
+   }
+}
+
+removed_on_interrupt::~removed_on_interrupt()
+{
+   for( int k = 0; k < 4; ++k ) {
+      if( m_slots[ k ] >= 0 ) {
+         const char* mine = m_paths[ k ].c_str();
+         interrupt_paths[ m_slots[ k ] ].compare_exchange_strong( mine, nullptr );
+      }
+   }
+}
 
 atomic_output::atomic_output( const std::string& path, std::ostream& standard_output ) : m_path( path ), m_out( &standard_output )
 {
@@ -26,6 +92,7 @@ atomic_output::atomic_output( const std::string& path, std::ostream& standard_ou
    }
    ::close( fd );
    m_temp = pattern;
+   m_guard = std::make_unique< removed_on_interrupt >( m_temp );
    m_file.open( m_temp, std::ios::binary | std::ios::trunc );
    if( !m_file ) {
       m_ok = false;

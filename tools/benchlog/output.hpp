@@ -4,9 +4,27 @@
 
 #include <fstream>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
 namespace benchlog::cli {
+
+// A temporary file that must not outlive an interrupted process: while this object
+// lives, SIGINT, SIGTERM and SIGHUP first remove the file (with its SQLite -journal,
+// -wal and -shm files when `sqlite`), then end the process as the signal would.
+// (SIGKILL cannot be caught: such a file is named `.<target>.benchlog-XXXXXX` or
+// `.<target>.tmp-XXXXXX` beside the target and may be deleted by hand.)
+class removed_on_interrupt {
+public:
+   explicit removed_on_interrupt( const std::string& path, bool sqlite = false );
+   ~removed_on_interrupt();
+   removed_on_interrupt( const removed_on_interrupt& ) = delete;
+   removed_on_interrupt& operator=( const removed_on_interrupt& ) = delete;
+
+private:
+   std::string m_paths[ 4 ];
+   int m_slots[ 4 ] = { -1, -1, -1, -1 };
+};
 
 class atomic_output {
 public:
@@ -30,6 +48,7 @@ private:
    bool m_ok = true;
    bool m_committed = false;
    std::string m_error;
+   std::unique_ptr< removed_on_interrupt > m_guard;
 };
 
 }  // namespace benchlog::cli

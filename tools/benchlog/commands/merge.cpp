@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "benchlog/sqlite.hpp"
@@ -178,6 +179,10 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
          }
       }
    } temporary{ replace ? work : std::string() };
+   std::optional< cli::removed_on_interrupt > removed_if_interrupted;
+   if( replace ) {
+      removed_if_interrupted.emplace( work, true );
+   }
 
    std::vector< std::uint64_t > sizes;
    for( const auto& f : files ) {
