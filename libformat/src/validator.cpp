@@ -597,8 +597,15 @@ struct validator::impl {
    {
       ++rows;
       ++report.runs;
-      if( declared_runs && rows == *declared_runs + 1 ) {
-         add( code::run_count_mismatch, row.pos, fmt::format( "more run rows than the {} declared for planner '{}'", *declared_runs, planner.name.value ) );
+      if( declared_runs && rows > *declared_runs ) {
+         // Rows beyond the count are not checked: either the count is wrong or the
+         // '.' that ends the planner is missing, and then they are the next planner's
+         // lines, each of which would give errors of its own.
+         if( rows == *declared_runs + 1 ) {
+            const bool not_a_row = row.cells->size() <= 1 && row.line.find( ';' ) == std::string_view::npos;
+            add( code::run_count_mismatch, row.pos, fmt::format( "more run rows than the {} declared for planner '{}'{}", *declared_runs, planner.name.value, not_a_row ? " (is the '.' that ends the planner missing?)" : "" ) );
+         }
+         return;
       }
       if( !row.trailing_separator ) {
          add_once_per_column( kinds.size() + 1, code::no_trailing_separator, shifted( row.pos, row.line.size() ), "the row does not end with '; ' (the reference reader loses its last value)" );
@@ -651,8 +658,10 @@ struct validator::impl {
          add( code::progress_without_time, h.property_count.pos, "the progress properties have no 'time REAL': the progress table's key needs it" );
       }
       declared_progress_rows = count_of( h.run_count );
-      if( declared_progress_rows && *declared_progress_rows != rows ) {
-         add( code::progress_run_count_mismatch, h.run_count.pos, fmt::format( "{} progress rows declared for {} runs", *declared_progress_rows, rows ) );
+      // Against the declared runs when there were more rows (E206 said so already).
+      const std::size_t runs_here = declared_runs && rows > *declared_runs ? *declared_runs : rows;
+      if( declared_progress_rows && *declared_progress_rows != runs_here ) {
+         add( code::progress_run_count_mismatch, h.run_count.pos, fmt::format( "{} progress rows declared for {} runs", *declared_progress_rows, runs_here ) );
       }
       progress_rows = 0;
    }
