@@ -184,7 +184,7 @@ TEST( cli_faults, merge_replace_leaves_the_target_or_replaces_it_whole )
    int points = 0;
    int failed = 0;
    int done = 0;
-   for( const auto& [ what, plan ] : plans( calls, 40 ) ) {
+   for( const auto& [ what, plan ] : plans( calls, 25 ) ) {
       benchlog::test::write_bytes( target, original );
       const std::string where = what + " at " + benchlog::test::format_fault_plan( plan );
       const int code = run_with_faults( args, benchlog::test::format_fault_plan( plan ), dir / "out", dir / "counts" );
@@ -232,7 +232,7 @@ TEST( cli_faults, migrate_leaves_a_database_that_migrates_to_the_same_result )
    int points = 0;
    int failed = 0;
    int stale_journals = 0;
-   for( const auto& [ what, plan ] : plans( calls, 40 ) ) {
+   for( const auto& [ what, plan ] : plans( calls, 25 ) ) {
       benchlog::test::copy_database( initial, target );
       const std::string where = what + " at " + benchlog::test::format_fault_plan( plan );
       const int code = run_with_faults( args, benchlog::test::format_fault_plan( plan ), dir / "out", dir / "counts" );

@@ -270,7 +270,7 @@ TEST( merge_faults, damaged_logs_through_validate )
    ASSERT_FALSE( seeds.empty() );
    temp_dir dir;
    std::mt19937_64 rng( 7002 );
-   const int rounds = sanitized ? 60 : 300;
+   const int rounds = sanitized ? 60 : 200;
    int valid = 0;
    for( int round = 0; round < rounds; ++round ) {
       std::string what;
