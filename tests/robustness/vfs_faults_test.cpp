@@ -115,6 +115,7 @@ struct tally {
    int as_before = 0;
    int whole = 0;
    int stale_views = 0;       // the whole log, the views of before: their update failed after the log's commit
+   int commit_unknown = 0;    // the log's commit reported a failure, yet the log is in (whole)
 };
 
 void print( const std::string& scenario, const std::string& kind, std::uint64_t calls, const tally& t, const char* unit = "calls" )
@@ -123,6 +124,9 @@ void print( const std::string& scenario, const std::string& kind, std::uint64_t 
              << t.injected_silent << " recovered by SQLite, " << t.as_before << " as before, " << t.whole << " with the whole log";
    if( t.stale_views > 0 ) {
       std::cout << " (" << t.stale_views << " of them with the views not recreated)";
+   }
+   if( t.commit_unknown > 0 ) {
+      std::cout << "; " << t.commit_unknown << " times the log's commit failed but the log is in";
    }
    std::cout << "\n";
 }
@@ -222,12 +226,14 @@ void sweep_merge( const scenario& sc )
       }
       else if( s == whole ) {
          ++t.whole;
+         t.commit_unknown += o.merged ? 0 : 1;
       }
       else if( o.failed && s.same_data( whole ) && std::any_of( before.begin(), before.end(), [ & ]( const state& b ) { return b.views == s.views; } ) ) {
          // The log committed, then recreating the views (their own transaction) failed:
          // reported, and the views are those of before until the next merge or --views.
          ++t.whole;
          ++t.stale_views;
+         t.commit_unknown += o.merged ? 0 : 1;
       }
       else {
          FAIL() << where << ": neither as before nor with the whole log (" << ( o.failed ? "failure reported: " + o.message : std::string( "success reported" ) ) << ")\n  before: " << describe( before.front() ) << "\n  whole:  " << describe( whole ) << "\n  now:    " << describe( s ) << "\n  differs from whole in " << first_difference( s, whole );
