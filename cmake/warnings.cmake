@@ -8,4 +8,9 @@ endif()
 if(BENCHLOG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's manual: sanitizers raise the rate of false -Wmaybe-uninitialized warnings
+  # (GCC 12 reports them inside <regex> and <functional>), which -Werror would make fatal.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(benchlog_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
