@@ -225,4 +225,10 @@ void backend::update_views()
    }
 }
 
+bool backend::update_views_in_transaction()
+{
+   create_views( m_db );
+   return true;
+}
+
 }  // namespace benchlog::sqlite

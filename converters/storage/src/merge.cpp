@@ -150,6 +150,9 @@ public:
       return r;
    }
 
+   // The views could not be recreated in the transactions of the logs.
+   bool views_after_merge() const noexcept { return m_views_after_merge; }
+
 private:
    bool known( const std::string& hash )
    {
@@ -482,6 +485,11 @@ private:
             return;
          }
       }
+      // Every merged log, not only one that adds run columns: the views of a
+      // database made by an older tool may be missing or stale.
+      if( m_options.views && !m_db.update_views_in_transaction() ) {
+         m_views_after_merge = true;
+      }
       m_db.commit();
       m_in_transaction = false;
       r.outcome = log_outcome::merged;
@@ -494,6 +502,7 @@ private:
    std::map< std::string, inserts > m_inserts;
    bool m_skip = false;
    bool m_in_transaction = false;
+   bool m_views_after_merge = false;
    std::uint64_t m_size = 0;
    std::int64_t m_experiment = 0;
    std::int64_t m_planner = 0;
@@ -618,7 +627,8 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
             break;
       }
    }
-   if( !summary.database_failed && options.views && summary.merged > 0 ) {
+   // (SQLite recreates the views in the transaction of each log that changes them.)
+   if( !summary.database_failed && options.views && w.views_after_merge() ) {
       try {
          db.update_views();
       }

@@ -96,6 +96,7 @@ public:
    void add_column( storage::table t, const std::string& column, const std::string& declared_type ) override;
    std::int64_t next_id( storage::table t ) override;
    void update_views() override;
+   bool update_views_in_transaction() override;
 
 private:
    sqlite3* m_db;

@@ -139,6 +139,10 @@ public:
    // Recreates the reference's views (bestPlannerConfigsPerExperiment,
    // bestPlannerConfigs) from the current runs columns, in its own transaction.
    virtual void update_views() = 0;
+   // The same inside the log's open transaction, so that the views change together
+   // with the run columns they read (a failure then leaves neither). False when the
+   // back end cannot: the writer then calls update_views() after the merge.
+   virtual bool update_views_in_transaction() { return false; }
 };
 
 // The declared type of a new column for a property type word of a log
