@@ -4,7 +4,8 @@
 #                           validate the log, merge it into benchlog-demo/benchmark.db and summarise
 #   scripts/setup.sh test   install what is missing, build, run the whole test suite (ctest)
 # Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and
-# a second test run under AddressSanitizer + UndefinedBehaviorSanitizer.
+# a second, gating test run under AddressSanitizer + UndefinedBehaviorSanitizer
+# (SANITIZE=true runs it without CI, SANITIZE=false skips it).
 # CI=true or FUZZ=true: a short fuzzing run (FUZZ_SECONDS per fuzzer, default 60) that fails on a crash.
 set -euo pipefail
 
@@ -95,20 +96,39 @@ case "$mode" in
         echo "== fuzzing: fuzz_$fuzzer passed: $(grep -E '^stat::number_of_executed_units' "$fuzz_build/fuzz_$fuzzer.log" | sed 's/.*: *//') executions, $(grep -oE 'cov: [0-9]+' "$fuzz_build/fuzz_$fuzzer.log" | tail -n 1)" >&2
       done
     fi
-    if [[ "${CI:-}" == "true" || "${SANITIZE:-}" == "true" ]]; then
-      # Informational until a session has seen it pass: its result is printed, it
-      # does not decide CI (spec/robustness.md). SANITIZE_GATES=true makes it decide.
-      echo "== the test suite again under AddressSanitizer + UndefinedBehaviorSanitizer" >&2
+    # The suite again under AddressSanitizer + UndefinedBehaviorSanitizer (spec/robustness.md,
+    # "Sanitizers"). It gates: a sanitizer report or a failed test fails this script. On by
+    # default under CI=true; SANITIZE=true runs it locally, SANITIZE=false skips it.
+    if [[ "${SANITIZE:-${CI:-false}}" == "true" ]]; then
+      sanitize_build="$root/build-sanitize"
+      reports="$sanitize_build/sanitizer-reports"
+      echo "== the test suite again under AddressSanitizer + UndefinedBehaviorSanitizer ($sanitize_build)" >&2
       status=0
-      configure_and_build "$root/build-sanitize" -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF || status=$?
+      rm -f "$sanitize_build/ctest.log"
+      configure_and_build "$sanitize_build" -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF "${werror[@]}" || status=$?
       if ((status == 0)); then
-        (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+        rm -rf "$reports" && mkdir -p "$reports"
+        # A sanitizer exits 1 by default, which a test that expects benchlog to reject its
+        # input (exit 1) would take for success: they exit 86 here, and ASan's reports also
+        # go to files (UBSan's ignore log_path in GCC's combined runtime). Excluded labels:
+        # produce (benchlog-produce runs OMPL's planners on wall-clock budgets), no_sanitize
+        # (tests that cannot run instrumented, e.g. the fuzz runs). No leak suppressions needed.
+        (cd "$sanitize_build" && ASAN_OPTIONS="detect_leaks=1:exitcode=86:log_path=$reports/asan" \
+          UBSAN_OPTIONS="print_stacktrace=1:exitcode=86" \
           ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce" > ctest.log 2>&1) || status=$?
-        # Prefixed, so that the gating run's summary above stays the last word.
-        grep -E "tests passed|tests failed|\*\*\*|ERROR: (Address|Undefined|Leak)Sanitizer|runtime error" "$root/build-sanitize/ctest.log" | head -50 | sed 's/^/sanitize| /' >&2 || true
+        grep -E "\*\*\*|Total Test time|runtime error" "$sanitize_build/ctest.log" | head -50 | sed 's/^/sanitize| /' >&2 || true
+        if grep -q "runtime error" "$sanitize_build/ctest.log" && ((status == 0)); then status=1; fi
+        if compgen -G "$reports/*" >/dev/null; then
+          for report in "$reports"/*; do
+            head -n 30 "$report" | sed 's/^/sanitize| /' >&2
+          done
+          echo "sanitize| $(ls "$reports" | wc -l) sanitizer report(s) in $reports" >&2
+          if ((status == 0)); then status=1; fi
+        fi
       fi
-      echo "== sanitizer pass: $([[ $status == 0 ]] && echo passed || echo "FAILED (status $status)")" >&2
-      if [[ "${SANITIZE_GATES:-}" == "true" ]]; then exit "$status"; fi
+      summary="$(grep -E "tests passed" "$sanitize_build/ctest.log" 2>/dev/null | tail -n 1 || true)"
+      echo "== sanitizer pass: $([[ $status == 0 ]] && echo passed || echo "FAILED (status $status)")${summary:+: $summary}" >&2
+      if ((status != 0)); then exit 1; fi
     fi
     ;;
   *)
