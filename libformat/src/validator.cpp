@@ -152,6 +152,21 @@ std::string readable_message( std::string_view text )
    return out;
 }
 
+// A name for a message: NUL and other control bytes as \xHH.
+std::string printable( std::string_view name )
+{
+   std::string out;
+   for( const char c : name ) {
+      if( static_cast< unsigned char >( c ) < 0x20 || c == 0x7f ) {
+         out += fmt::format( "\\x{:02x}", static_cast< unsigned char >( c ) );
+      }
+      else {
+         out += c;
+      }
+   }
+   return out;
+}
+
 bool has_control( std::string_view t ) noexcept
 {
    return std::any_of( t.begin(), t.end(), []( char c ) { const auto u = static_cast< unsigned char >( c ); return ( u < 0x20 && c != '\t' ) || u == 0x7f; } );
@@ -332,7 +347,10 @@ struct validator::impl {
          else if( !is_known_type( p.type ) ) {
             add( code::unknown_type, shifted( p.pos, p.name.size() + 1 ), fmt::format( "unknown type '{}' of property '{}'", p.type, p.name ) );
          }
-         if( has_control( p.name ) ) {
+         if( const std::size_t nul = p.name.find( '\0' ); nul != std::string::npos ) {
+            add( code::nul_in_name, shifted( p.pos, nul ), fmt::format( "property name '{}' contains a NUL byte: no database column can be named so", printable( p.name ) ) );
+         }
+         else if( has_control( p.name ) ) {
             add( code::control_character, p.pos, "property name contains control characters" );
          }
          if( !names.emplace( p.name, &p ).second ) {
@@ -410,6 +428,9 @@ struct validator::impl {
          }
          else if( !is_known_type( p.type ) ) {
             add( code::unknown_type, shifted( p.pos, p.name.size() + 1 ), fmt::format( "unknown type '{}' of experiment property '{}'", p.type, p.name ) );
+         }
+         if( const std::size_t nul = p.name.find( '\0' ); nul != std::string::npos ) {
+            add( code::nul_in_name, shifted( p.pos, nul ), fmt::format( "experiment property name '{}' contains a NUL byte: no database column can be named so", printable( p.name ) ) );
          }
          const std::size_t value_column = p.name.size() + ( p.type.empty() ? 0 : p.type.size() + 1 ) + 3;
          check_value( p.value, p.type, shifted( p.pos, value_column ), p.name );

@@ -62,6 +62,7 @@ enum class code {
    enum_count_mismatch,       // E213
    duplicate_enum,            // E215
    column_name_collision,     // E216
+   nul_in_name,               // E217
    // E3xx values
    not_real,                  // E301
    not_integer,               // E302
