@@ -5,7 +5,7 @@
 # BENCHLOG defaults to build/bin/benchlog; 16 logs of 20000 runs (and 10 progress
 # samples per run) by default. It starts its own throwaway cluster (durable
 # settings: fsync on) through tests/postgres/cluster.sh and removes it at the end.
-# Each figure is the best of 2 rounds, each into a fresh database.
+# Each figure is the best of 2 rounds, each into a fresh database (WARM=1: see below).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -40,6 +40,20 @@ for k in range(logs):
     with open(f"{work}/log{k:03d}.log", "w") as f:
         f.write("\n".join(out) + "\n")
 EOF
+# WARM=1: each fresh database first gets a one-run log with the campaign's columns
+# (untimed), as after the first log of a campaign: no timed log adds a column.
+warm="${WARM:-0}"
+python3 - "$work" <<'EOF2'
+import sys
+work = sys.argv[1]
+out = ["OMPL version 1.6.0", "Experiment warmup", "1 experiment properties", "obstacles INTEGER = 5", "Running on warmup",
+       "Starting at 2024-01-01 00:00:00", "<<<|", "setup", "|>>>", "<<<|", "cpu", "|>>>", "1 is the random seed", "5 seconds per run",
+       "4096 MB per run", "1 runs per planner", "1.0 seconds spent to collect the data", "0 enum types", "1 planners", "geometric_RRTstar",
+       "2 common properties", "goal_bias = 0.05", "range = 9", "6 properties for each run", "best cost REAL", "graph states INTEGER",
+       "iterations INTEGER", "solved BOOLEAN", "time REAL", "solution length REAL", "1 runs", "1.5; 1; 1; 1; 0.5; 2.5; ",
+       "3 progress properties for each run", "best cost REAL", "iterations INTEGER", "time REAL", "1 runs", "2.0,100,0.05,;", "."]
+open(f"{work}/warmup.log", "w").write("\n".join(out) + "\n")
+EOF2
 mapfile -t files < <(ls "$work"/log*.log)
 total_runs=$((logs * runs))
 mb=$(du -cm "${files[@]}" | tail -1 | cut -f1)
@@ -65,6 +79,7 @@ best() { printf '%s\n' "$@" | sort -g | head -1; }
 sqlite_times=()
 for round in 1 2; do
   rm -f "$work/bench.db"
+  if [[ "$warm" == 1 ]]; then "$benchlog" merge -q -d "$work/bench.db" "$work/warmup.log"; fi
   t0=$(now)
   "$benchlog" merge -q -d "$work/bench.db" "${files[@]}"
   sqlite_times+=("$(echo "$(now) - $t0" | bc)")
@@ -83,6 +98,7 @@ for writers in 1 2 4; do
     admin "CREATE DATABASE $db"
     uri="postgresql:///$db?host=$socket&port=5432&user=$user"
     "$benchlog" migrate -q "$uri"
+    if [[ "$warm" == 1 ]]; then "$benchlog" merge -q -d "$uri" "$work/warmup.log"; fi
     t0=$(now)
     s0=$(server_cpu)
     client_cpu >"$work/c0"
@@ -107,6 +123,7 @@ for writers in 1 2 4; do
     client_cpu >"$work/c1"
     client+=("$(echo "$(cat "$work/c1") - $(cat "$work/c0")" | bc)")
     got=$(psql -X -At -h "$socket" -p 5432 -U "$user" -d "$db" -c "SELECT count(*) FROM runs")
+    [[ "$warm" == 1 ]] && got=$((got - 1))
     [[ "$got" == "$total_runs" ]] || { echo "postgres: $got runs, expected $total_runs" >&2; exit 1; }
   done
   t=$(best "${times[@]}")
