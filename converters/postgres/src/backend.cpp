@@ -632,8 +632,8 @@ struct backend::state {
       if( !uses.empty() ) {
          spool data;
          for( const auto& u : uses ) {
-            const auto m = moved.find( u.planner );
-            data.text() += std::to_string( u.experiment ) + '\t' + std::to_string( u.position ) + '\t' + std::to_string( m == moved.end() ? u.planner : m->second ) + '\n';
+            const auto to = moved.find( u.planner );
+            data.text() += std::to_string( u.experiment ) + '\t' + std::to_string( u.position ) + '\t' + std::to_string( to == moved.end() ? u.planner : to->second ) + '\n';
          }
          copy( "COPY \"benchlog_planner_uses\" (\"experimentid\", \"position\", \"plannerid\") FROM STDIN", data );
       }
