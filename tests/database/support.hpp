@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "benchlog/storage.hpp"
+#include "test_env.hpp"
 #include "test_paths.hpp"
 
 extern char** environ;
@@ -33,24 +34,8 @@ inline const char* reference_script() { return "/usr/bin/ompl_benchmark_statisti
 inline bool have_reference() { return fs::exists( reference_script() ); }
 
 // A fresh folder, removed with everything in it at the end of the test.
-class temp_dir {
-public:
-   temp_dir()
-   {
-      const char* tmp = std::getenv( "TMPDIR" );
-      std::string pattern = std::string( tmp != nullptr && *tmp != '\0' ? tmp : "/tmp" ) + "/benchlog-db-test-XXXXXX";
-      m_path = ::mkdtemp( pattern.data() );
-   }
-   ~temp_dir()
-   {
-      std::error_code ec;
-      fs::remove_all( m_path, ec );
-   }
-   const fs::path& path() const noexcept { return m_path; }
-   fs::path operator/( const std::string& name ) const { return m_path / name; }
-
-private:
-   fs::path m_path;
+struct temp_dir : benchlog::test::temporary_folder {
+   temp_dir() : benchlog::test::temporary_folder( "benchlog-db-test" ) {}
 };
 
 struct process_result {

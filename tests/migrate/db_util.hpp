@@ -16,37 +16,16 @@
 #include <string>
 #include <vector>
 
+#include "test_env.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::test {
 
 namespace fs = std::filesystem;
 
-class temp_dir {
-public:
-   temp_dir()
-   {
-      // In memory when possible: the migrations sync every commit.
-      const fs::path base = fs::is_directory( "/dev/shm" ) ? fs::path( "/dev/shm" ) : fs::temp_directory_path();
-      std::string pattern = ( base / "benchlog-migrate-test-XXXXXX" ).string();
-      if( ::mkdtemp( pattern.data() ) == nullptr ) {
-         throw std::runtime_error( "mkdtemp failed" );
-      }
-      m_path = pattern;
-   }
-   ~temp_dir()
-   {
-      std::error_code ec;
-      fs::permissions( m_path, fs::perms::owner_all, fs::perm_options::add, ec );
-      fs::remove_all( m_path, ec );
-   }
-   temp_dir( const temp_dir& ) = delete;
-   temp_dir& operator=( const temp_dir& ) = delete;
-   const fs::path& path() const noexcept { return m_path; }
-   fs::path operator/( const std::string& name ) const { return m_path / name; }
-
-private:
-   fs::path m_path;
+// In memory when possible: the migrations sync every commit.
+struct temp_dir : benchlog::test::temporary_folder {
+   temp_dir() : benchlog::test::temporary_folder( "benchlog-migrate-test", where::memory ) {}
 };
 
 inline std::string read_bytes( const fs::path& p )

@@ -8,6 +8,7 @@
 
 #include "pg_support.hpp"
 #include "spool.hpp"
+#include "test_env.hpp"
 
 namespace {
 
@@ -223,15 +224,11 @@ TEST( Postgres, KilledWriterLeavesNothing )
 TEST( Postgres, WriterMemoryFlatInLogSize )
 {
    BENCHLOG_NEED_POSTGRES();
-#if defined( __SANITIZE_ADDRESS__ )
-   // ASan keeps freed memory in a quarantine (256 MiB by default) instead of reusing
-   // it, so the writer's peak grows with all it ever allocated: nothing to measure.
-   GTEST_SKIP() << "peak memory is not meaningful under AddressSanitizer";
-#elif defined( __has_feature )
-#if __has_feature( address_sanitizer )
-   GTEST_SKIP() << "peak memory is not meaningful under AddressSanitizer";
-#endif
-#endif
+   if( under_address_sanitizer ) {
+      // ASan keeps freed memory in a quarantine (256 MiB by default) instead of reusing
+      // it, so the writer's peak grows with all it ever allocated: nothing to measure.
+      GTEST_SKIP() << "peak memory is not meaningful under AddressSanitizer";
+   }
    const auto dir = scratch( "memory" );
    long peak[ 2 ] = { 0, 0 };
    const std::size_t runs[ 2 ] = { 10000, 160000 };

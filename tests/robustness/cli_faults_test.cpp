@@ -36,17 +36,7 @@ using benchlog::test::read_state;
 using benchlog::test::state;
 using benchlog::test::temp_dir;
 
-#if defined( __SANITIZE_ADDRESS__ )
-constexpr bool sanitized = true;
-#elif defined( __has_feature )
-#if __has_feature( address_sanitizer )
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#else
-constexpr bool sanitized = false;
-#endif
+constexpr bool sanitized = benchlog::test::under_address_sanitizer;
 
 constexpr int crashed = -3;
 constexpr int timed_out = -2;

@@ -19,6 +19,7 @@
 #include "benchlog/sqlite.hpp"
 #include "benchlog/storage.hpp"
 #include "damage.hpp"
+#include "test_env.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -92,17 +93,7 @@ std::uint64_t runs_in( const benchlog::document& doc )
 }
 
 // Under the sanitizers every log takes several times longer: fewer rounds there.
-#if defined( __SANITIZE_ADDRESS__ )
-constexpr bool sanitized = true;
-#elif defined( __has_feature )
-#if __has_feature( address_sanitizer )
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#else
-constexpr bool sanitized = false;
-#endif
+constexpr bool sanitized = benchlog::test::under_address_sanitizer;
 
 }  // namespace
 

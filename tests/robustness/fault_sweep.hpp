@@ -19,34 +19,15 @@
 #include <vector>
 
 #include "fault_vfs.hpp"
+#include "test_env.hpp"
 
 namespace benchlog::test {
 
 namespace fs = std::filesystem;
 
-class temp_dir {
-public:
-   temp_dir()
-   {
-      // In memory when possible: every commit syncs.
-      const fs::path base = fs::is_directory( "/dev/shm" ) ? fs::path( "/dev/shm" ) : fs::temp_directory_path();
-      std::string pattern = ( base / "benchlog-faults-XXXXXX" ).string();
-      if( ::mkdtemp( pattern.data() ) == nullptr ) {
-         throw std::runtime_error( "mkdtemp failed" );
-      }
-      m_path = pattern;
-   }
-   ~temp_dir()
-   {
-      std::error_code ec;
-      fs::remove_all( m_path, ec );
-   }
-   temp_dir( const temp_dir& ) = delete;
-   temp_dir& operator=( const temp_dir& ) = delete;
-   fs::path operator/( const std::string& name ) const { return m_path / name; }
-
-private:
-   fs::path m_path;
+// In memory when possible: every commit syncs.
+struct temp_dir : temporary_folder {
+   temp_dir() : temporary_folder( "benchlog-faults", where::memory ) {}
 };
 
 inline std::string read_bytes( const fs::path& p )

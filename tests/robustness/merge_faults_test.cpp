@@ -28,6 +28,7 @@
 
 #include "benchlog/validator.hpp"
 #include "damage.hpp"
+#include "test_env.hpp"
 #include "test_paths.hpp"
 
 extern char** environ;
@@ -37,25 +38,9 @@ namespace {
 namespace fs = std::filesystem;
 using benchlog::test::slurp;
 
-class temp_dir {
-public:
-   temp_dir()
-   {
-      const char* tmp = std::getenv( "TMPDIR" );
-      std::string pattern = std::string( tmp != nullptr && *tmp != '\0' ? tmp : "/tmp" ) + "/benchlog-faults-XXXXXX";
-      m_path = ::mkdtemp( pattern.data() );
-   }
-   ~temp_dir()
-   {
-      std::error_code ec;
-      fs::permissions( m_path, fs::perms::owner_all, fs::perm_options::add, ec );
-      fs::remove_all( m_path, ec );
-   }
-   fs::path operator/( const std::string& name ) const { return m_path / name; }
-   const fs::path& path() const noexcept { return m_path; }
-
-private:
-   fs::path m_path;
+// In $TMPDIR, not /dev/shm: the read-only tests need chattr, which tmpfs lacks.
+struct temp_dir : benchlog::test::temporary_folder {
+   temp_dir() : benchlog::test::temporary_folder( "benchlog-faults" ) {}
 };
 
 void write_file( const fs::path& p, const std::string& text )
@@ -206,17 +191,7 @@ void make_good_database( const temp_dir& dir, const fs::path& db )
 bool is_root() { return ::geteuid() == 0; }
 
 // Under the sanitizers every process is several times slower: fewer rounds there.
-#if defined( __SANITIZE_ADDRESS__ )
-constexpr bool sanitized = true;
-#elif defined( __has_feature )
-#if __has_feature( address_sanitizer )
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#else
-constexpr bool sanitized = false;
-#endif
+constexpr bool sanitized = benchlog::test::under_address_sanitizer;
 
 }  // namespace
 
