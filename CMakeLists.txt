@@ -15,6 +15,7 @@ option(BENCHLOG_BUILD_TESTS "Build the test suite" ON)
 option(BENCHLOG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BENCHLOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BENCHLOG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(BENCHLOG_PRODUCE "Build benchlog-produce when OMPL is found (off in the sanitizer and fuzz trees, whose tests do not run it)" ON)
 
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)

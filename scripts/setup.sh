@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine:
-#   scripts/setup.sh demo   install what is missing, build, then benchmark OMPL planners,
-#                           validate the log, merge it into benchlog-demo/benchmark.db and summarise
-#   scripts/setup.sh test   install what is missing, build, run the whole test suite (ctest)
-# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and
-# a second, gating test run under AddressSanitizer + UndefinedBehaviorSanitizer
-# (SANITIZE=true runs it without CI, SANITIZE=false skips it).
-# CI=true or FUZZ=true: a short fuzzing run (FUZZ_SECONDS per fuzzer, default 60) that fails on a crash.
+#   scripts/setup.sh demo   install what the main job needs, build the tools, then benchmark OMPL
+#                           planners, validate the log, merge it into benchlog-demo/benchmark.db
+#                           and summarise
+#   scripts/setup.sh test   install what the tests need, build everything, run the whole test suite
+# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror, a short
+# fuzzing run and a second, gating test run under AddressSanitizer + UndefinedBehaviorSanitizer
+# (SANITIZE=true runs it without CI, SANITIZE=false skips it; FUZZ=true/false likewise for fuzzing,
+# FUZZ_SECONDS per fuzzer, default 60). Every phase is timed; the summary is printed at the end.
 set -euo pipefail
 
 mode="${1:-demo}"
@@ -14,21 +15,67 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
 jobs="${JOBS:-$(nproc)}"
 
-# Debian packages, and why: see README.md "Dependencies".
-packages=(
-  cmake g++ make pkg-config git ca-certificates python3
-  tao-pegtl-dev libsqlite3-dev sqlite3 nlohmann-json3-dev libfmt-dev libcli11-dev
-  libompl-dev ompl-demos
+# Debian packages, and why: see README.md "Dependencies". The demo gets only what building the
+# tools and running the main job needs; the tests add the reference script, the test frameworks,
+# the readers they check exports with, the PostgreSQL server, clang for fuzzing and Chromium.
+demo_packages=(
+  cmake g++ make pkg-config ca-certificates
+  tao-pegtl-dev libsqlite3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libompl-dev
+)
+test_packages=(
+  "${demo_packages[@]}" git sqlite3 ompl-demos
   libgtest-dev libgmock-dev libbenchmark-dev
   libpq-dev postgresql
   clang libclang-rt-14-dev
-  python3-jsonschema python3-pandas chromium
+  python3 python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest python3-scipy
+  python3-matplotlib python3-jsonschema dpkg-dev file
+  r-base-core r-cran-readr r-cran-dbi r-cran-rsqlite r-cran-dplyr r-cran-ggplot2 r-cran-survival
+  nodejs chromium
 )
+
+# Phase timing: each phase's wall time is kept and the table is printed when the script ends,
+# whether it succeeds or fails.
+phase_names=()
+phase_seconds=()
+phase_name=""
+phase_start=0
+begin_phase() {
+  end_phase
+  phase_name="$1"
+  phase_start=$SECONDS
+  echo "== $phase_name" >&2
+}
+end_phase() {
+  if [[ -n $phase_name ]]; then
+    phase_names+=("$phase_name")
+    phase_seconds+=($((SECONDS - phase_start)))
+    phase_name=""
+  fi
+}
+print_timings() {
+  local status=$?
+  end_phase
+  if ((${#phase_names[@]} > 0)); then
+    echo "== timing ($mode, $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
+    local i
+    for i in "${!phase_names[@]}"; do
+      printf '   %-48s %3d:%02d\n' "${phase_names[$i]}" $((phase_seconds[i] / 60)) $((phase_seconds[i] % 60)) >&2
+    done
+    printf '   %-48s %3d:%02d\n' "total" $((SECONDS / 60)) $((SECONDS % 60)) >&2
+  fi
+  exit $status
+}
+trap print_timings EXIT
 
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  for p in "$@"; do
+    # A Node.js with npm from elsewhere (nodesource, nvm) will do; Debian's needs its npm too.
+    if [[ $p == nodejs ]] && command -v node >/dev/null && command -v npm >/dev/null; then continue; fi
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+      if [[ $p == nodejs ]]; then missing+=(npm); fi
+    fi
   done
   if ((${#missing[@]} == 0)); then
     return
@@ -43,93 +90,117 @@ install_missing() {
 
 configure_and_build() {
   local dir="$1"; shift
+  local targets=()
+  while (($# > 0)) && [[ $1 != -- ]]; do targets+=("$1"); shift; done
+  shift || true
   cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-  cmake --build "$dir" -j "$jobs"
+  if ((${#targets[@]} > 0)); then
+    cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
+  else
+    cmake --build "$dir" -j "$jobs"
+  fi
 }
 
 werror=()
 if [[ "${CI:-}" == "true" ]]; then werror=(-DBENCHLOG_WERROR=ON); fi
 
-install_missing
+fuzz() {
+  # A short fuzzing run (fuzz/README.md): each libFuzzer target FUZZ_SECONDS (default 60) on
+  # the seed corpus, with clang; a crash, a leak or a timeout fails the run. Only the fuzz
+  # targets and the libraries they test are built (the seeds' JSON comes from the benchlog
+  # just built).
+  local fuzz_build="$root/build-fuzz-ci"
+  begin_phase "fuzz build (clang, fuzz targets only)"
+  cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBENCHLOG_FUZZ=ON \
+    -DCMAKE_CXX_COMPILER=clang++ -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF \
+    -DBENCHLOG_PRODUCE=OFF -DBENCHLOG_PYTHON=OFF >/dev/null
+  cmake --build "$fuzz_build" -j "$jobs" --target fuzz_parse fuzz_json fuzz_sqlite >/dev/null
+  "$root/fuzz/make_corpus.sh" "$fuzz_build/corpus" "$build/bin/benchlog" >&2
+  begin_phase "fuzzing: parse, json, sqlite, ${FUZZ_SECONDS:-60} s each"
+  for fuzzer in parse json sqlite; do
+    local seeds="$fuzz_build/corpus/log"
+    if [[ $fuzzer == json ]]; then seeds="$fuzz_build/corpus/json"; fi
+    mkdir -p "$fuzz_build/corpus/new-$fuzzer" "$fuzz_build/crashes"
+    if ! "$fuzz_build/bin/fuzz_$fuzzer" -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$fuzz_build/crashes/$fuzzer-" \
+      "$fuzz_build/corpus/new-$fuzzer" "$seeds" > "$fuzz_build/fuzz_$fuzzer.log" 2>&1; then
+      tail -n 60 "$fuzz_build/fuzz_$fuzzer.log" | sed 's/^/fuzz| /' >&2
+      echo "== fuzzing: fuzz_$fuzzer FAILED, reproducer in $fuzz_build/crashes/ (replay: $fuzz_build/bin/fuzz_$fuzzer FILE)" >&2
+      exit 1
+    fi
+    echo "== fuzzing: fuzz_$fuzzer passed: $(grep -E '^stat::number_of_executed_units' "$fuzz_build/fuzz_$fuzzer.log" | sed 's/.*: *//') executions, $(grep -oE 'cov: [0-9]+' "$fuzz_build/fuzz_$fuzzer.log" | tail -n 1)" >&2
+  done
+}
+
+sanitize() {
+  # The suite again under AddressSanitizer + UndefinedBehaviorSanitizer (spec/robustness.md,
+  # "Sanitizers"). It gates: a sanitizer report or a failed test fails this script.
+  # The tree leaves out what its tests do not run: benchlog-produce (the produce label runs
+  # OMPL's planners on wall-clock budgets and is excluded), the benchmarks and the Python
+  # module (an extension loaded into Debian's python3 would need the ASan runtime preloaded).
+  local sanitize_build="$root/build-sanitize"
+  local reports="$sanitize_build/sanitizer-reports"
+  local status=0
+  begin_phase "sanitizer build (ASan+UBSan, build-sanitize)"
+  rm -f "$sanitize_build/ctest.log"
+  configure_and_build "$sanitize_build" -- -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF \
+    -DBENCHLOG_PRODUCE=OFF -DBENCHLOG_PYTHON=OFF "${werror[@]}" || status=$?
+  if ((status == 0)); then
+    begin_phase "sanitizer tests"
+    rm -rf "$reports" && mkdir -p "$reports"
+    # A sanitizer exits 1 by default, which a test that expects benchlog to reject its
+    # input (exit 1) would take for success: they exit 86 here, and ASan's reports also
+    # go to files (UBSan's ignore log_path in GCC's combined runtime). Excluded labels:
+    # produce (benchlog-produce runs OMPL's planners on wall-clock budgets), no_sanitize
+    # (tests that cannot run instrumented, e.g. the fuzz runs). No leak suppressions needed.
+    (cd "$sanitize_build" && ASAN_OPTIONS="detect_leaks=1:exitcode=86:log_path=$reports/asan" \
+      UBSAN_OPTIONS="print_stacktrace=1:exitcode=86" \
+      ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce" > ctest.log 2>&1) || status=$?
+    grep -E "\*\*\*|Total Test time|runtime error" "$sanitize_build/ctest.log" | head -50 | sed 's/^/sanitize| /' >&2 || true
+    if grep -q "runtime error" "$sanitize_build/ctest.log" && ((status == 0)); then status=1; fi
+    if compgen -G "$reports/*" >/dev/null; then
+      for report in "$reports"/*; do
+        head -n 30 "$report" | sed 's/^/sanitize| /' >&2
+      done
+      echo "sanitize| $(ls "$reports" | wc -l) sanitizer report(s) in $reports" >&2
+      if ((status == 0)); then status=1; fi
+    fi
+  fi
+  local summary
+  summary="$(grep -E "tests passed" "$sanitize_build/ctest.log" 2>/dev/null | tail -n 1 || true)"
+  echo "== sanitizer pass: $([[ $status == 0 ]] && echo passed || echo "FAILED (status $status)")${summary:+: $summary}" >&2
+  if ((status != 0)); then exit 1; fi
+}
+
 case "$mode" in
   demo)
-    configure_and_build "$build" -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF
+    begin_phase "install Debian packages (demo)"
+    install_missing "${demo_packages[@]}"
+    begin_phase "build benchlog and benchlog-produce"
+    configure_and_build "$build" benchlog benchlog-produce -- -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF
     out="$root/benchlog-demo"
     mkdir -p "$out"
-    echo "== benchmarking OMPL planners (benchlog-produce, default problem)" >&2
+    begin_phase "benchmark OMPL planners (benchlog-produce)"
     "$build/bin/benchlog-produce" -o "$out/benchmark.log"
-    echo "== validating $out/benchmark.log" >&2
+    begin_phase "validate benchlog-demo/benchmark.log"
     "$build/bin/benchlog" validate "$out/benchmark.log"
-    echo "== merging into $out/benchmark.db" >&2
+    begin_phase "merge into benchlog-demo/benchmark.db"
     "$build/bin/benchlog" merge -d "$out/benchmark.db" "$out/benchmark.log"
-    echo "== summary" >&2
+    begin_phase "summary"
     "$build/bin/benchlog" info "$out/benchmark.db"
     if "$build/bin/benchlog" report "$out/benchmark.db" -o "$out/report.html" 2>/dev/null; then
       echo "report: $out/report.html" >&2
     fi
     ;;
   test)
-    configure_and_build "$build" "${werror[@]}"
+    begin_phase "install Debian packages (test)"
+    install_missing "${test_packages[@]}"
+    begin_phase "build (all targets)"
+    configure_and_build "$build" -- "${werror[@]}"
+    begin_phase "tests (ctest -j $jobs)"
     (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
-    if [[ "${CI:-}" == "true" || "${FUZZ:-}" == "true" ]]; then
-      # A short fuzzing run (fuzz/README.md): each libFuzzer target FUZZ_SECONDS (default
-      # 60) on the seed corpus, with clang; a crash, a leak or a timeout fails the run.
-      # Only the fuzz targets and the libraries they test are built (the seeds' JSON
-      # comes from the benchlog just built).
-      fuzz_build="$root/build-fuzz-ci"
-      echo "== fuzzing: fuzz_parse, fuzz_json, fuzz_sqlite, ${FUZZ_SECONDS:-60} s each ($fuzz_build)" >&2
-      cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBENCHLOG_FUZZ=ON \
-        -DCMAKE_CXX_COMPILER=clang++ -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF >/dev/null
-      cmake --build "$fuzz_build" -j "$jobs" --target fuzz_parse fuzz_json fuzz_sqlite >/dev/null
-      "$root/fuzz/make_corpus.sh" "$fuzz_build/corpus" "$build/bin/benchlog" >&2
-      for fuzzer in parse json sqlite; do
-        seeds="$fuzz_build/corpus/log"
-        if [[ $fuzzer == json ]]; then seeds="$fuzz_build/corpus/json"; fi
-        mkdir -p "$fuzz_build/corpus/new-$fuzzer" "$fuzz_build/crashes"
-        if ! "$fuzz_build/bin/fuzz_$fuzzer" -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
-          -print_final_stats=1 -artifact_prefix="$fuzz_build/crashes/$fuzzer-" \
-          "$fuzz_build/corpus/new-$fuzzer" "$seeds" > "$fuzz_build/fuzz_$fuzzer.log" 2>&1; then
-          tail -n 60 "$fuzz_build/fuzz_$fuzzer.log" | sed 's/^/fuzz| /' >&2
-          echo "== fuzzing: fuzz_$fuzzer FAILED, reproducer in $fuzz_build/crashes/ (replay: $fuzz_build/bin/fuzz_$fuzzer FILE)" >&2
-          exit 1
-        fi
-        echo "== fuzzing: fuzz_$fuzzer passed: $(grep -E '^stat::number_of_executed_units' "$fuzz_build/fuzz_$fuzzer.log" | sed 's/.*: *//') executions, $(grep -oE 'cov: [0-9]+' "$fuzz_build/fuzz_$fuzzer.log" | tail -n 1)" >&2
-      done
-    fi
-    # The suite again under AddressSanitizer + UndefinedBehaviorSanitizer (spec/robustness.md,
-    # "Sanitizers"). It gates: a sanitizer report or a failed test fails this script. On by
-    # default under CI=true; SANITIZE=true runs it locally, SANITIZE=false skips it.
-    if [[ "${SANITIZE:-${CI:-false}}" == "true" ]]; then
-      sanitize_build="$root/build-sanitize"
-      reports="$sanitize_build/sanitizer-reports"
-      echo "== the test suite again under AddressSanitizer + UndefinedBehaviorSanitizer ($sanitize_build)" >&2
-      status=0
-      rm -f "$sanitize_build/ctest.log"
-      configure_and_build "$sanitize_build" -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF "${werror[@]}" || status=$?
-      if ((status == 0)); then
-        rm -rf "$reports" && mkdir -p "$reports"
-        # A sanitizer exits 1 by default, which a test that expects benchlog to reject its
-        # input (exit 1) would take for success: they exit 86 here, and ASan's reports also
-        # go to files (UBSan's ignore log_path in GCC's combined runtime). Excluded labels:
-        # produce (benchlog-produce runs OMPL's planners on wall-clock budgets), no_sanitize
-        # (tests that cannot run instrumented, e.g. the fuzz runs). No leak suppressions needed.
-        (cd "$sanitize_build" && ASAN_OPTIONS="detect_leaks=1:exitcode=86:log_path=$reports/asan" \
-          UBSAN_OPTIONS="print_stacktrace=1:exitcode=86" \
-          ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce" > ctest.log 2>&1) || status=$?
-        grep -E "\*\*\*|Total Test time|runtime error" "$sanitize_build/ctest.log" | head -50 | sed 's/^/sanitize| /' >&2 || true
-        if grep -q "runtime error" "$sanitize_build/ctest.log" && ((status == 0)); then status=1; fi
-        if compgen -G "$reports/*" >/dev/null; then
-          for report in "$reports"/*; do
-            head -n 30 "$report" | sed 's/^/sanitize| /' >&2
-          done
-          echo "sanitize| $(ls "$reports" | wc -l) sanitizer report(s) in $reports" >&2
-          if ((status == 0)); then status=1; fi
-        fi
-      fi
-      summary="$(grep -E "tests passed" "$sanitize_build/ctest.log" 2>/dev/null | tail -n 1 || true)"
-      echo "== sanitizer pass: $([[ $status == 0 ]] && echo passed || echo "FAILED (status $status)")${summary:+: $summary}" >&2
-      if ((status != 0)); then exit 1; fi
-    fi
+    if [[ "${FUZZ:-${CI:-false}}" == "true" ]]; then fuzz; fi
+    if [[ "${SANITIZE:-${CI:-false}}" == "true" ]]; then sanitize; fi
     ;;
   *)
     echo "usage: scripts/setup.sh demo|test" >&2
