@@ -116,20 +116,32 @@ fuzz() {
     -DBENCHLOG_PRODUCE=OFF -DBENCHLOG_PYTHON=OFF >/dev/null
   cmake --build "$fuzz_build" -j "$jobs" --target fuzz_parse fuzz_json fuzz_sqlite >/dev/null
   "$root/fuzz/make_corpus.sh" "$fuzz_build/corpus" "$build/bin/benchlog" >&2
-  begin_phase "fuzzing: parse, json, sqlite, ${FUZZ_SECONDS:-60} s each"
-  for fuzzer in parse json sqlite; do
-    local seeds="$fuzz_build/corpus/log"
-    if [[ $fuzzer == json ]]; then seeds="$fuzz_build/corpus/json"; fi
-    mkdir -p "$fuzz_build/corpus/new-$fuzzer" "$fuzz_build/crashes"
-    if ! "$fuzz_build/bin/fuzz_$fuzzer" -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
-      -print_final_stats=1 -artifact_prefix="$fuzz_build/crashes/$fuzzer-" \
-      "$fuzz_build/corpus/new-$fuzzer" "$seeds" > "$fuzz_build/fuzz_$fuzzer.log" 2>&1; then
-      tail -n 60 "$fuzz_build/fuzz_$fuzzer.log" | sed 's/^/fuzz| /' >&2
-      echo "== fuzzing: fuzz_$fuzzer FAILED, reproducer in $fuzz_build/crashes/ (replay: $fuzz_build/bin/fuzz_$fuzzer FILE)" >&2
-      exit 1
-    fi
-    echo "== fuzzing: fuzz_$fuzzer passed: $(grep -E '^stat::number_of_executed_units' "$fuzz_build/fuzz_$fuzzer.log" | sed 's/.*: *//') executions, $(grep -oE 'cov: [0-9]+' "$fuzz_build/fuzz_$fuzzer.log" | tail -n 1)" >&2
-  done
+  # A fuzzer is one process on one core: two run side by side, then the third, each for its
+  # full FUZZ_SECONDS on a core of its own.
+  begin_phase "fuzzing: parse + json, then sqlite, ${FUZZ_SECONDS:-60} s each"
+  mkdir -p "$fuzz_build/crashes"
+  run_fuzzer parse "$fuzz_build" & local parse=$!
+  run_fuzzer json "$fuzz_build" & local json=$!
+  local status=0
+  wait "$parse" || status=1
+  wait "$json" || status=1
+  ((status == 0)) || exit 1
+  run_fuzzer sqlite "$fuzz_build" || exit 1
+}
+
+run_fuzzer() {
+  local fuzzer="$1" fuzz_build="$2"
+  local seeds="$fuzz_build/corpus/log"
+  if [[ $fuzzer == json ]]; then seeds="$fuzz_build/corpus/json"; fi
+  mkdir -p "$fuzz_build/corpus/new-$fuzzer"
+  if ! "$fuzz_build/bin/fuzz_$fuzzer" -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$fuzz_build/crashes/$fuzzer-" \
+    "$fuzz_build/corpus/new-$fuzzer" "$seeds" > "$fuzz_build/fuzz_$fuzzer.log" 2>&1; then
+    tail -n 60 "$fuzz_build/fuzz_$fuzzer.log" | sed 's/^/fuzz| /' >&2
+    echo "== fuzzing: fuzz_$fuzzer FAILED, reproducer in $fuzz_build/crashes/ (replay: $fuzz_build/bin/fuzz_$fuzzer FILE)" >&2
+    return 1
+  fi
+  echo "== fuzzing: fuzz_$fuzzer passed: $(grep -E '^stat::number_of_executed_units' "$fuzz_build/fuzz_$fuzzer.log" | sed 's/.*: *//') executions, $(grep -oE 'cov: [0-9]+' "$fuzz_build/fuzz_$fuzzer.log" | tail -n 1)" >&2
 }
 
 sanitize() {
