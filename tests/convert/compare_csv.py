@@ -15,10 +15,10 @@ problems = []
 def same(db_value, field):
     # The reference stores nan and inf as NULL; benchlog writes them.
     if db_value is None:
-        return field in ("", "nan", "inf")
+        return field in ("", "NaN", "inf")
     if isinstance(db_value, str):
         # Text the reference left in a numeric column: -nan, -inf, true/false.
-        spelled = {"-nan": "nan", "NaN": "nan", "-inf": "-inf", "Infinity": "inf", "-Infinity": "-inf", "true": "1", "false": "0"}
+        spelled = {"-nan": "NaN", "nan": "NaN", "-inf": "-inf", "Infinity": "inf", "-Infinity": "-inf", "true": "1", "false": "0"}
         # A comma decimal (OMPL 1.2-1.4.1 under a comma locale) stays text in the database.
         return field == db_value or field == spelled.get(db_value) or field == db_value.replace(",", ".")
     if field == "":

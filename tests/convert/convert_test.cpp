@@ -440,13 +440,17 @@ TEST( Csv, ValuesAndQuoting )
    EXPECT_EQ( slurp( dir / "runs.csv" ),
               "experiment,planner,flag,count,label,status,time,value\n"
               "values,geometric_X,1,5,a b,2,1.94679,0.10000000000000001\n"
-              "values,geometric_X,1,7,,0,nan,inf\n"
+              "values,geometric_X,1,7,,0,NaN,inf\n"
               "values,geometric_X,0,0,\"x,y\"\"z\",1,inf,-inf\n" );
+   // DuckDB's form (spec/csv.md): infinity as 1e999; --nonfinite is for csv and jsonl only.
+   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --nonfinite overflow -o " + quote( dir / "overflow.csv" ) ), 0 );
+   EXPECT_NE( slurp( dir / "overflow.csv" ).find( "\nvalues,geometric_X,0,0,\"x,y\"\"z\",1,1e999,-1e999\n" ), std::string::npos );
+   EXPECT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to json --nonfinite null >/dev/null 2>&1" ), 2 );
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table progress -o " + quote( dir / "progress.csv" ) ), 0 );
    EXPECT_EQ( slurp( dir / "progress.csv" ),
               "experiment,planner,run,time,best_cost\n"
               "values,geometric_X,0,0.1,1.5\n"
-              "values,geometric_X,0,0.2,nan\n"
+              "values,geometric_X,0,0.2,NaN\n"
               "values,geometric_X,2,0.05,2.000000\n" );
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table planners -o " + quote( dir / "planners.csv" ) ), 0 );
    EXPECT_EQ( slurp( dir / "planners.csv" ), "experiment,planner,range\nvalues,geometric_X,0\n" );

@@ -113,23 +113,33 @@ void write_text( output_buffer& out, std::string_view s )
    out.put( '"' );
 }
 
-const char* nonfinite_name( typed_value::tag t ) noexcept
+// NaN and +-infinity as spec/csv.md says: "name" gives NaN (polars reads "nan"
+// as text), inf, -inf; "overflow" gives 1e999 for DuckDB, whose sniffer takes a
+// column that starts with inf for a date; "null" an empty field.
+void write_nonfinite( output_buffer& out, typed_value::tag t, nonfinite_form form )
 {
-   switch( t ) {
-      case typed_value::tag::nan:
-         return "nan";
-      case typed_value::tag::pos_inf:
-         return "inf";
-      case typed_value::tag::neg_inf:
-         return "-inf";
-      default:
-         return nullptr;
+   const bool nan = t == typed_value::tag::nan;
+   const bool negative = t == typed_value::tag::neg_inf;
+   switch( form ) {
+      case nonfinite_form::name:
+         out.put( nan ? "NaN" : negative ? "-inf" : "inf" );
+         return;
+      case nonfinite_form::overflow:
+         out.put( nan ? "NaN" : negative ? "-1e999" : "1e999" );
+         return;
+      case nonfinite_form::null:
+         return;
    }
+}
+
+bool is_nonfinite( typed_value::tag t ) noexcept
+{
+   return t == typed_value::tag::nan || t == typed_value::tag::pos_inf || t == typed_value::tag::neg_inf;
 }
 
 // A field: numbers in a form every CSV reader parses to the same double as the
 // log's text, booleans 0/1, texts quoted when they must be (spec/csv.md).
-void write_field( output_buffer& out, std::string_view text, value_kind kind )
+void write_field( output_buffer& out, std::string_view text, value_kind kind, nonfinite_form form )
 {
    if( text.empty() ) {
       return;
@@ -154,21 +164,21 @@ void write_field( output_buffer& out, std::string_view text, value_kind kind )
       case value_kind::enum_index:
       case value_kind::real: {
          const auto shape = benchlog::detail::shape_of( text );
-         // 1e999 overflows: readers (pandas) then take the column for text, so it becomes "inf".
+         // 1e999 overflows: pandas then takes the column for text, so it is written as infinity.
          const bool fits = !benchlog::detail::may_overflow( shape ) || std::isfinite( parse_double( text ).value_or( HUGE_VAL ) );
          if( shape.json && fits && ( kind == value_kind::real || shape.integer ) && text != "-0" ) {
             out.put( text );   // already a plain decimal
             return;
          }
          const typed_value v = interpret( text, kind );
-         if( const char* name = nonfinite_name( v.t ) ) {
-            out.put( name );
+         if( is_nonfinite( v.t ) ) {
+            write_nonfinite( out, v.t, form );
          }
          else if( v.t == typed_value::tag::integer ) {
             out.put( std::to_string( v.i ) );
          }
          else if( v.t == typed_value::tag::real && std::isinf( v.r ) ) {
-            out.put( v.r > 0 ? "inf" : "-inf" );
+            write_nonfinite( out, v.r > 0 ? typed_value::tag::pos_inf : typed_value::tag::neg_inf, form );
          }
          else if( v.t == typed_value::tag::real ) {
             char buffer[ 32 ];
@@ -291,10 +301,11 @@ std::string reference_version( const preamble& pre )
 }
 
 struct writer::impl {
-   impl( std::ostream& os, table t ) : out( os ), which( t ) {}
+   impl( std::ostream& os, table t, nonfinite_form f ) : out( os ), which( t ), form( f ) {}
 
    output_buffer out;
    table which;
+   nonfinite_form form;
    bool planned = false;
    bool header_written = false;
    std::string_view input;
@@ -390,13 +401,13 @@ struct writer::impl {
          if( k > 0 ) {
             out.put( ',' );
          }
-         write_field( out, row[ k ], row_kinds[ k ] );
+         write_field( out, row[ k ], row_kinds[ k ], form );
       }
       out.put( '\n' );
    }
 };
 
-writer::writer( std::ostream& out, table which ) : m( std::make_unique< impl >( out, which ) ) {}
+writer::writer( std::ostream& out, table which, nonfinite_form form ) : m( std::make_unique< impl >( out, which, form ) ) {}
 writer::~writer() = default;
 
 const std::vector< std::string >& writer::columns() const noexcept
@@ -542,7 +553,7 @@ void writer::on_run( const run_view& row )
    }
    for( std::size_t c = m->fixed; c < n; ++c ) {
       out.put( ',' );
-      write_field( out, slots[ c ], kinds[ c ] );
+      write_field( out, slots[ c ], kinds[ c ], m->form );
    }
    out.put( '\n' );
 }
@@ -579,7 +590,7 @@ void writer::on_progress_run( const progress_run_view& row )
       }
       for( std::size_t c = m->fixed; c < n; ++c ) {
          out.put( ',' );
-         write_field( out, m->row[ c ], m->row_kinds[ c ] );
+         write_field( out, m->row[ c ], m->row_kinds[ c ], m->form );
       }
       out.put( '\n' );
    }

@@ -141,6 +141,26 @@ inline const char* nonfinite_name( typed_value::tag t ) noexcept
    }
 }
 
+// NaN and +-infinity (spec/json.md): the document's strings "nan", "inf", "-inf"
+// (form name); for JSON Lines also NaN, 1e999, -1e999, which pandas and DuckDB
+// read as numbers (polars refuses the line), or null, which every reader loads.
+inline void write_nonfinite( output_buffer& out, typed_value::tag t, nonfinite_form form )
+{
+   const bool nan = t == typed_value::tag::nan;
+   const bool negative = t == typed_value::tag::neg_inf;
+   switch( form ) {
+      case nonfinite_form::name:
+         write_string( out, nonfinite_name( t ) );
+         return;
+      case nonfinite_form::overflow:
+         out.put( nan ? "NaN" : negative ? "-1e999" : "1e999" );
+         return;
+      case nonfinite_form::null:
+         out.put( "null" );
+         return;
+   }
+}
+
 inline void put_shortest( output_buffer& out, double v )
 {
    char buffer[ 32 ];
@@ -155,7 +175,7 @@ inline void put_integer( output_buffer& out, std::int64_t v )
 
 // Writes the JSON value of a cell of the given kind. Returns true when the value
 // does not give back the text (the caller then records the text).
-inline bool write_cell( output_buffer& out, std::string_view text, value_kind kind )
+inline bool write_cell( output_buffer& out, std::string_view text, value_kind kind, nonfinite_form form = nonfinite_form::name )
 {
    if( text.empty() ) {
       out.put( "null" );
@@ -199,7 +219,7 @@ inline bool write_cell( output_buffer& out, std::string_view text, value_kind ki
          }
          const typed_value v = interpret( text, kind );
          if( const char* name = nonfinite_name( v.t ) ) {
-            write_string( out, name );
+            write_nonfinite( out, v.t, form );
             return text != name;
          }
          if( v.t == typed_value::tag::integer ) {
@@ -208,7 +228,7 @@ inline bool write_cell( output_buffer& out, std::string_view text, value_kind ki
          }
          if( v.t == typed_value::tag::real ) {
             if( std::isinf( v.r ) ) {
-               write_string( out, v.r > 0 ? "inf" : "-inf" );
+               write_nonfinite( out, v.r > 0 ? typed_value::tag::pos_inf : typed_value::tag::neg_inf, form );
             }
             else {
                put_shortest( out, v.r );

@@ -11,16 +11,17 @@ namespace benchlog::json {
 using detail::output_buffer;
 
 struct lines_writer::impl {
-   explicit impl( std::ostream& os ) : out( os ) {}
+   impl( std::ostream& os, nonfinite_form f ) : out( os ), form( f ) {}
 
    output_buffer out;
+   nonfinite_form form;
    std::string experiment;
    std::string prefix;                  // {"experiment":"..","planner":".."
    std::vector< std::string > keys;     // ,"column":
    std::vector< value_kind > kinds;
 };
 
-lines_writer::lines_writer( std::ostream& out ) : m( std::make_unique< impl >( out ) ) {}
+lines_writer::lines_writer( std::ostream& out, nonfinite_form form ) : m( std::make_unique< impl >( out, form ) ) {}
 lines_writer::~lines_writer() = default;
 
 void lines_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
@@ -68,7 +69,7 @@ void lines_writer::on_run( const run_view& row )
    const auto& cells = *row.cells;
    for( std::size_t k = 0; k < cells.size() && k < m->keys.size(); ++k ) {
       out.put( m->keys[ k ] );
-      detail::write_cell( out, cells[ k ], m->kinds[ k ] );
+      detail::write_cell( out, cells[ k ], m->kinds[ k ], m->form );
    }
    out.put( "}\n" );
 }

@@ -59,4 +59,27 @@ std::optional< double > parse_double( std::string_view text ) noexcept;
 // Formats a double with the shortest text that reads back to the same value.
 std::string_view format_shortest( double v, char ( &buffer )[ 32 ] ) noexcept;
 
+// How the CSV and JSON Lines writers spell NaN and +-infinity. No spelling loads
+// as a number in every reader with default options (tests/readers measures them;
+// spec/csv.md and spec/json.md say which reader needs which).
+enum class nonfinite_form {
+   name,       // CSV NaN, inf, -inf; JSON the strings "nan", "inf", "-inf"
+   overflow,   // NaN, 1e999, -1e999 (in JSON not RFC 8259: NaN is Python's spelling)
+   null,       // an empty field or null: missing, as in the reference database
+};
+
+inline std::optional< nonfinite_form > nonfinite_form_from_string( std::string_view name ) noexcept
+{
+   if( name == "name" ) {
+      return nonfinite_form::name;
+   }
+   if( name == "overflow" ) {
+      return nonfinite_form::overflow;
+   }
+   if( name == "null" ) {
+      return nonfinite_form::null;
+   }
+   return std::nullopt;
+}
+
 }  // namespace benchlog

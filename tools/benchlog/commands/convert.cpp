@@ -107,15 +107,22 @@ int run_convert( const std::vector< std::string >& args, std::ostream& out, std:
    std::string table_name;
    std::string output = "-";
    bool normalize = false;
+   std::string nonfinite;
    app.add_option( "INPUT", input, "log or JSON document ('-' for standard input)" )->required();
    app.add_option( "--to", target, "target format (default: log)" )->check( CLI::IsMember( { "log", "json", "jsonl", "csv" } ) );
    app.add_option( "--from", source, "input format (default: detected from the content)" )->check( CLI::IsMember( { "log", "json" } ) );
    app.add_option( "--table", table_name, "CSV table (default: runs)" )->check( CLI::IsMember( { "runs", "progress", "experiments", "planners" } ) );
    app.add_option( "-o,--output", output, "output file ('-' for standard output)" );
    app.add_flag( "--normalize", normalize, "write OMPL's layout exactly: LF line ends, final newline, '; ' after every value" );
+   app.add_option( "--nonfinite", nonfinite, "NaN and infinity in csv/jsonl: name (csv default: NaN, inf, -inf), overflow (NaN, 1e999, -1e999: for DuckDB) or null (jsonl default)" )->check( CLI::IsMember( { "name", "overflow", "null" } ) );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
    }
+   if( !nonfinite.empty() && target != "csv" && target != "jsonl" ) {
+      err << "benchlog convert: error: --nonfinite needs --to csv or --to jsonl\n";
+      return exit_usage;
+   }
+   const auto form = nonfinite_form_from_string( nonfinite );
    if( !table_name.empty() && target != "csv" ) {
       err << "benchlog convert: error: --table needs --to csv\n";
       return exit_usage;
@@ -161,10 +168,10 @@ int run_convert( const std::vector< std::string >& args, std::ostream& out, std:
       converter = std::make_unique< json::document_writer >( file.stream() );
    }
    else if( target == "jsonl" ) {
-      converter = std::make_unique< json::lines_writer >( file.stream() );
+      converter = std::make_unique< json::lines_writer >( file.stream(), form.value_or( nonfinite_form::null ) );
    }
    else if( target == "csv" ) {
-      auto w = std::make_unique< csv::writer >( file.stream(), table );
+      auto w = std::make_unique< csv::writer >( file.stream(), table, form.value_or( nonfinite_form::name ) );
       csv_writer = w.get();
       converter = std::move( w );
    }

@@ -548,12 +548,18 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
    std::string target = "log";
    std::string directory;
    std::string only;
+   std::string nonfinite;
    app.add_option( "DB", path, "database written by ompl_benchmark_statistics or benchlog merge" )->required();
    app.add_option( "--to", target, "log (one per experiment), json (one per experiment), csv (runs, progress, experiments, planners) or sqlite (a PostgreSQL DB into the file -o)" )->check( CLI::IsMember( { "log", "json", "csv", "sqlite" } ) );
    app.add_option( "-o,--output", directory, "output directory (created if absent)" )->required();
    app.add_option( "--experiment", only, "only the experiments of this name" );
+   app.add_option( "--nonfinite", nonfinite, "NaN and infinity in csv: name (default: NaN, inf, -inf), overflow (NaN, 1e999, -1e999: for DuckDB) or null (empty)" )->check( CLI::IsMember( { "name", "overflow", "null" } ) );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
+   }
+   if( !nonfinite.empty() && target != "csv" ) {
+      err << "benchlog export: error: --nonfinite needs --to csv\n";
+      return exit_usage;
    }
    // PostgreSQL to SQLite (--to sqlite -o FILE): postgres_cli.hpp.
    if( postgres_target( path ) || target == "sqlite" ) {
@@ -597,7 +603,7 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
       }
       for( csv::table t : { csv::table::runs, csv::table::progress, csv::table::experiments, csv::table::planners } ) {
          const bool ok = write( dir / ( std::string( csv::to_string( t ) ) + ".csv" ), [ & ]( std::ostream& os ) {
-            csv::writer w( os, t );
+            csv::writer w( os, t, nonfinite_form_from_string( nonfinite ).value_or( nonfinite_form::name ) );
             w.plan( docs );
             w.write_header();
             for( const auto& e : experiments ) {

@@ -12,6 +12,7 @@
 
 #include "benchlog/model.hpp"
 #include "benchlog/parser.hpp"
+#include "benchlog/value.hpp"
 
 namespace benchlog::csv {
 
@@ -27,7 +28,8 @@ std::optional< table > table_from_string( std::string_view name ) noexcept;
 // go into one file. Combine it with a validator through tee_handler.
 class writer : public handler {
 public:
-   writer( std::ostream& out, table which );
+   // `form`: how NaN and +-infinity are spelled (benchlog/value.hpp).
+   writer( std::ostream& out, table which, nonfinite_form form = nonfinite_form::name );
    ~writer() override;
    writer( const writer& ) = delete;
    writer& operator=( const writer& ) = delete;

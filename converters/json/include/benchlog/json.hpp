@@ -13,6 +13,7 @@
 #include "benchlog/diagnostic.hpp"
 #include "benchlog/model.hpp"
 #include "benchlog/parser.hpp"
+#include "benchlog/value.hpp"
 
 namespace benchlog::json {
 
@@ -43,10 +44,11 @@ private:
 };
 
 // JSON Lines: one object per run, {"experiment", "planner", <run columns>},
-// named as the database columns; bounded memory.
+// named as the database columns; bounded memory. NaN and +-infinity are null by
+// default (`form`, benchlog/value.hpp: polars reads no other spelling as a number).
 class lines_writer : public handler {
 public:
-   explicit lines_writer( std::ostream& out );
+   explicit lines_writer( std::ostream& out, nonfinite_form form = nonfinite_form::null );
    ~lines_writer() override;
    lines_writer( const lines_writer& ) = delete;
    lines_writer& operator=( const lines_writer& ) = delete;
