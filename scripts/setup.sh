@@ -103,6 +103,12 @@ configure_and_build() {
 
 werror=()
 if [[ "${CI:-}" == "true" ]]; then werror=(-DBENCHLOG_WERROR=ON); fi
+# Line tables only (-g1): enough for backtraces and sanitizer reports, and a third cheaper to
+# compile than full debug information (libformat/src/parser.cpp: 6.9 s instead of 9.8 s of CPU).
+# The sanitizer tree is built at -O1, as the sanitizers' own documentation suggests: under
+# ASan+UBSan the same file takes 15 s instead of 38 s at -O2 -g.
+optimised=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG")
+sanitized=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG")
 
 fuzz() {
   # A short fuzzing run (fuzz/README.md): each libFuzzer target FUZZ_SECONDS (default 60) on
@@ -111,7 +117,7 @@ fuzz() {
   # just built).
   local fuzz_build="$root/build-fuzz-ci"
   begin_phase "fuzz build (clang, fuzz targets only)"
-  cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBENCHLOG_FUZZ=ON \
+  cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${optimised[@]}" -DBENCHLOG_FUZZ=ON \
     -DCMAKE_CXX_COMPILER=clang++ -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF \
     -DBENCHLOG_PRODUCE=OFF -DBENCHLOG_PYTHON=OFF >/dev/null
   cmake --build "$fuzz_build" -j "$jobs" --target fuzz_parse fuzz_json fuzz_sqlite >/dev/null
@@ -155,7 +161,7 @@ sanitize() {
   local status=0
   begin_phase "sanitizer build (ASan+UBSan, build-sanitize)"
   rm -f "$sanitize_build/ctest.log"
-  configure_and_build "$sanitize_build" -- -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF \
+  configure_and_build "$sanitize_build" -- "${sanitized[@]}" -DBENCHLOG_SANITIZE=ON -DBENCHLOG_BUILD_BENCHMARKS=OFF \
     -DBENCHLOG_PRODUCE=OFF -DBENCHLOG_PYTHON=OFF "${werror[@]}" || status=$?
   if ((status == 0)); then
     begin_phase "sanitizer tests"
@@ -189,7 +195,7 @@ case "$mode" in
     begin_phase "install Debian packages (demo)"
     install_missing "${demo_packages[@]}"
     begin_phase "build benchlog and benchlog-produce"
-    configure_and_build "$build" benchlog benchlog-produce -- -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF
+    configure_and_build "$build" benchlog benchlog-produce -- "${optimised[@]}" -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF
     out="$root/benchlog-demo"
     mkdir -p "$out"
     begin_phase "benchmark OMPL planners (benchlog-produce)"
@@ -208,7 +214,7 @@ case "$mode" in
     begin_phase "install Debian packages (test)"
     install_missing "${test_packages[@]}"
     begin_phase "build (all targets)"
-    configure_and_build "$build" -- "${werror[@]}"
+    configure_and_build "$build" -- "${optimised[@]}" "${werror[@]}"
     begin_phase "tests (ctest -j $jobs)"
     (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
     if [[ "${FUZZ:-${CI:-false}}" == "true" ]]; then fuzz; fi
