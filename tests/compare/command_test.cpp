@@ -1,0 +1,155 @@
+// `benchlog compare` as a user runs it: exit codes, the three formats (JSON checked
+// against spec/compare.schema.json), selections on one database, and real logs of
+// benchlog-produce (a planner setting that matters, and two seeds that do not).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+using namespace benchlog::test;
+
+namespace {
+
+struct temp_dir : temporary_folder {
+   temp_dir() : temporary_folder( "benchlog-compare-command" ) {}
+};
+
+struct outcome {
+   int code = 0;
+   std::string out;
+   std::string err;
+};
+
+std::string slurp( const fs::path& p )
+{
+   std::ifstream in( p );
+   return std::string( std::istreambuf_iterator< char >( in ), {} );
+}
+
+outcome compare( const temp_dir& dir, const std::string& arguments )
+{
+   outcome o;
+   o.code = run_shell( "NO_COLOR= " + quote( benchlog_exe() ) + " compare " + arguments + " >" + quote( dir / "out.txt" ) + " 2>" + quote( dir / "err.txt" ) );
+   o.out = slurp( dir / "out.txt" );
+   o.err = slurp( dir / "err.txt" );
+   return o;
+}
+
+// A database with versions A and B of one problem; B's times x factor.
+fs::path versions( const temp_dir& dir, double factor, std::size_t runs = 60 )
+{
+   std::mt19937_64 rng( 11 );
+   std::vector< synthetic_experiment > e{ { "maze", "OMPL 1.5.2", "geometric_RRTConnect", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ) },
+                                          { "maze", "OMPL 1.6.0", "geometric_RRTConnect", 5, lognormal_runs( rng, runs, 0.6, factor, 5 ) },
+                                          { "maze", "OMPL 1.5.2", "geometric_RRT", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ) },
+                                          { "maze", "OMPL 1.6.0", "geometric_RRT", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ) } };
+   const fs::path db = dir / ( "versions" + std::to_string( factor ) + ".db" );
+   write_database( db, e );
+   return db;
+}
+
+bool validate( const fs::path& json )
+{
+   const int rc = run_shell( "/usr/bin/python3 " + quote( source_dir() / "tests" / "convert" / "validate_schema.py" ) + ' ' + quote( source_dir() / "spec" / "compare.schema.json" ) + ' ' + quote( json ) );
+   if( rc == 77 ) {
+      return true;
+   }
+   return rc == 0;
+}
+
+}  // namespace
+
+TEST( compare_command, a_slowdown_is_a_regression_with_planner_attribute_effect_and_interval )
+{
+   temp_dir dir;
+   const auto db = versions( dir, 1.6 );
+   const auto o = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0'" );
+   EXPECT_EQ( o.code, 1 ) << o.out << o.err;
+   EXPECT_NE( o.out.find( "REGRESSION" ), std::string::npos ) << o.out;
+   EXPECT_NE( o.out.find( "regression: maze / RRTConnect: time" ), std::string::npos ) << o.out;
+   EXPECT_NE( o.out.find( "HR " ), std::string::npos ) << o.out;
+   EXPECT_EQ( o.out.find( "\x1b[" ), std::string::npos );   // no colour into a file
+   const auto md = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --format markdown --runs-needed" );
+   EXPECT_EQ( md.code, 1 );
+   EXPECT_NE( md.out.find( "| attribute | n |" ), std::string::npos ) << md.out;
+   EXPECT_NE( md.out.find( "**REGRESSION**" ), std::string::npos ) << md.out;
+   EXPECT_NE( md.out.find( "runs a side" ), std::string::npos ) << md.out;
+   const auto js = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --format json" );
+   EXPECT_EQ( js.code, 1 );
+   std::ofstream( dir / "r.json" ) << js.out;
+   EXPECT_TRUE( validate( dir / "r.json" ) ) << js.out;
+   EXPECT_NE( js.out.find( "\"verdict\": \"regression\"" ), std::string::npos );
+}
+
+TEST( compare_command, no_difference_exits_0_and_thresholds_apply )
+{
+   temp_dir dir;
+   const auto db = versions( dir, 1.0 );
+   const auto o = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --format json" );
+   EXPECT_EQ( o.code, 0 ) << o.out << o.err;
+   std::ofstream( dir / "r.json" ) << o.out;
+   EXPECT_TRUE( validate( dir / "r.json" ) );
+   // A slowdown below a generous threshold is not a regression.
+   const auto slow = versions( dir, 1.6 );
+   EXPECT_EQ( compare( dir, quote( slow ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --threshold time=200%" ).code, 0 );
+   // Two planners of one database.
+   const auto p = compare( dir, quote( slow ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.5.2' --planners RRTConnect,RRT" );
+   EXPECT_EQ( p.code, 0 ) << p.out << p.err;
+   EXPECT_NE( p.out.find( "maze / RRTConnect -> RRT" ), std::string::npos ) << p.out;
+}
+
+TEST( compare_command, usage_and_input_errors )
+{
+   temp_dir dir;
+   const auto db = versions( dir, 1.0 );
+   EXPECT_EQ( compare( dir, quote( db ) ).code, 2 );
+   EXPECT_EQ( compare( dir, "a b c" ).code, 2 );
+   EXPECT_EQ( compare( dir, quote( db ) + " --baseline novalue --candidate x=y" ).code, 2 );
+   EXPECT_EQ( compare( dir, quote( db ) + " --baseline nosuchcolumn=1 --candidate version=A" ).code, 2 );
+   EXPECT_EQ( compare( dir, quote( db ) + " " + quote( db ) + " --threshold time=10" ).code, 2 );
+   EXPECT_EQ( compare( dir, quote( db ) + " " + quote( db ) + " --correction sidak" ).code, 2 );
+   EXPECT_EQ( compare( dir, quote( db ) + " --planners RRT" ).code, 2 );
+   const auto missing = compare( dir, quote( dir / "missing.db" ) + " " + quote( db ) );
+   EXPECT_EQ( missing.code, 3 );
+   EXPECT_NE( missing.err.find( "missing.db" ), std::string::npos );
+   std::ofstream( dir / "bad.log" ) << "this is not a benchmark log\n";
+   const auto bad = compare( dir, quote( dir / "bad.log" ) + " " + quote( db ) );
+   EXPECT_EQ( bad.code, 3 );
+   EXPECT_NE( bad.err.find( "bad.log:" ), std::string::npos ) << bad.err;
+   EXPECT_EQ( compare( dir, quote( db ) + " --baseline version=none --candidate 'version=OMPL 1.6.0'" ).code, 3 );
+   EXPECT_EQ( compare( dir, "--help" ).code, 0 );
+}
+
+#ifdef BENCHLOG_PRODUCE_EXE
+TEST( compare_command, real_logs_of_benchlog_produce )
+{
+   // RRT with range 0.02 and 0.3 on the maze: the long range solves several times
+   // faster. The two produce runs run at once, so a busy machine slows both alike.
+   temp_dir dir;
+   const std::string produce = quote( BENCHLOG_PRODUCE_EXE );
+   const auto log = [ & ]( const std::string& name ) { return quote( dir / name ); };
+   ASSERT_EQ( run_shell( "(" + produce + " -p RRT --param RRT.range=0.02 -t 0.5 -n 30 -s 3 -q -o " + log( "short.log" ) + " & " + produce + " -p RRT --param RRT.range=0.3 -t 0.5 -n 30 -s 3 -q -o " +
+                         log( "long.log" ) + " & " + produce + " -p RRTConnect -t 0.5 -n 40 -s 5 -q -o " + log( "seed5.log" ) + " & " + produce + " -p RRTConnect -t 0.5 -n 40 -s 6 -q -o " +
+                         log( "seed6.log" ) + " & wait) 2>/dev/null" ),
+              0 );
+   // Long range as the baseline, short as the candidate: slower, a regression.
+   const auto slower = compare( dir, log( "long.log" ) + " " + log( "short.log" ) + " --attribute time --attribute solved" );
+   EXPECT_EQ( slower.code, 1 ) << slower.out << slower.err;
+   EXPECT_NE( slower.out.find( "planner settings differ: range 0.3 -> 0.02" ), std::string::npos ) << slower.out;
+   EXPECT_NE( slower.out.find( "regression: maze / RRT: time" ), std::string::npos ) << slower.out;
+   const auto faster = compare( dir, log( "short.log" ) + " " + log( "long.log" ) + " --format json --attribute time" );
+   EXPECT_EQ( faster.code, 0 ) << faster.out;
+   EXPECT_NE( faster.out.find( "\"verdict\": \"improvement\"" ), std::string::npos ) << faster.out;
+   // Same planner, two seeds: no regression (every attribute compared).
+   const auto same = compare( dir, log( "seed5.log" ) + " " + log( "seed6.log" ) + " --format json" );
+   EXPECT_EQ( same.code, 0 ) << same.out << same.err;
+   std::ofstream( dir / "same.json" ) << same.out;
+   EXPECT_TRUE( validate( dir / "same.json" ) );
+   // Several logs a side.
+   const auto several = compare( dir, log( "seed5.log" ) + " " + log( "long.log" ) + " vs " + log( "seed6.log" ) + " " + log( "short.log" ) + " --attribute time" );
+   EXPECT_EQ( several.code, 1 ) << several.out << several.err;
+   EXPECT_NE( several.out.find( "maze / RRTConnect" ), std::string::npos );
+}
+#endif
