@@ -9,8 +9,12 @@ add_library(benchlog_postgres
   src/backend.cpp
   src/connection.cpp
   src/export.cpp
+  src/log_state.cpp
   src/schema.cpp
+  src/statements.cpp
   src/summary.cpp
+  src/values.cpp
+  src/writer_sql.cpp
 )
 add_library(benchlog::postgres ALIAS benchlog_postgres)
 set_target_properties(benchlog_postgres PROPERTIES OUTPUT_NAME benchlog_postgres EXPORT_NAME postgres)
