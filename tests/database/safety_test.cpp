@@ -4,6 +4,8 @@
 // database as it was; and the command line's exit codes.
 #include <gtest/gtest.h>
 
+#include <sqlite3.h>
+
 #include <csignal>
 #include <thread>
 
@@ -223,6 +225,169 @@ TEST( safety, a_killed_merge_leaves_the_database_as_it_was )
    EXPECT_EQ( database( db ).query( "PRAGMA integrity_check" )[ 0 ][ 0 ].text, "ok" );
    EXPECT_TRUE( snapshot( db ) == before );
    EXPECT_EQ( database( db ).scalar( "SELECT count(*) FROM benchlog_logs" ), 1 );
+}
+
+// Batches (spec/database.md, "Merging"): logs share a transaction, each in a
+// savepoint of its own.
+
+// The reference tables and the hashes of benchlog_logs: what two databases must
+// share when they hold the same logs (merged_at differs).
+std::vector< std::vector< std::vector< cell > > > contents( const fs::path& p )
+{
+   const database d( p );
+   std::vector< std::vector< std::vector< cell > > > all;
+   for( const auto& t : reference_tables() ) {
+      const table x = d.read( t );
+      std::vector< std::vector< cell > > names;
+      for( const auto& c : x.columns ) {
+         cell n;
+         n.type = SQLITE_TEXT;
+         n.text = c.name + " " + c.type;
+         names.push_back( { n } );
+      }
+      all.push_back( names );
+      all.push_back( x.rows );
+   }
+   all.push_back( d.query( "SELECT hash, file, experimentid FROM benchlog_logs ORDER BY experimentid" ) );
+   all.push_back( d.query( "SELECT name, seq FROM sqlite_sequence ORDER BY name" ) );
+   all.push_back( d.query( "SELECT name, sql FROM sqlite_master WHERE type = 'view' ORDER BY name" ) );
+   return all;
+}
+
+// `count` logs of `runs` runs each, named log-00.log ...; every third adds a run
+// column of its own, so that batches change the schema.
+std::vector< std::string > many_logs( const temp_dir& dir, std::size_t count, std::size_t runs )
+{
+   std::vector< std::string > files;
+   for( std::size_t i = 0; i < count; ++i ) {
+      const std::string name = ( i < 10 ? "log-0" : "log-" ) + std::to_string( i ) + ".log";
+      const fs::path log = long_log( dir, name, runs, "many" + std::to_string( i ) );
+      if( i % 3 == 2 ) {
+         std::string text = read_file( log );
+         text.replace( text.find( "memory REAL" ), 11, "memory_" + std::to_string( i ) + " REAL" );
+         write_file( log, text );
+      }
+      files.push_back( log.string() );
+   }
+   return files;
+}
+
+// A rejected log in the middle of a batch (here one that added a run column and a
+// planner before it broke off) leaves exactly the database the other logs make
+// alone: its rows, column, planner and ids are all rolled back to its savepoint.
+TEST( safety, a_rejected_log_in_a_batch_leaves_exactly_the_others )
+{
+   temp_dir dir;
+   std::vector< std::string > logs = many_logs( dir, 6, 50 );
+   std::string bad = read_file( long_log( dir, "bad.log", 2000, "bad" ) );
+   bad.replace( bad.find( "memory REAL" ), 11, "only_the_bad_log REAL" );
+   bad.replace( bad.find( "geometric_RRTConnect" ), 20, "geometric_BadPlanner" );
+   write_file( dir / "bad.log", bad.substr( 0, bad.size() / 2 ) );
+   for( std::size_t k : { std::size_t( 0 ), std::size_t( 3 ), std::size_t( 6 ) } ) {
+      std::vector< std::string > with_bad = logs;
+      with_bad.insert( with_bad.begin() + std::ptrdiff_t( k ), ( dir / "bad.log" ).string() );
+      const fs::path db = dir / ( "with-bad-" + std::to_string( k ) + ".db" );
+      std::vector< std::string > args = { "-q", "-d", db.string() };
+      args.insert( args.end(), with_bad.begin(), with_bad.end() );
+      const process_result r = merge( args );
+      EXPECT_EQ( r.status, 1 ) << r.err;
+      EXPECT_NE( r.err.find( "bad.log: error: log rejected" ), std::string::npos ) << r.err;
+      const fs::path alone = dir / ( "alone-" + std::to_string( k ) + ".db" );
+      args = { "-q", "-d", alone.string() };
+      args.insert( args.end(), logs.begin(), logs.end() );
+      ASSERT_EQ( merge( args ).status, 0 );
+      EXPECT_TRUE( contents( db ) == contents( alone ) ) << "the bad log at position " << k << " left a trace";
+      EXPECT_EQ( database( db ).scalar( "SELECT count(*) FROM pragma_table_info('runs') WHERE name = 'only_the_bad_log'" ), 0 );
+      EXPECT_EQ( database( db ).query( "PRAGMA integrity_check" )[ 0 ][ 0 ].text, "ok" );
+   }
+}
+
+// The same content twice in one batch, under its name and a copy's: merged once.
+TEST( safety, a_copy_in_the_same_batch_is_merged_once )
+{
+   temp_dir dir;
+   const fs::path db = dir / "bench.db";
+   const fs::path log = fixture( "ompl-2.0.log" );
+   fs::copy_file( log, dir / "copy.log" );
+   const process_result r = merge( { "-d", db.string(), fixture( "ompl-1.0.log" ).string(), log.string(), ( dir / "copy.log" ).string(), log.string() } );
+   EXPECT_EQ( r.status, 0 ) << r.err;
+   EXPECT_NE( r.out.find( "2 logs merged" ), std::string::npos ) << r.out;
+   EXPECT_NE( r.out.find( "2 skipped" ), std::string::npos ) << r.out;
+   const database d( db );
+   EXPECT_EQ( d.scalar( "SELECT count(*) FROM experiments" ), 2 );
+   EXPECT_EQ( d.scalar( "SELECT max(id) FROM experiments" ), 2 );
+}
+
+// Batches of 1, 4 and 256 logs give the same database.
+TEST( safety, batch_sizes_give_the_same_database )
+{
+   temp_dir dir;
+   const std::vector< std::string > logs = many_logs( dir, 9, 40 );
+   std::vector< std::vector< std::vector< std::vector< cell > > > > results;
+   for( const char* every : { "1", "4", "256" } ) {
+      const fs::path db = dir / ( std::string( "every-" ) + every + ".db" );
+      std::vector< std::string > args = { "-q", "--commit-every", every, "-d", db.string() };
+      args.insert( args.end(), logs.begin(), logs.end() );
+      ASSERT_EQ( merge( args ).status, 0 );
+      results.push_back( contents( db ) );
+   }
+   EXPECT_TRUE( results[ 0 ] == results[ 1 ] );
+   EXPECT_TRUE( results[ 0 ] == results[ 2 ] );
+}
+
+// SIGKILL in the middle of a batch loses at most the logs since the last commit
+// (whole batches are in the database, nothing of the others); running the same
+// merge again completes the database to exactly what one uninterrupted merge makes.
+TEST( safety, a_killed_batch_is_completed_by_a_rerun )
+{
+   temp_dir dir;
+   const std::vector< std::string > logs = many_logs( dir, 48, 6000 );
+   constexpr int every = 4;
+   const fs::path db = dir / "killed.db";
+   std::vector< std::string > command = { benchlog_exe().string(), "merge", "-q", "--commit-every", std::to_string( every ), "-d", db.string() };
+   command.insert( command.end(), logs.begin(), logs.end() );
+   const pid_t pid = spawn( command, dir / "k.out", dir / "k.err" );
+   // Kill it once a batch has committed and the next one is open.
+   std::int64_t committed = 0;
+   bool in_batch = false;
+   for( int i = 0; i < 6000 && !( committed > 0 && in_batch ); ++i ) {
+      std::this_thread::sleep_for( std::chrono::milliseconds( 2 ) );
+      if( fs::exists( db ) ) {
+         sqlite3* c = nullptr;
+         if( sqlite3_open_v2( db.c_str(), &c, SQLITE_OPEN_READONLY, nullptr ) == SQLITE_OK ) {
+            sqlite3_stmt* s = nullptr;
+            if( sqlite3_prepare_v2( c, "SELECT count(*) FROM benchlog_logs", -1, &s, nullptr ) == SQLITE_OK && sqlite3_step( s ) == SQLITE_ROW ) {
+               committed = sqlite3_column_int64( s, 0 );
+            }
+            sqlite3_finalize( s );
+         }
+         sqlite3_close( c );
+      }
+      const fs::path journal = db.string() + "-journal";
+      std::error_code ec;
+      in_batch = committed > 0 && fs::exists( journal, ec ) && fs::file_size( journal, ec ) > 0;
+   }
+   ::kill( pid, SIGKILL );
+   wait_for( pid );
+   ASSERT_TRUE( committed > 0 && in_batch ) << "the merge ended before it could be killed";
+   {
+      sqlite::connection c( db.string() );   // rolls the hot journal back
+   }
+   const database killed( db );
+   EXPECT_EQ( killed.query( "PRAGMA integrity_check" )[ 0 ][ 0 ].text, "ok" );
+   const std::int64_t kept = killed.scalar( "SELECT count(*) FROM benchlog_logs" ).value_or( -1 );
+   EXPECT_GT( kept, 0 );
+   EXPECT_LT( kept, std::int64_t( logs.size() ) );
+   EXPECT_EQ( killed.scalar( "SELECT count(*) FROM experiments" ), kept );
+   EXPECT_EQ( killed.scalar( "SELECT count(*) FROM runs" ), kept * 6001 );
+
+   const process_result again = merge( std::vector< std::string >( command.begin() + 2, command.end() ) );
+   EXPECT_EQ( again.status, 0 ) << again.err;
+   const fs::path whole = dir / "whole.db";
+   std::vector< std::string > once = { "-q", "-d", whole.string() };
+   once.insert( once.end(), logs.begin(), logs.end() );
+   ASSERT_EQ( merge( once ).status, 0 );
+   EXPECT_TRUE( contents( db ) == contents( whole ) ) << "the re-run did not complete the database";
 }
 
 // Interrupted (SIGINT, SIGTERM, SIGHUP) while --replace builds the new database:

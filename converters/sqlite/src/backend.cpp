@@ -158,6 +158,26 @@ void backend::rollback() noexcept
    sqlite3_exec( m_db, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr );
 }
 
+// One savepoint at a time: the writer nests none.
+void backend::savepoint()
+{
+   detail::exec( m_db, "SAVEPOINT benchlog_log" );
+   m_next_at_savepoint = m_next;
+}
+
+void backend::release_savepoint()
+{
+   detail::exec( m_db, "RELEASE benchlog_log" );
+}
+
+void backend::rollback_to_savepoint()
+{
+   // ROLLBACK TO keeps the savepoint open; RELEASE then ends it (nothing left to undo).
+   detail::exec( m_db, "ROLLBACK TO benchlog_log" );
+   detail::exec( m_db, "RELEASE benchlog_log" );
+   m_next = m_next_at_savepoint;
+}
+
 std::unique_ptr< storage::statement > backend::prepare( const std::string& sql )
 {
    return std::make_unique< statement_impl >( m_db, sql );

@@ -166,10 +166,26 @@ void create_views( sqlite3* db )
       }
    }
    const std::string s0 = ( !time && total_time ) ? select_moveit : ( simplification_time ? select_simplified : select_time );
+   const std::string per_experiment = per_experiment_view( s0 );
+   const std::string overall = overall_view( s0 );
+   // Views already as wanted stay: a schema change makes every prepared statement
+   // of every connection prepare itself again.
+   {
+      int current = 0;
+      detail::stmt s( db, "SELECT name, sql FROM sqlite_master WHERE type = 'view' AND name IN ('bestPlannerConfigsPerExperiment', 'bestPlannerConfigs')" );
+      while( s.step() ) {
+         const std::string name = s.column_text( 0 );
+         const std::string& body = name == "bestPlannerConfigs" ? overall : per_experiment;
+         current += s.column_text( 1 ) == "CREATE VIEW " + name + " AS " + body ? 1 : 0;
+      }
+      if( current == 2 ) {
+         return;
+      }
+   }
    detail::exec( db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment" );
-   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " + per_experiment_view( s0 ) );
+   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " + per_experiment );
    detail::exec( db, "DROP VIEW IF EXISTS bestPlannerConfigs" );
-   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overall_view( s0 ) );
+   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overall );
 }
 
 }  // namespace benchlog::sqlite

@@ -1,8 +1,12 @@
 // The writer of a merge and the threads around it: parsers run ahead on worker
-// threads (bounded), the writer takes the logs in the order given, one
-// transaction each (spec/database.md, "Merging").
+// threads (bounded), the writer takes the logs in the order given, each in a
+// savepoint of a transaction that commits every few hundred logs or every second
+// (one transaction per log for a back end without savepoints; spec/database.md,
+// "Merging").
 #include <algorithm>
+#include <chrono>
 #include <ctime>
+#include <limits>
 #include <map>
 #include <set>
 #include <thread>
@@ -72,14 +76,17 @@ diagnostic database_diagnostic( const std::string& file, const std::string& mess
 
 class writer {
 public:
-   writer( backend& db, const merge_options& options ) : m_db( db ), m_options( options ) {}
+   writer( backend& db, const merge_options& options )
+      : m_db( db ), m_options( options ), m_batches( db.savepoints() && options.commit_every != 1 )
+   {}
 
    log_result write( channel& in, const std::string& file, std::size_t index, const progress_callback& progress )
    {
       log_result r;
       r.file = file;
       m_skip = false;
-      m_in_transaction = false;
+      m_in_log = false;
+      m_index = index;
       m_size = 0;
       message m;
       try {
@@ -89,10 +96,7 @@ public:
                r.sha256 = h->sha256;
                m_size = h->size;
                if( !m_skip && !m_options.allow_duplicates && !r.sha256.empty() && known( r.sha256 ) ) {
-                  if( m_in_transaction ) {
-                     m_db.rollback();
-                     m_in_transaction = false;
-                  }
+                  abandon_log();
                   r.outcome = log_outcome::duplicate;
                   r.runs = 0;
                   r.progress_rows = 0;
@@ -135,11 +139,16 @@ public:
          in.cancel();
          while( in.pop( m ) ) {
          }
-         if( m_in_transaction ) {
-            m_db.rollback();
-            m_in_transaction = false;
-         }
          if( e.fatal() ) {
+            abandon();
+            throw;
+         }
+         // The log's data was refused: undo the log alone (a failure to do so is fatal).
+         try {
+            abandon_log();
+         }
+         catch( const database_error& ) {
+            abandon();
             throw;
          }
          r.outcome = log_outcome::rejected;
@@ -147,18 +156,132 @@ public:
          r.progress_rows = 0;
          r.diagnostics.insert( r.diagnostics.begin(), database_diagnostic( file, e.what() ) );
       }
+      if( m_in_transaction && due() ) {
+         commit_batch();
+      }
       return r;
    }
+
+   // Commits what is open (the end of the merge); throws database_error.
+   void flush()
+   {
+      if( m_in_transaction ) {
+         commit_batch();
+      }
+   }
+
+   // Rolls back the open transaction: after a database failure.
+   void abandon() noexcept
+   {
+      if( m_in_transaction ) {
+         m_db.rollback();
+         m_lost_from = std::min( m_lost_from, m_batch_first );
+      }
+      m_in_transaction = false;
+      m_in_log = false;
+   }
+
+   // The first log of a transaction that abandon() rolled back (none: SIZE_MAX):
+   // the logs from there on are not in the database, whatever write() said.
+   std::size_t lost_from() const noexcept { return m_lost_from; }
 
    // The views could not be recreated in the transactions of the logs.
    bool views_after_merge() const noexcept { return m_views_after_merge; }
 
 private:
+   // A log starts: the transaction of its batch (opened for the first log), then
+   // its own savepoint. What the writer knows of the schema is read once per
+   // transaction: no other writer changes it while the write lock is held.
+   void begin_log()
+   {
+      if( !m_in_transaction ) {
+         m_db.begin();
+         m_in_transaction = true;
+         m_batch_first = m_index;
+         m_batch_merged = 0;
+         m_batch_started = std::chrono::steady_clock::now();
+         m_planners.clear();
+         load_columns();
+      }
+      if( m_batches ) {
+         m_db.savepoint();
+      }
+      m_in_log = true;
+      m_log_added_columns = false;
+   }
+
+   // The log adds nothing: its savepoint (or its transaction) is rolled back.
+   void abandon_log()
+   {
+      if( !m_in_log ) {
+         return;
+      }
+      m_in_log = false;
+      if( !m_batches ) {
+         m_db.rollback();
+         m_in_transaction = false;
+         forget_statements();
+         return;
+      }
+      m_db.rollback_to_savepoint();
+      // Columns and planner rows it added are gone again.
+      m_planners.clear();
+      load_columns();
+      forget_statements();
+   }
+
+   // Statements prepared for columns of a log that did not commit (a column of
+   // that name may come back with another type): prepared again when needed.
+   void forget_statements()
+   {
+      if( m_log_added_columns ) {
+         m_inserts.clear();
+         m_insert_experiment.clear();
+         m_insert = nullptr;
+      }
+      m_log_added_columns = false;
+   }
+
+   bool due() const
+   {
+      return !m_batches || ( m_options.commit_every != 0 && m_batch_merged >= m_options.commit_every ) ||
+             std::chrono::steady_clock::now() - m_batch_started >= std::chrono::milliseconds( m_options.commit_interval_ms );
+   }
+
+   // Every batch that merged a log, not only one that adds run columns: the views
+   // of a database made by an older tool may be missing or stale.
+   void commit_batch()
+   {
+      if( m_batch_merged == 0 ) {
+         // Every log of it was rolled back to its savepoint: nothing to write (and
+         // the file stays byte for byte as it was).
+         m_db.rollback();
+         m_in_transaction = false;
+         return;
+      }
+      if( m_options.views && !m_db.update_views_in_transaction() ) {
+         m_views_after_merge = true;
+      }
+      m_db.commit();
+      m_in_transaction = false;
+   }
+
+   // A statement the writer runs for every log, prepared once.
+   statement& cached( std::unique_ptr< statement >& s, const std::string& sql )
+   {
+      if( !s ) {
+         s = m_db.prepare( sql );
+      }
+      return *s;
+   }
+
    bool known( const std::string& hash )
    {
-      auto find = m_db.prepare( "SELECT 1 FROM \"benchlog_logs\" WHERE \"hash\" = " + m_db.placeholder( 1 ) );
-      find->bind_text( 1, hash );
-      return find->step();
+      statement& find = cached( m_find_log, "SELECT 1 FROM \"benchlog_logs\" WHERE \"hash\" = " + m_db.placeholder( 1 ) );
+      find.bind_text( 1, hash );
+      const bool found = find.step();
+      find.reset();
+      return found;
    }
 
    void load_columns()
@@ -185,6 +308,7 @@ private:
          const column_info* existing = find_column( t, c.name );
          if( existing == nullptr ) {
             m_db.add_column( t, c.name, c.type );
+            m_log_added_columns = true;
             m_columns[ t ].push_back( column_info{ c.name, c.type } );
             existing = &m_columns[ t ].back();
          }
@@ -194,40 +318,51 @@ private:
 
    void experiment( const experiment_message& x, log_result& r )
    {
-      m_db.begin();
-      m_in_transaction = true;
-      load_columns();
+      begin_log();
       // The reference adds the new experiment columns in sorted order.
       std::vector< column_spec > sorted = x.properties;
       std::stable_sort( sorted.begin(), sorted.end(), []( const column_spec& a, const column_spec& b ) { return a.name < b.name; } );
       ensure_columns( table::experiments, sorted );
 
       if( !x.enums.empty() ) {
-         auto insert = m_db.prepare( "INSERT INTO \"enums\" (\"name\", \"value\", \"description\") VALUES (" + m_db.placeholder( 1 ) + ", " + m_db.placeholder( 2 ) + ", " + m_db.placeholder( 3 ) + ") ON CONFLICT DO NOTHING" );
+         statement& insert = cached( m_insert_enum, "INSERT INTO \"enums\" (\"name\", \"value\", \"description\") VALUES (" + m_db.placeholder( 1 ) + ", " + m_db.placeholder( 2 ) + ", " + m_db.placeholder( 3 ) + ") ON CONFLICT DO NOTHING" );
          for( const auto& e : x.enums ) {
             for( std::size_t j = 0; j < e.values.size(); ++j ) {
-               insert->bind_text( 1, e.name );
-               insert->bind_int( 2, std::int64_t( j ) );
-               insert->bind_text( 3, e.values[ j ] );
-               insert->step();
-               insert->reset();
+               insert.bind_text( 1, e.name );
+               insert.bind_int( 2, std::int64_t( j ) );
+               insert.bind_text( 3, e.values[ j ] );
+               insert.step();
+               insert.reset();
             }
          }
       }
 
       m_experiment = m_db.next_id( table::experiments );
-      std::string columns = "\"id\"";
-      std::string values = m_db.placeholder( 1 );
-      for( std::size_t i = 0; i < x.fields.size(); ++i ) {
-         columns += ", " + quote_identifier( x.fields[ i ].column );
-         values += ", " + m_db.placeholder( int( i + 2 ) );
+      std::string key;
+      for( const auto& f : x.fields ) {
+         key += f.column;
+         key += '\x1f';
       }
-      auto insert = m_db.prepare( "INSERT INTO \"experiments\" (" + columns + ") VALUES (" + values + ")" );
-      insert->bind_int( 1, m_experiment );
-      for( std::size_t i = 0; i < x.fields.size(); ++i ) {
-         bind( *insert, int( i + 2 ), x.fields[ i ].v );
+      auto it = m_insert_experiment.find( key );
+      if( it == m_insert_experiment.end() ) {
+         if( m_insert_experiment.size() >= 64 ) {
+            m_insert_experiment.clear();
+         }
+         std::string columns = "\"id\"";
+         std::string values = m_db.placeholder( 1 );
+         for( std::size_t i = 0; i < x.fields.size(); ++i ) {
+            columns += ", " + quote_identifier( x.fields[ i ].column );
+            values += ", " + m_db.placeholder( int( i + 2 ) );
+         }
+         it = m_insert_experiment.emplace( key, m_db.prepare( "INSERT INTO \"experiments\" (" + columns + ") VALUES (" + values + ")" ) ).first;
       }
-      insert->step();
+      statement& insert = *it->second;
+      insert.bind_int( 1, m_experiment );
+      for( std::size_t i = 0; i < x.fields.size(); ++i ) {
+         bind( insert, int( i + 2 ), x.fields[ i ].v );
+      }
+      insert.step();
+      insert.reset();
       r.experiment_id = m_experiment;
    }
 
@@ -301,7 +436,13 @@ private:
 
    void planner( const planner_message& p )
    {
-      m_planner = m_db.find_or_insert( table::planner_configs, { "name", "settings" }, { p.name, p.settings } );
+      // Logs of one batch mostly share their planner configurations.
+      auto key = std::make_pair( p.name, p.settings );
+      auto found = m_planners.find( key );
+      if( found == m_planners.end() ) {
+         found = m_planners.emplace( std::move( key ), m_db.find_or_insert( table::planner_configs, { "name", "settings" }, { p.name, p.settings } ) ).first;
+      }
+      m_planner = found->second;
       ensure_columns( table::runs, p.columns );
       m_insert = &insert_statements( table::runs, p.columns );
       m_keep = p.keep;
@@ -449,11 +590,8 @@ private:
       if( m_skip ) {
          return;
       }
-      if( !e.parsed || !e.report.valid() || !m_in_transaction ) {
-         if( m_in_transaction ) {
-            m_db.rollback();
-            m_in_transaction = false;
-         }
+      if( !e.parsed || !e.report.valid() || !m_in_log ) {
+         abandon_log();
          r.outcome = log_outcome::rejected;
          r.runs = 0;
          r.progress_rows = 0;
@@ -467,17 +605,19 @@ private:
          return;
       }
       if( !r.sha256.empty() ) {
-         auto insert = m_db.prepare( "INSERT INTO \"benchlog_logs\" (\"hash\", \"file\", \"merged_at\", \"experimentid\") VALUES (" + m_db.placeholder( 1 ) + ", " + m_db.placeholder( 2 ) + ", " + m_db.placeholder( 3 ) + ", " + m_db.placeholder( 4 ) + ") ON CONFLICT DO NOTHING" );
-         insert->bind_text( 1, r.sha256 );
-         insert->bind_text( 2, r.file );
+         statement& insert = cached( m_insert_log, "INSERT INTO \"benchlog_logs\" (\"hash\", \"file\", \"merged_at\", \"experimentid\") VALUES (" + m_db.placeholder( 1 ) + ", " + m_db.placeholder( 2 ) + ", " + m_db.placeholder( 3 ) + ", " + m_db.placeholder( 4 ) + ") ON CONFLICT DO NOTHING" );
+         insert.bind_text( 1, r.sha256 );
+         insert.bind_text( 2, r.file );
          const std::string now = utc_now();
-         insert->bind_text( 3, now );
-         insert->bind_int( 4, m_experiment );
-         insert->step();
-         if( insert->affected_rows() == 0 && !m_options.allow_duplicates ) {
-            // Another process merged the same log while this one was parsing it.
-            m_db.rollback();
-            m_in_transaction = false;
+         insert.bind_text( 3, now );
+         insert.bind_int( 4, m_experiment );
+         insert.step();
+         const bool added = insert.affected_rows() != 0;
+         insert.reset();
+         if( !added && !m_options.allow_duplicates ) {
+            // Another process merged the same log while this one was parsing it,
+            // or it came earlier in this batch under another name.
+            abandon_log();
             r.outcome = log_outcome::duplicate;
             r.runs = 0;
             r.progress_rows = 0;
@@ -485,13 +625,11 @@ private:
             return;
          }
       }
-      // Every merged log, not only one that adds run columns: the views of a
-      // database made by an older tool may be missing or stale.
-      if( m_options.views && !m_db.update_views_in_transaction() ) {
-         m_views_after_merge = true;
+      if( m_batches ) {
+         m_db.release_savepoint();
       }
-      m_db.commit();
-      m_in_transaction = false;
+      m_in_log = false;
+      ++m_batch_merged;
       r.outcome = log_outcome::merged;
    }
 
@@ -500,9 +638,22 @@ private:
    std::map< table, std::vector< column_info > > m_columns;
    std::vector< bool > m_integer_ok;   // per distinct column of the current planner or progress block
    std::map< std::string, inserts > m_inserts;
+   std::map< std::string, std::unique_ptr< statement > > m_insert_experiment;   // by column list
+   std::unique_ptr< statement > m_find_log;
+   std::unique_ptr< statement > m_insert_enum;
+   std::unique_ptr< statement > m_insert_log;
+   std::map< std::pair< std::string, std::string >, std::int64_t > m_planners;   // of this transaction
+   const bool m_batches;           // logs in savepoints of a shared transaction
    bool m_skip = false;
+   bool m_in_log = false;          // the current log's savepoint (or transaction) is open
    bool m_in_transaction = false;
    bool m_views_after_merge = false;
+   bool m_log_added_columns = false;
+   std::size_t m_lost_from = std::numeric_limits< std::size_t >::max();
+   std::size_t m_index = 0;        // of the current log
+   std::size_t m_batch_first = 0;  // the first log of the open transaction
+   std::size_t m_batch_merged = 0; // logs merged in it
+   std::chrono::steady_clock::time_point m_batch_started;
    std::uint64_t m_size = 0;
    std::int64_t m_experiment = 0;
    std::int64_t m_planner = 0;
@@ -592,8 +743,19 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
          moved.notify_all();
          summary.logs[ k ] = w.write( *channels[ k ], display( k ), k, progress );
       }
+      w.flush();
    }
    catch( const database_error& e ) {
+      // The open transaction is rolled back: its logs are not in the database.
+      w.abandon();
+      const std::size_t from = w.lost_from();
+      for( std::size_t j = from; j < std::min( k, n ); ++j ) {
+         if( summary.logs[ j ].outcome == log_outcome::merged ) {
+            summary.logs[ j ] = log_result{};
+            summary.logs[ j ].file = display( j );
+            summary.logs[ j ].outcome = log_outcome::not_merged;
+         }
+      }
       summary.database_failed = true;
       summary.database_error = e.what();
    }
@@ -627,7 +789,7 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
             break;
       }
    }
-   // (SQLite recreates the views in the transaction of each log that changes them.)
+   // (SQLite recreates the views in the transaction of each batch of logs.)
    if( !summary.database_failed && options.views && w.views_after_merge() ) {
       try {
          db.update_views();

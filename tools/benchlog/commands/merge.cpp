@@ -1,6 +1,7 @@
-// benchlog merge -d DB [--replace] [--views] [--mysql FILE] [--allow-duplicates] [-j N] [--quiet] LOG...
+// benchlog merge -d DB [--replace] [--views] [--mysql FILE] [--allow-duplicates] [-j N] [--commit-every N] [--quiet] LOG...
 // The replacement for ompl_benchmark_statistics: merges logs into its SQLite
-// database, one transaction per log (spec/database.md).
+// database, each log whole or not at all, a transaction per batch of logs
+// (spec/database.md).
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -112,7 +113,7 @@ bool durable_rename( const std::string& from, const std::string& to, std::string
 int run_merge( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
 {
    CLI::App app( "Merge benchmark logs into the SQLite database of ompl_benchmark_statistics (Planner Arena reads it). "
-                 "Each log is merged in one transaction: a log that is invalid or breaks off adds nothing.",
+                 "Each log is merged whole or not at all: a log that is invalid or breaks off adds nothing.",
                  "benchlog merge" );
    std::string database;
    std::vector< std::string > files;
@@ -121,6 +122,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    std::string mysql;
    bool allow_duplicates = false;
    unsigned jobs = 0;
+   std::size_t commit_every = storage::merge_options{}.commit_every;
    bool quiet = false;
    app.add_option( "-d,--database", database, "the database file (created if missing), or a PostgreSQL database: postgresql://..., pg:... (spec/database.md)" )->required();
    app.add_option( "LOG", files, "log files ('-' for standard input), or SQLite databases to merge whole (benchlog::migrate)" );
@@ -129,6 +131,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    app.add_option( "--mysql", mysql, "also write the database as a MySQL dump to FILE (ompl_benchmark_statistics -m)" );
    app.add_flag( "--allow-duplicates", allow_duplicates, "merge a log even if the same content was merged before" );
    app.add_option( "-j,--jobs", jobs, "parser threads besides the writer (default: one per core but the writer's)" )->check( CLI::Range( 1u, 256u ) );
+   app.add_option( "--commit-every", commit_every, "commit after N logs at the latest (and at least once a second); each log stays whole or absent, a crash loses the logs since the last commit; 1: a transaction per log" )->check( CLI::Range( std::size_t( 1 ), std::size_t( 1000000 ) ) );
    app.add_flag( "-q,--quiet", quiet, "print errors only: no summary, notes, warnings or progress" );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
@@ -211,6 +214,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       storage::merge_options options;
       options.allow_duplicates = allow_duplicates;
       options.jobs = jobs;
+      options.commit_every = commit_every;
       std::unique_ptr< progress_bar > bar;
       if( !quiet && is_terminal( err ) ) {
          bar = std::make_unique< progress_bar >( err, sizes );

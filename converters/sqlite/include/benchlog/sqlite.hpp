@@ -72,6 +72,7 @@ void create_schema( sqlite3* db );
 // (Re)creates the views bestPlannerConfigsPerExperiment and bestPlannerConfigs
 // with the reference's SQL: time + simplification_time when that column exists,
 // time otherwise, total_time (its --moveit form) when runs has total_time but no time.
+// Views that already have that SQL are left as they are (no schema change).
 void create_views( sqlite3* db );
 
 // The MySQL dump that `ompl_benchmark_statistics -m` writes for this database
@@ -89,6 +90,10 @@ public:
    void begin() override;
    void commit() override;
    void rollback() noexcept override;
+   bool savepoints() const noexcept override { return true; }
+   void savepoint() override;
+   void release_savepoint() override;
+   void rollback_to_savepoint() override;
    std::unique_ptr< storage::statement > prepare( const std::string& sql ) override;
    void execute( const std::string& sql ) override;
    void ensure_schema() override;
@@ -102,6 +107,7 @@ private:
    sqlite3* m_db;
    bool m_in_transaction = false;
    std::map< storage::table, std::int64_t > m_next;   // ids handed out in this transaction
+   std::map< storage::table, std::int64_t > m_next_at_savepoint;
 };
 
 }  // namespace benchlog::sqlite

@@ -7,10 +7,12 @@
 // implement `backend` and `statement`; nothing of the logic is to be copied.
 //
 // What the writer expects of a back end:
-//  - begin()/commit()/rollback(): one write transaction per log. begin() must
-//    make the transaction the only writer of the rows it reads back (SQLite:
-//    BEGIN IMMEDIATE with a busy timeout; a back end with concurrent writers
-//    takes the locks it needs, see find_or_insert() and add_column()).
+//  - begin()/commit()/rollback(): one write transaction per log, or per batch of
+//    logs when the back end has savepoints() (each log then in a savepoint of
+//    its own, rolled back alone when it is rejected). begin() must make the
+//    transaction the only writer of the rows it reads back (SQLite: BEGIN
+//    IMMEDIATE with a busy timeout; a back end with concurrent writers takes the
+//    locks it needs, see find_or_insert() and add_column()).
 //  - prepare(sql): the writer's SQL uses only what SQLite and PostgreSQL share:
 //    identifiers quoted with quote_identifier(), parameters written as
 //    placeholder(i), `INSERT ... ON CONFLICT DO NOTHING`, multi-row
@@ -116,6 +118,16 @@ public:
    virtual void commit() = 0;
    virtual void rollback() noexcept = 0;
 
+   // Savepoints inside the open transaction, so that logs share a transaction (and
+   // its syncs) while each stays all or nothing. False (the default): the writer
+   // gives every log a transaction of its own and never calls the other three.
+   virtual bool savepoints() const noexcept { return false; }
+   virtual void savepoint() {}
+   virtual void release_savepoint() {}
+   // Undoes everything since savepoint(), the ids it handed out included, and
+   // ends the savepoint; the transaction stays open.
+   virtual void rollback_to_savepoint() {}
+
    virtual std::unique_ptr< statement > prepare( const std::string& sql ) = 0;
    virtual void execute( const std::string& sql ) = 0;
 
@@ -161,6 +173,11 @@ struct merge_options {
    unsigned jobs = 0;               // parser threads; 0 = one per core besides the writer's (at least 1)
    bool views = true;               // recreate the views after merging (the reference always does)
    std::size_t queue_bytes = 4u << 20;   // per log: how far a parser may run ahead of the writer
+   // With a back end that has savepoints: a transaction commits after this many
+   // logs or once it is `commit_interval_ms` old, whichever comes first, at a log's
+   // end (1: a transaction per log). What a crash loses is what is not committed.
+   std::size_t commit_every = 256;
+   unsigned commit_interval_ms = 1000;
 };
 
 enum class log_outcome {
@@ -199,10 +216,12 @@ struct merge_summary {
 // index of the log, bytes of it written, its size (0 when unknown).
 using progress_callback = std::function< void( std::size_t log, std::uint64_t done, std::uint64_t size ) >;
 
-// Merges the logs ("-" = standard input) into the back end's database: each in one
-// transaction, in the order given (ids follow that order) while parsing runs on
-// other threads. Never throws for a bad log; a database failure stops the merge
-// and is reported in the summary (the log in flight is rolled back).
+// Merges the logs ("-" = standard input) into the back end's database, each whole
+// or not at all (a transaction, or a savepoint in a transaction of a batch of
+// logs: merge_options::commit_every), in the order given (ids follow that order)
+// while parsing runs on other threads. Never throws for a bad log; a database
+// failure stops the merge and is reported in the summary: the open transaction
+// is rolled back, and the logs it held are reported not_merged.
 merge_summary merge_logs( backend& db, const std::vector< std::string >& files, const merge_options& options = {}, const progress_callback& progress = {} );
 
 // SHA-256 of a byte string, as 64 lowercase hex digits.
