@@ -209,6 +209,13 @@ std::map< std::string, best >& results()
    static std::map< std::string, best > r;
    return r;
 }
+// The reference's peak resident set on the 20 MB log (smallest of its runs).
+long& reference_rss_kib()
+{
+   static long rss = 0;
+   return rss;
+}
+
 void record( const std::string& name, double seconds, double cpu )
 {
    auto& b = results()[ name ];
@@ -261,6 +268,7 @@ void BM_reference( benchmark::State& state )
       }
       state.SetIterationTime( r.seconds );
       record( "reference", r.seconds, r.cpu_seconds );
+      reference_rss_kib() = reference_rss_kib() == 0 ? r.max_rss_kib : std::min( reference_rss_kib(), r.max_rss_kib );
    }
    state.SetBytesProcessed( std::int64_t( state.iterations() ) * std::int64_t( fs::file_size( log ) ) );
 }
@@ -551,10 +559,31 @@ void summary()
          std::printf( "%-25s %.2fx wall; cores used (cpu/wall): %.2f with -j 1, %.2f with -j 2\n", ( one + " / -j 2:" ).c_str(), r[ one ].seconds / r[ two ].seconds, r[ one ].cpu / r[ one ].seconds, r[ two ].cpu / r[ two ].seconds );
       }
    }
+   long small = 0;
+   long large = 0;
    if( std::getenv( "BENCHLOG_MERGE_SKIP_RSS" ) == nullptr ) {
-      const long small = peak_rss_kib( log_20mb() );
-      const long large = peak_rss_kib( log_80mb() );
+      small = peak_rss_kib( log_20mb() );
+      large = peak_rss_kib( log_80mb() );
       std::printf( "peak RSS: %.1f MiB (%.0f MB log), %.1f MiB (%.0f MB log): +%.1f MiB   (target: under +16 MiB)\n", double( small ) / 1024, double( fs::file_size( log_20mb() ) ) / 1e6, double( large ) / 1024, double( fs::file_size( log_80mb() ) ) / 1e6, double( large - small ) / 1024 );
+   }
+
+   // For bench/run_all.sh: TABLE|<job>|<benchlog>|<reference or floor>|<ratio>.
+   const double mb = double( fs::file_size( log_20mb() ) ) / 1e6;
+   if( r.count( "reference" ) && r.count( "benchlog" ) ) {
+      std::printf( "TABLE|merge one %.0f MB log, wall|%.3f s|%.3f s|%.1fx\n", mb, r[ "benchlog" ].seconds, r[ "reference" ].seconds, r[ "reference" ].seconds / r[ "benchlog" ].seconds );
+      std::printf( "TABLE|merge one %.0f MB log, CPU|%.3f s|%.3f s|%.1fx\n", mb, r[ "benchlog" ].cpu, r[ "reference" ].cpu, r[ "reference" ].cpu / r[ "benchlog" ].cpu );
+   }
+   if( r.count( "bare insert" ) && r.count( "benchlog" ) ) {
+      std::printf( "TABLE|merge one %.0f MB log vs the bare-insert floor (SQLite alone), wall|%.3f s|%.3f s floor|%.2fx the floor\n", mb, r[ "benchlog" ].seconds, r[ "bare insert" ].seconds, r[ "benchlog" ].seconds / r[ "bare insert" ].seconds );
+   }
+   if( small > 0 ) {
+      if( reference_rss_kib() > 0 ) {
+         std::printf( "TABLE|merge peak memory (RSS), %.0f MB log|%.0f MiB|%.0f MiB|%.1fx less\n", mb, double( small ) / 1024, double( reference_rss_kib() ) / 1024, double( reference_rss_kib() ) / double( small ) );
+      }
+      else {
+         std::printf( "TABLE|merge peak memory (RSS), %.0f MB log|%.0f MiB|-|-\n", mb, double( small ) / 1024 );
+      }
+      std::printf( "TABLE|merge peak memory (RSS), %.0f MB log (4x larger)|%.0f MiB|-|+%.1f MiB for 4x the log\n", double( fs::file_size( log_80mb() ) ) / 1e6, double( large ) / 1024, double( large - small ) / 1024 );
    }
    std::fflush( stdout );
 }
