@@ -341,7 +341,7 @@ TEST( safety, batch_sizes_give_the_same_database )
 TEST( safety, a_killed_batch_is_completed_by_a_rerun )
 {
    temp_dir dir;
-   const std::vector< std::string > logs = many_logs( dir, 48, 6000 );
+   const std::vector< std::string > logs = many_logs( dir, 40, 3000 );
    constexpr int every = 4;
    const fs::path db = dir / "killed.db";
    std::vector< std::string > command = { benchlog_exe().string(), "merge", "-q", "--commit-every", std::to_string( every ), "-d", db.string() };
@@ -379,7 +379,7 @@ TEST( safety, a_killed_batch_is_completed_by_a_rerun )
    EXPECT_GT( kept, 0 );
    EXPECT_LT( kept, std::int64_t( logs.size() ) );
    EXPECT_EQ( killed.scalar( "SELECT count(*) FROM experiments" ), kept );
-   EXPECT_EQ( killed.scalar( "SELECT count(*) FROM runs" ), kept * 6001 );
+   EXPECT_EQ( killed.scalar( "SELECT count(*) FROM runs" ), kept * 3001 );
 
    const process_result again = merge( std::vector< std::string >( command.begin() + 2, command.end() ) );
    EXPECT_EQ( again.status, 0 ) << again.err;

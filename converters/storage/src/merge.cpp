@@ -688,9 +688,10 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
    unsigned jobs = options.jobs != 0 ? options.jobs : std::max( 2u, std::thread::hardware_concurrency() ) - 1;
    jobs = unsigned( std::min< std::size_t >( jobs, n ) );
 
+   rows_pool pool;
    std::vector< std::unique_ptr< channel > > channels;
    for( std::size_t k = 0; k < n; ++k ) {
-      channels.push_back( std::make_unique< channel >( options.queue_bytes ) );
+      channels.push_back( std::make_unique< channel >( options.queue_bytes, pool ) );
    }
    const auto display = [ & ]( std::size_t k ) { return files[ k ] == "-" ? std::string( "<stdin>" ) : files[ k ]; };
 

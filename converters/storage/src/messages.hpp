@@ -115,10 +115,38 @@ using message = std::variant< hash_message, experiment_message, planner_message,
 // Thrown inside a parser thread when the writer no longer wants its log.
 struct cancelled {};
 
+// Row buffers shared by the logs of a merge: a buffer the writer is done with
+// goes back to the parsers, so that its memory is reused, not allocated and
+// faulted in again for each of many small logs.
+class rows_pool {
+public:
+   void put( rows_message&& rows )
+   {
+      std::lock_guard< std::mutex > lock( m_mutex );
+      if( m_spare.size() < 8 ) {
+         m_spare.push_back( std::move( rows ) );
+      }
+   }
+   bool take( rows_message& out )
+   {
+      std::lock_guard< std::mutex > lock( m_mutex );
+      if( m_spare.empty() ) {
+         return false;
+      }
+      out = std::move( m_spare.back() );
+      m_spare.pop_back();
+      return true;
+   }
+
+private:
+   std::mutex m_mutex;
+   std::vector< rows_message > m_spare;
+};
+
 // One log's messages, from its parser thread to the writer, bounded in bytes.
 class channel {
 public:
-   explicit channel( std::size_t capacity ) : m_capacity( capacity ) {}
+   channel( std::size_t capacity, rows_pool& pool ) : m_pool( pool ), m_capacity( capacity ) {}
 
    void push( message&& m, std::size_t bytes )
    {
@@ -159,31 +187,16 @@ public:
       m_cancelled = true;
       m_space.notify_all();
    }
-   // Row buffers go back to the parser, so that their memory is reused, not refaulted.
-   void recycle( rows_message&& rows )
-   {
-      std::lock_guard< std::mutex > lock( m_mutex );
-      if( m_spare.size() < 4 ) {
-         m_spare.push_back( std::move( rows ) );
-      }
-   }
-   bool take_spare( rows_message& out )
-   {
-      std::lock_guard< std::mutex > lock( m_mutex );
-      if( m_spare.empty() ) {
-         return false;
-      }
-      out = std::move( m_spare.back() );
-      m_spare.pop_back();
-      return true;
-   }
+   // Row buffers go back to the parsers (rows_pool).
+   void recycle( rows_message&& rows ) { m_pool.put( std::move( rows ) ); }
+   bool take_spare( rows_message& out ) { return m_pool.take( out ); }
 
 private:
    std::mutex m_mutex;
    std::condition_variable m_ready;
    std::condition_variable m_space;
    std::deque< std::pair< message, std::size_t > > m_queue;
-   std::vector< rows_message > m_spare;
+   rows_pool& m_pool;
    std::size_t m_bytes = 0;
    std::size_t m_capacity;
    bool m_closed = false;

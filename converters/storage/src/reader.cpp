@@ -388,12 +388,10 @@ class log_reader : public handler {
 public:
    // With `hash`, the log's bytes are hashed as the parser goes past them and the
    // hash is sent at the end (the log was not hashed before parsing).
-   log_reader( channel& out, sha256* hash ) : m_out( out ), m_hash( hash )
-   {
-      m_rows.arena.reserve( arena_limit + ( 64u << 10 ) );
-      m_rows.cells.reserve( cell_limit + 4096 );
-      m_rows.widths.reserve( cell_limit );
-   }
+   log_reader( channel& out, sha256* hash ) : m_out( out ), m_hash( hash ) { m_rows = fresh_rows(); }
+   ~log_reader() { m_out.recycle( std::move( m_rows ) ); }
+   log_reader( const log_reader& ) = delete;
+   log_reader& operator=( const log_reader& ) = delete;
 
    void on_begin( std::string_view /*name*/, std::string_view input ) override
    {
@@ -681,9 +679,19 @@ private:
       }
       const bool progress = m_rows.progress;
       const std::size_t bytes = m_rows.arena.size() + m_rows.cells.size() * sizeof( cell ) + m_rows.widths.size() * 8 + 256;
+      rows_message next = fresh_rows();
+      next.progress = progress;
+      m_out.push( std::exchange( m_rows, std::move( next ) ), bytes );
+   }
+
+   // An empty row buffer: one the writer is done with (of this log or another), or new.
+   rows_message fresh_rows()
+   {
       rows_message next;
       if( m_out.take_spare( next ) ) {
          next.rows = 0;
+         next.progress = false;
+         next.end_byte = 0;
          next.widths.clear();
          next.run_index.clear();
          next.cells.clear();
@@ -694,8 +702,7 @@ private:
          next.cells.reserve( cell_limit + 4096 );
          next.widths.reserve( cell_limit );
       }
-      next.progress = progress;
-      m_out.push( std::exchange( m_rows, std::move( next ) ), bytes );
+      return next;
    }
 
    channel& m_out;
