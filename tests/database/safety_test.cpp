@@ -208,6 +208,7 @@ TEST( safety, a_killed_merge_leaves_the_database_as_it_was )
    const auto before = snapshot( db );
    const fs::path big = long_log( dir, "big.log", 400000, "big" );
    const pid_t pid = spawn( { benchlog_exe().string(), "merge", "-q", "-d", db.string(), big.string() }, dir / "k.out", dir / "k.err" );
+   ASSERT_GT( pid, 0 ) << "cannot start benchlog";   // never kill( -1 )
    // Kill it while its transaction is open (the rollback journal exists).
    const fs::path journal = db.string() + "-journal";
    bool in_transaction = false;
@@ -347,6 +348,7 @@ TEST( safety, a_killed_batch_is_completed_by_a_rerun )
    std::vector< std::string > command = { benchlog_exe().string(), "merge", "-q", "--commit-every", std::to_string( every ), "-d", db.string() };
    command.insert( command.end(), logs.begin(), logs.end() );
    const pid_t pid = spawn( command, dir / "k.out", dir / "k.err" );
+   ASSERT_GT( pid, 0 ) << "cannot start benchlog";   // never kill( -1 )
    // Kill it once a batch has committed and the next one is open.
    std::int64_t committed = 0;
    bool in_batch = false;
@@ -401,6 +403,7 @@ TEST( safety, an_interrupted_replace_leaves_no_temporary_file )
    const fs::path big = long_log( dir, "big.log", 400000, "big" );
    for( const int signal_number : { SIGTERM, SIGINT, SIGHUP } ) {
       const pid_t pid = spawn( { benchlog_exe().string(), "merge", "-q", "--replace", "-d", db.string(), big.string() }, dir / "r.out", dir / "r.err" );
+      ASSERT_GT( pid, 0 ) << "cannot start benchlog";   // never kill( -1 )
       // Wait until the temporary database is being written.
       bool building = false;
       for( int i = 0; i < 3000 && !building; ++i ) {

@@ -276,6 +276,8 @@ TEST( merge_faults, sigkill_during_a_large_merge )
    int killed_midway = 0;
    for( const int delay_ms : { 5, 20, 60, 150, 300 } ) {
       const process p = start( { "merge", "-q", "-d", db.string(), ( dir / "big.log" ).string() }, dir / "out" );
+      // Never kill( -1 ): that is every process the user may signal.
+      ASSERT_GT( p.pid, 0 ) << "cannot start " << benchlog::test::benchlog_exe();
       std::this_thread::sleep_for( std::chrono::milliseconds( delay_ms ) );
       ::kill( p.pid, SIGKILL );
       const int code = wait_for( p, std::chrono::seconds( 30 ) );
