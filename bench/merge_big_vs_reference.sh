@@ -16,4 +16,4 @@ bench="$build/bin/merge_benchmark"
 [[ -x $bench ]] || { echo "missing $bench: cmake --build $build --target merge_benchmark" >&2; exit 2; }
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) CPUs"
 # Only the one-log contenders; the eight-log runs are the many-log script's job.
-"$bench" --benchmark_filter='BM_bare_insert|BM_benchlog_merge$|BM_reference'
+"$bench" --benchmark_filter='BM_bare_insert|BM_benchlog_merge/|BM_reference'
