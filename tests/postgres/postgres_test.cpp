@@ -182,6 +182,7 @@ TEST( Postgres, KilledWriterLeavesNothing )
    const auto others = fixture_logs();
 
    const pid_t victim = spawn( { "merge", "-q", "-d", uri, ( dir / "big.log" ).string() }, dir / "victim.out", dir / "victim.err" );
+   ASSERT_GT( victim, 0 ) << "cannot start benchlog";   // never kill( -1 )
    const pid_t survivor = spawn( with( { "merge", "-q", "-j", "1", "-d", uri }, others ), dir / "survivor.out", dir / "survivor.err" );
    // Kill it while its COPY runs if that can be seen, otherwise after a while.
    bool seen = false;
