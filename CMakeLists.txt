@@ -20,10 +20,14 @@ option(BENCHLOG_PRODUCE "Build benchlog-produce when OMPL is found (off in the s
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
+include(cmake/python.cmake)
 
 add_subdirectory(libformat)
 add_subdirectory(converters)
 add_subdirectory(tools)
+if(BENCHLOG_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(BENCHLOG_BUILD_TESTS)
   enable_testing()
@@ -37,3 +41,4 @@ if(BENCHLOG_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
 endif()
 
 include(cmake/install.cmake)
+include(cmake/package.cmake)

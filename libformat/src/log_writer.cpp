@@ -796,6 +796,11 @@ log_writer& log_writer::set_real_format( real_format format )
 
 planner_recorder log_writer::add_planner( std::string name, property_list parameters )
 {
+   return add_planner( std::move( name ), property_vector( parameters.begin(), parameters.end() ) );
+}
+
+planner_recorder log_writer::add_planner( std::string name, const property_vector& parameters )
+{
    check_line( name, "the planner name" );
    if( name == "." ) {
       reject( "the planner name '.' would end the planner block" );

@@ -194,6 +194,7 @@ public:
    log_writer& set_real_format( real_format format );
 
    planner_recorder add_planner( std::string name, property_list parameters = {} );
+   planner_recorder add_planner( std::string name, const property_vector& parameters );
    std::size_t planner_count() const noexcept;
 
    // The log text. Throws std::invalid_argument if the log would not be valid

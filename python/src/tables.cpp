@@ -1,0 +1,408 @@
+// Typed columns of a log's tables (tables.hpp).
+#include "tables.hpp"
+
+#include <pybind11/numpy.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+#include "benchlog/columns.hpp"
+#include "benchlog/value.hpp"
+#include "bindings.hpp"
+
+namespace benchlog::python {
+
+namespace {
+
+constexpr double missing_real = std::numeric_limits< double >::quiet_NaN();
+
+column_kind kind_for( value_kind k ) noexcept
+{
+   switch( k ) {
+      case value_kind::boolean:
+         return column_kind::boolean;
+      case value_kind::integer:
+      case value_kind::enum_index:
+         return column_kind::integer;
+      case value_kind::real:
+         return column_kind::real;
+      default:
+         return column_kind::text;
+   }
+}
+
+class table_builder {
+public:
+   table_builder( std::vector< std::string > names, const std::vector< std::string >& text_only )
+   {
+      for( auto& n : names ) {
+         index.emplace( n, columns.size() );
+         column c;
+         c.name = std::move( n );
+         columns.push_back( std::move( c ) );
+      }
+      for( const auto& n : text_only ) {
+         if( const auto it = index.find( n ); it != index.end() ) {
+            forced.push_back( it->second );
+         }
+      }
+   }
+
+   std::size_t find( const std::string& name ) const
+   {
+      const auto it = index.find( name );
+      return it == index.end() ? std::size_t( -1 ) : it->second;
+   }
+
+   // The first declaration of a column gives its starting kind.
+   void declare( std::size_t c, value_kind k )
+   {
+      if( c < columns.size() && !declared( c ) ) {
+         seen.resize( columns.size() );
+         seen[ c ] = 1;
+         columns[ c ].kind = kind_for( k );
+      }
+   }
+
+   void finish_declarations()
+   {
+      for( const std::size_t c : forced ) {
+         columns[ c ].kind = column_kind::text;
+      }
+   }
+
+   void append_missing( std::size_t c )
+   {
+      column& col = columns[ c ];
+      switch( col.kind ) {
+         case column_kind::real:
+            col.reals.push_back( missing_real );
+            break;
+         case column_kind::boolean:
+         case column_kind::integer:
+            col.integers.push_back( 0 );
+            col.missing.push_back( 1 );
+            break;
+         case column_kind::text:
+            col.texts.emplace_back();
+            break;
+      }
+   }
+
+   void append_text( std::size_t c, std::string_view s )
+   {
+      columns[ c ].texts.push_back( s.empty() ? std::string_view() : s );
+   }
+
+   // A cell of a property declared as `k`.
+   void append( std::size_t c, std::string_view cell, value_kind k )
+   {
+      column& col = columns[ c ];
+      if( col.as_text ) {
+         return;
+      }
+      if( col.kind == column_kind::text ) {
+         append_text( c, cell );
+         return;
+      }
+      const typed_value v = interpret( cell, k );
+      switch( v.t ) {
+         case typed_value::tag::missing:
+            append_missing( c );
+            return;
+         case typed_value::tag::boolean:
+            append_number( col, v.b ? 1 : 0, double( v.b ), column_kind::boolean );
+            return;
+         case typed_value::tag::integer:
+            append_number( col, v.i, double( v.i ), column_kind::integer );
+            return;
+         case typed_value::tag::real:
+            append_number( col, 0, v.r, column_kind::real );
+            return;
+         case typed_value::tag::nan:
+            append_number( col, 0, std::numeric_limits< double >::quiet_NaN(), column_kind::real );
+            return;
+         case typed_value::tag::pos_inf:
+            append_number( col, 0, HUGE_VAL, column_kind::real );
+            return;
+         case typed_value::tag::neg_inf:
+            append_number( col, 0, -HUGE_VAL, column_kind::real );
+            return;
+         case typed_value::tag::text:
+         case typed_value::tag::invalid:
+            col.as_text = true;   // not a number of any kind: the column is built again as text
+            return;
+      }
+   }
+
+   std::vector< column > columns;
+   std::vector< std::uint8_t > seen;
+
+private:
+   bool declared( std::size_t c ) const { return c < seen.size() && seen[ c ] != 0; }
+
+   // A number of kind `k` into a column of kind col.kind, widening the column if needed.
+   static void append_number( column& col, std::int64_t i, double r, column_kind k )
+   {
+      if( k > col.kind ) {
+         widen( col, k );
+      }
+      if( col.kind == column_kind::real ) {
+         col.reals.push_back( r );
+      }
+      else {
+         col.integers.push_back( i );
+         col.missing.push_back( 0 );
+      }
+   }
+
+   static void widen( column& col, column_kind k )
+   {
+      if( k == column_kind::real ) {
+         col.reals.resize( col.integers.size() );
+         for( std::size_t i = 0; i < col.integers.size(); ++i ) {
+            col.reals[ i ] = col.missing[ i ] != 0 ? missing_real : double( col.integers[ i ] );
+         }
+         col.integers = {};
+         col.missing = {};
+      }
+      col.kind = k;   // boolean -> integer keeps the 0/1 values
+   }
+
+   std::unordered_map< std::string, std::size_t > index;
+   std::vector< std::size_t > forced;
+};
+
+// Maps the properties of one planner (or its progress section) to columns; a
+// later property that becomes the same column wins, as in the CSV.
+struct property_map {
+   std::vector< std::size_t > column_of;
+   std::vector< value_kind > kind_of;
+   std::vector< std::size_t > absent;   // property columns this planner does not fill
+
+   property_map( table_builder& b, const std::vector< property_decl >& properties, std::size_t first_property_column )
+   {
+      std::vector< std::uint8_t > used( b.columns.size() );
+      for( const auto& p : properties ) {
+         const std::size_t c = b.find( run_column_name( p.name ) );
+         for( auto& earlier : column_of ) {
+            if( earlier == c ) {
+               earlier = std::size_t( -1 );
+            }
+         }
+         column_of.push_back( c );
+         kind_of.push_back( kind_of_type( p.type ) );
+         if( c < used.size() ) {
+            used[ c ] = 1;
+         }
+      }
+      for( std::size_t c = first_property_column; c < b.columns.size(); ++c ) {
+         if( used[ c ] == 0 ) {
+            absent.push_back( c );
+         }
+      }
+   }
+
+   template< typename Cells >
+   void append( table_builder& b, const Cells& cells ) const
+   {
+      for( std::size_t k = 0; k < column_of.size(); ++k ) {
+         if( column_of[ k ] < b.columns.size() ) {
+            b.append( column_of[ k ], k < cells.size() ? std::string_view( cells[ k ] ) : std::string_view(), kind_of[ k ] );
+         }
+      }
+      for( const std::size_t c : absent ) {
+         b.append_missing( c );
+      }
+   }
+};
+
+void declare_properties( table_builder& b, const std::vector< property_decl >& properties )
+{
+   for( const auto& p : properties ) {
+      b.declare( b.find( run_column_name( p.name ) ), kind_of_type( p.type ) );
+   }
+}
+
+void fill( table_builder& b, const document& doc, csv::table which )
+{
+   const std::string& experiment = doc.pre.experiment.value;
+   switch( which ) {
+      case csv::table::runs: {
+         for( const auto& p : doc.planners ) {
+            declare_properties( b, p.header.properties );
+         }
+         b.finish_declarations();
+         for( const auto& p : doc.planners ) {
+            const property_map map( b, p.header.properties, 2 );
+            for( const auto& r : p.runs ) {
+               b.append_text( 0, experiment );
+               b.append_text( 1, p.header.name.value );
+               map.append( b, r.values );
+            }
+         }
+         return;
+      }
+      case csv::table::progress: {
+         b.declare( 2, value_kind::integer );
+         for( const auto& p : doc.planners ) {
+            if( p.progress ) {
+               declare_properties( b, p.progress->header.properties );
+            }
+         }
+         b.finish_declarations();
+         for( const auto& p : doc.planners ) {
+            if( !p.progress ) {
+               continue;
+            }
+            const property_map map( b, p.progress->header.properties, 3 );
+            for( std::size_t run = 0; run < p.progress->runs.size(); ++run ) {
+               for( const auto& sample : p.progress->runs[ run ].samples ) {
+                  b.append_text( 0, experiment );
+                  b.append_text( 1, p.header.name.value );
+                  b.columns[ 2 ].integers.push_back( std::int64_t( run ) );
+                  b.columns[ 2 ].missing.push_back( 0 );
+                  map.append( b, sample );
+               }
+            }
+         }
+         return;
+      }
+      case csv::table::planners: {
+         b.finish_declarations();   // parameters are untyped in a log: text
+         for( const auto& p : doc.planners ) {
+            std::vector< std::string_view > row( b.columns.size() );
+            row[ 0 ] = experiment;
+            row[ 1 ] = p.header.name.value;
+            for( const auto& c : p.header.common ) {
+               if( const std::size_t k = b.find( c.name ); k < row.size() ) {
+                  row[ k ] = c.value;
+               }
+            }
+            for( std::size_t k = 0; k < row.size(); ++k ) {
+               b.append_text( k, row[ k ] );
+            }
+         }
+         return;
+      }
+      case csv::table::experiments: {
+         // The cells of csv::writer's experiments row (spec/csv.md), typed.
+         const preamble& pre = doc.pre;
+         static const std::string minus_one = "-1";
+         std::string_view version;
+         if( const std::size_t k = b.find( "version" ); k < b.columns.size() ) {
+            version = b.columns[ k ].owned.emplace_back( csv::reference_version( pre ) );
+         }
+         std::vector< std::pair< std::string_view, value_kind > > row( b.columns.size(), { std::string_view(), value_kind::text } );
+         auto set = [ & ]( const std::string& name, std::string_view cell, value_kind kind ) {
+            if( const std::size_t k = b.find( name ); k < row.size() ) {
+               row[ k ] = { cell, kind };
+               b.declare( k, kind );
+            }
+         };
+         set( "name", pre.experiment.value, value_kind::text );
+         set( "totaltime", pre.total_time.value, value_kind::real );
+         set( "timelimit", pre.time_limit.value, value_kind::real );
+         set( "memorylimit", pre.memory_limit ? std::string_view( pre.memory_limit->value ) : std::string_view(), value_kind::real );
+         set( "runcount", pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ), value_kind::integer );
+         set( "version", version, value_kind::text );
+         set( "hostname", pre.hostname.value, value_kind::text );
+         set( "cpuinfo", pre.cpuinfo ? std::string_view( pre.cpuinfo->text ) : std::string_view(), value_kind::text );
+         set( "date", pre.date.value, value_kind::text );
+         set( "seed", pre.seed ? std::string_view( pre.seed->value ) : std::string_view(), value_kind::text );
+         set( "setup", pre.setup ? std::string_view( pre.setup->text ) : std::string_view(), value_kind::text );
+         for( const auto& p : pre.experiment_properties ) {
+            set( experiment_column_name( p.name ), p.value, kind_of_type( p.type ) );
+         }
+         b.finish_declarations();
+         for( std::size_t k = 0; k < row.size(); ++k ) {
+            b.append( k, row[ k ].first, row[ k ].second );
+         }
+         return;
+      }
+   }
+}
+
+// A NumPy array that owns a moved std::vector (no copy).
+template< typename T, typename U = T >
+py::array owned_array( std::vector< U >&& values )
+{
+   auto* heap = new std::vector< U >( std::move( values ) );
+   py::capsule owner( heap, []( void* p ) { delete static_cast< std::vector< U >* >( p ); } );
+   return py::array_t< T >( { py::ssize_t( heap->size() ) }, { py::ssize_t( sizeof( U ) ) }, reinterpret_cast< const T* >( heap->data() ), owner );
+}
+
+}  // namespace
+
+std::vector< column > build_table( const document& doc, csv::table which )
+{
+   // The header row of the CSV writer: the same names in the same order.
+   std::ostringstream unused;
+   csv::writer header( unused, which );
+   header.plan( { &doc } );
+   const std::vector< std::string > names = header.columns();
+
+   std::vector< std::string > text_only;
+   for( int attempt = 0; attempt < 2; ++attempt ) {
+      table_builder b( names, text_only );
+      fill( b, doc, which );
+      text_only.clear();
+      for( const auto& c : b.columns ) {
+         if( c.as_text ) {
+            text_only.push_back( c.name );
+         }
+      }
+      if( text_only.empty() || attempt == 1 ) {
+         return std::move( b.columns );
+      }
+   }
+   return {};
+}
+
+py::list to_python( std::vector< column >&& columns )
+{
+   py::list out;
+   for( auto& c : columns ) {
+      switch( c.kind ) {
+         case column_kind::real:
+            out.append( py::make_tuple( c.name, "real", owned_array< double >( std::move( c.reals ) ), py::none() ) );
+            break;
+         case column_kind::integer:
+            out.append( py::make_tuple( c.name, "integer", owned_array< std::int64_t >( std::move( c.integers ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ) ) );
+            break;
+         case column_kind::boolean: {
+            std::vector< std::uint8_t > values( c.integers.size() );
+            for( std::size_t i = 0; i < values.size(); ++i ) {
+               values[ i ] = c.integers[ i ] != 0 ? 1 : 0;
+            }
+            out.append( py::make_tuple( c.name, "boolean", owned_array< bool, std::uint8_t >( std::move( values ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ) ) );
+            break;
+         }
+         case column_kind::text: {
+            // Consecutive cells with the same text (experiment, planner) share one str.
+            py::list values( c.texts.size() );
+            py::object previous = py::none();
+            std::string_view previous_text;
+            for( std::size_t i = 0; i < c.texts.size(); ++i ) {
+               const std::string_view t = c.texts[ i ];
+               if( t.data() == nullptr ) {
+                  values[ i ] = py::none();
+                  continue;
+               }
+               if( previous.is_none() || t != previous_text ) {
+                  previous = text( t );
+                  previous_text = t;
+               }
+               values[ i ] = previous;
+            }
+            out.append( py::make_tuple( c.name, "text", std::move( values ), py::none() ) );
+            break;
+         }
+      }
+   }
+   return out;
+}
+
+}  // namespace benchlog::python

@@ -1,0 +1,42 @@
+// The tables of spec/csv.md (runs, progress, experiments, planners) as typed
+// columns for pandas, filled in C++ and handed over as NumPy arrays in one piece.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "benchlog/csv.hpp"
+#include "benchlog/model.hpp"
+
+namespace benchlog::python {
+
+// The dtype a column gets: float64, Int64 (with a mask), boolean (with a mask), object.
+enum class column_kind : std::uint8_t { boolean, integer, real, text };
+
+struct column {
+   std::string name;
+   column_kind kind = column_kind::text;
+   std::vector< double > reals;            // real: NaN for a missing value
+   std::vector< std::int64_t > integers;   // integer and boolean values
+   std::vector< std::uint8_t > missing;    // integer and boolean: 1 where the cell is empty
+   std::vector< std::string_view > texts;  // text: a null view where the cell is empty
+   std::deque< std::string > owned;        // texts not in the document (experiments.version)
+   bool as_text = false;                   // a value of another kind came: rebuilt as text
+};
+
+// The columns of one table of `doc`: names and order from csv::writer (the CSV
+// header), values read by interpret() as the declared type of their property says.
+// A column whose declared types differ between planners takes the wider kind
+// (boolean < integer < real < text). Views point into `doc`. No Python calls.
+std::vector< column > build_table( const document& doc, csv::table which );
+
+// [(name, kind, values, mask)] with kind "real" | "integer" | "boolean" | "text":
+// values a NumPy array (object array of str/None for text), mask a bool array or None.
+pybind11::list to_python( std::vector< column >&& columns );
+
+}  // namespace benchlog::python
