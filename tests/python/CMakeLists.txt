@@ -1,0 +1,27 @@
+# pytest suites of the Python module (python/), label `python`: each file is one
+# ctest test run by the interpreter the module was built for, against the module
+# in the build tree.
+if(NOT BENCHLOG_PYTHON)
+  return()
+endif()
+
+set(python_test_env
+  PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}
+  BENCHLOG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  BENCHLOG_BINARY_DIR=${PROJECT_BINARY_DIR}
+  BENCHLOG_SHARED_DIR=${BENCHLOG_SHARED_DIR}
+  BENCHLOG_EXE=$<TARGET_FILE:benchlog>
+  BENCHLOG_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+  PYTHONDONTWRITEBYTECODE=1)
+if(TARGET benchlog-produce)
+  list(APPEND python_test_env BENCHLOG_PRODUCE=$<TARGET_FILE:benchlog-produce>)
+endif()
+
+foreach(suite IN ITEMS validate read writer merge threads example deb)
+  add_test(NAME python_${suite}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_${suite} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${python_test_env}")
+endforeach()
+# cpack builds the whole package (every installed target): once, alone, with time to spare.
+set_tests_properties(python_deb PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE LABELS "python;install")

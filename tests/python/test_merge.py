@@ -1,0 +1,93 @@
+"""merge() builds the database `benchlog merge` builds, table by table, with its guarantees."""
+
+import shutil
+import sqlite3
+
+import pytest
+
+import benchlog
+from conftest import CORPUS, INVALID, SOURCE_DIR, VALID, cli, tables
+
+# Valid logs of several producers, an invalid one in the middle (rejected, the others merge).
+LOGS = [p for p in VALID if p.name.startswith(("ompl-", "moveit", "robowflex", "edge-nonfinite", "produce-"))][:12] + INVALID[:1] + CORPUS[:6]
+
+
+def comparable(database):
+    """The tables without what differs by run: the merge time of benchlog_logs."""
+    out = tables(database)
+    if "benchlog_logs" in out:
+        columns, rows = out["benchlog_logs"]
+        keep = [i for i, c in enumerate(columns) if c != "merged_at"]
+        out["benchlog_logs"] = ([columns[i] for i in keep], [tuple(r[i] for i in keep) for r in rows])
+    return out
+
+
+def test_merge_equals_the_cli_table_by_table(tmp):
+    mine, theirs = tmp / "python.db", tmp / "cli.db"
+    summary = benchlog.merge(mine, LOGS)
+    r = cli("merge", "-q", "-d", theirs, *LOGS, check=False)
+    assert r.returncode == 1   # a log was rejected
+    assert comparable(mine) == comparable(theirs)
+    with sqlite3.connect(theirs) as db:
+        (runs,) = db.execute("SELECT COUNT(*) FROM runs").fetchone()
+        (logs,) = db.execute("SELECT COUNT(*) FROM benchlog_logs").fetchone()
+    assert (summary.merged, summary.rejected, summary.skipped, summary.runs) == (logs, 1, 0, runs)
+    assert [r.file for r in summary.logs] == [str(p) for p in LOGS]
+    rejected = [r for r in summary.logs if r.outcome == "rejected"]
+    assert len(rejected) == 1 and rejected[0].diagnostics[0].severity == "error"
+    assert rejected[0].diagnostics[0].to_dict() == benchlog.validate(rejected[0].file).diagnostics[0].to_dict()
+
+
+def test_merging_again_adds_nothing(tmp):
+    database = tmp / "results.db"
+    first = benchlog.merge(database, VALID[:5])
+    before = comparable(database)
+    again = benchlog.merge(database, VALID[:5])
+    assert (again.merged, again.skipped, again.runs) == (0, first.merged, 0)
+    assert {r.outcome for r in again.logs} == {"duplicate"}
+    assert comparable(database) == before
+    # allow_duplicates merges the same content once more, as --allow-duplicates.
+    assert benchlog.merge(database, VALID[:1], allow_duplicates=True).merged == 1
+
+
+def test_replace_needs_every_log(tmp):
+    database = tmp / "results.db"
+    benchlog.merge(database, VALID[:2])
+    before = comparable(database)
+    with pytest.raises(benchlog.InvalidLogError) as caught:
+        benchlog.merge(database, [VALID[3], INVALID[0]], replace=True)
+    assert caught.value.diagnostics and caught.value.summary.rejected == 1
+    assert comparable(database) == before
+    assert sorted(p.name for p in tmp.iterdir()) == ["results.db"]   # no temporary left
+    summary = benchlog.merge(database, [VALID[3]], replace=True)
+    assert summary.replaced and summary.merged == 1
+    cli_db = tmp / "cli.db"
+    cli("merge", "-q", "-d", cli_db, VALID[3])
+    assert comparable(database) == comparable(cli_db)
+
+
+def test_a_target_to_migrate_is_refused(tmp):
+    old = sorted((SOURCE_DIR / "fixtures" / "db").glob("*.db"))
+    candidates = [p for p in old if cli("merge", "-q", "-d", tmp / p.name, VALID[0], check=False).returncode == 1]
+    if not candidates:
+        pytest.skip("no database fixture in an old layout")
+    target = tmp / ("copy-" + candidates[0].name)
+    shutil.copy(candidates[0], target)
+    before = target.read_bytes()
+    with pytest.raises(benchlog.DatabaseError, match="migrate"):
+        benchlog.merge(target, [VALID[0]])
+    assert target.read_bytes() == before
+
+
+def test_a_database_failure_raises(tmp):
+    (tmp / "not-a-dir").write_text("")
+    with pytest.raises(benchlog.DatabaseError) as caught:
+        benchlog.merge(tmp / "not-a-dir" / "x.db", VALID[:1])
+    assert caught.value.summary.database_failed
+
+
+def test_a_database_input_is_refused(tmp):
+    database = tmp / "a.db"
+    benchlog.merge(database, VALID[:1])
+    with pytest.raises(ValueError, match="SQLite database"):
+        benchlog.merge(tmp / "b.db", [database])
