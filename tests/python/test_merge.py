@@ -1,6 +1,5 @@
 """merge() builds the database `benchlog merge` builds, table by table, with its guarantees."""
 
-import shutil
 import sqlite3
 
 import pytest
@@ -67,12 +66,11 @@ def test_replace_needs_every_log(tmp):
 
 
 def test_a_target_to_migrate_is_refused(tmp):
-    old = sorted((SOURCE_DIR / "fixtures" / "db").glob("*.db"))
-    candidates = [p for p in old if cli("merge", "-q", "-d", tmp / p.name, VALID[0], check=False).returncode == 1]
-    if not candidates:
-        pytest.skip("no database fixture in an old layout")
-    target = tmp / ("copy-" + candidates[0].name)
-    shutil.copy(candidates[0], target)
+    # A database of OMPL's 1.x reader (fixtures/db): `benchlog merge` refuses it too.
+    target = tmp / "old.db"
+    with sqlite3.connect(target) as db:
+        db.executescript((SOURCE_DIR / "fixtures" / "db" / "ompl-1.x.sql").read_text())
+    assert cli("merge", "-q", "-d", target, VALID[0], check=False).returncode == 1
     before = target.read_bytes()
     with pytest.raises(benchlog.DatabaseError, match="migrate"):
         benchlog.merge(target, [VALID[0]])
