@@ -13,6 +13,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Executables and the module without debug information (static libraries keep theirs).
+set(CPACK_STRIP_FILES ON)
 set(depends "")
 if(BENCHLOG_PYTHON)
   # The module's ABI is that of one Python minor version.
