@@ -3,6 +3,9 @@
 # package, and the Python module, installed under /usr. Depends is what
 # dpkg-shlibdeps finds for the programs and the module (dpkg-dev), plus the
 # interpreter the module was built for.
+# cpack (and `make install`) take the build as it is instead of building every target first
+# (tests included): build, then package.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 set(CPACK_PACKAGE_NAME benchlog)
 set(CPACK_PACKAGE_VENDOR benchlog)
 set(CPACK_PACKAGE_CONTACT "benchlog maintainers <benchlog@example.org>")

@@ -175,15 +175,18 @@ def merge(database: PathLike, paths: Sequence[PathLike], replace: bool = False,
     return summary
 
 
-def convert(path: PathLike, to: str = "json", table: str = "runs", output: Optional[PathLike] = None) -> Optional[str]:
-    """Convert a log (or its JSON document) as `benchlog convert PATH --to TO [--table TABLE] [-o OUTPUT]`.
+def convert(path: PathLike, to: str = "json", table: str = "runs", output: Optional[PathLike] = None,
+            nonfinite: Optional[str] = None) -> Optional[str]:
+    """Convert a log (or its JSON document) as `benchlog convert PATH --to TO [--table TABLE] [-o OUTPUT] [--nonfinite F]`.
 
     to: "json" (spec/json.md), "jsonl" (one object per run), "csv" (spec/csv.md;
     table: "runs", "progress", "experiments" or "planners") or "log" (OMPL's layout).
+    nonfinite (csv, jsonl): how NaN and infinity are spelled, "name", "overflow" or "null"
+    (default: the command's, name for csv and null for jsonl; spec/csv.md says which reader needs which).
     Returns the text when output is None; otherwise writes OUTPUT whole or not at
     all and returns None. InvalidLogError (with .diagnostics) for an invalid input.
     """
-    result = _benchlog._convert(path, to, table, output)
+    result = _benchlog._convert(path, to, table, output, nonfinite)
     if isinstance(result, list):
         raise InvalidLogError(_first_error(result), result)
     return result

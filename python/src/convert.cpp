@@ -9,6 +9,7 @@
 #include "benchlog/csv.hpp"
 #include "benchlog/document.hpp"
 #include "benchlog/json.hpp"
+#include "benchlog/value.hpp"
 #include "benchlog/validator.hpp"
 #include "benchlog/writer.hpp"
 #include "bindings.hpp"
@@ -43,7 +44,7 @@ std::vector< diagnostic > errors_of( const std::vector< diagnostic >& all )
 
 // The steps of commands/convert.cpp: a JSON input or a log written back as a log
 // goes through a document; anything else streams through validator and converter.
-converted run_convert( const std::string& input, const std::string& target, csv::table table )
+converted run_convert( const std::string& input, const std::string& target, csv::table table, std::optional< nonfinite_form > form )
 {
    converted out;
    std::optional< document > doc;
@@ -70,10 +71,10 @@ converted run_convert( const std::string& input, const std::string& target, csv:
       converter = std::make_unique< json::document_writer >( text );
    }
    else if( target == "jsonl" ) {
-      converter = std::make_unique< json::lines_writer >( text );
+      converter = std::make_unique< json::lines_writer >( text, form.value_or( nonfinite_form::null ) );
    }
    else if( target == "csv" ) {
-      auto w = std::make_unique< csv::writer >( text, table );
+      auto w = std::make_unique< csv::writer >( text, table, form.value_or( nonfinite_form::name ) );
       csv_writer = w.get();
       converter = std::move( w );
    }
@@ -108,7 +109,7 @@ void bind_convert( py::module_& m )
 {
    m.def(
       "_convert",
-      []( const py::handle& path, const std::string& to, const std::string& table_name, const py::handle& output ) -> py::object {
+      []( const py::handle& path, const std::string& to, const std::string& table_name, const py::handle& output, const std::optional< std::string >& nonfinite ) -> py::object {
          if( to != "json" && to != "jsonl" && to != "csv" && to != "log" ) {
             throw py::value_error( "to= is 'json', 'jsonl', 'csv' or 'log', not '" + to + "'" );
          }
@@ -116,12 +117,22 @@ void bind_convert( py::module_& m )
          if( !table ) {
             throw py::value_error( "table= is 'runs', 'progress', 'experiments' or 'planners', not '" + table_name + "'" );
          }
+         std::optional< nonfinite_form > form;
+         if( nonfinite ) {
+            form = nonfinite_form_from_string( *nonfinite );
+            if( !form ) {
+               throw py::value_error( "nonfinite= is 'name', 'overflow' or 'null', not '" + *nonfinite + "'" );
+            }
+            if( to != "csv" && to != "jsonl" ) {
+               throw py::value_error( "nonfinite= needs to='csv' or to='jsonl'" );
+            }
+         }
          const std::string input = path_argument( path );
          const std::optional< std::string > target = output.is_none() ? std::nullopt : std::optional< std::string >( path_argument( output ) );
          converted c;
          {
             py::gil_scoped_release unlocked;
-            c = run_convert( input, to, *table );
+            c = run_convert( input, to, *table, form );
             if( c.errors.empty() && target ) {
                write_file_atomically( *target, c.output );
             }
@@ -131,7 +142,7 @@ void bind_convert( py::module_& m )
          }
          return target ? py::object( py::none() ) : py::object( text( c.output ) );
       },
-      py::arg( "path" ), py::arg( "to" ), py::arg( "table" ), py::arg( "output" ),
+      py::arg( "path" ), py::arg( "to" ), py::arg( "table" ), py::arg( "output" ), py::arg( "nonfinite" ),
       "The conversion behind benchlog.convert(): str, None (written) or the list of errors." );
 }
 
