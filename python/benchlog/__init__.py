@@ -146,12 +146,13 @@ def read(log: Union[PathLike, bytes]) -> Log:
 
 
 def merge(database: PathLike, paths: Sequence[PathLike], replace: bool = False,
-          allow_duplicates: bool = False, jobs: int = 0) -> MergeSummary:
+          allow_duplicates: bool = False, jobs: int = 0, commit_every: int = 256) -> MergeSummary:
     """Merge logs into the SQLite database of ompl_benchmark_statistics (or a
     PostgreSQL database: "postgresql://..." or "pg:..."), as `benchlog merge -d DATABASE PATHS`.
 
-    The guarantees are the command's (same code): each log in one transaction
-    (all of it or nothing), idempotent (a log already merged, by SHA-256, is
+    The guarantees are the command's (same code): each log all of it or nothing
+    (a savepoint in a transaction that commits after commit_every logs or a
+    second, as --commit-every; a crash loses the logs since the last commit), idempotent (a log already merged, by SHA-256, is
     skipped unless allow_duplicates), concurrent writers wait for each other.
     An invalid log is rejected (summary.rejected, its LogResult has the
     diagnostics) and the others still merge. replace=True builds a new database
@@ -164,7 +165,7 @@ def merge(database: PathLike, paths: Sequence[PathLike], replace: bool = False,
     """
     if isinstance(paths, (str, bytes, _os.PathLike)):
         paths = [paths]
-    summary, refused = _benchlog._merge(database, list(paths), replace, allow_duplicates, jobs)
+    summary, refused = _benchlog._merge(database, list(paths), replace, allow_duplicates, jobs, commit_every)
     if refused:
         raise DatabaseError(refused, summary)
     if summary.database_failed:

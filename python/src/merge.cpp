@@ -205,7 +205,7 @@ path, in the order given). replaced: replace=True and the new database is in pla
 
    m.def(
       "_merge",
-      []( const py::handle& database, const py::list& paths, bool replace, bool allow_duplicates, unsigned jobs ) -> py::tuple {
+      []( const py::handle& database, const py::list& paths, bool replace, bool allow_duplicates, unsigned jobs, std::size_t commit_every ) -> py::tuple {
          const std::string target = path_argument( database );
          std::vector< std::string > files;
          for( const auto& p : paths ) {
@@ -228,6 +228,10 @@ path, in the order given). replaced: replace=True and the new database is in pla
          storage::merge_options options;
          options.allow_duplicates = allow_duplicates;
          options.jobs = jobs;
+         if( commit_every == 0 ) {
+            throw py::value_error( "commit_every is at least 1" );
+         }
+         options.commit_every = commit_every;
          merge_run r;
          {
             py::gil_scoped_release unlocked;
@@ -257,7 +261,7 @@ path, in the order given). replaced: replace=True and the new database is in pla
          s.replaced = r.replaced;
          return py::make_tuple( s, r.refused );
       },
-      py::arg( "database" ), py::arg( "paths" ), py::arg( "replace" ) = false, py::arg( "allow_duplicates" ) = false, py::arg( "jobs" ) = 0u,
+      py::arg( "database" ), py::arg( "paths" ), py::arg( "replace" ) = false, py::arg( "allow_duplicates" ) = false, py::arg( "jobs" ) = 0u, py::arg( "commit_every" ) = storage::merge_options{}.commit_every,
       "(MergeSummary, refusal): the merge behind benchlog.merge()." );
 }
 
