@@ -31,13 +31,16 @@ logs=( "$work"/logs/*.log )
 cat "${logs[@]}" > /dev/null   # both read them from the page cache
 mb=$(du -cb "${logs[@]}" | tail -1 | awk '{ printf "%.0f", $1 / 1e6 }')
 
-# run COMMAND...: sets wall and cpu (seconds, bash's own timing).
+# run COMMAND...: sets wall and cpu (seconds, bash's own timing) and rss (peak
+# resident set in MiB, /usr/bin/time -f %M, when it is installed).
 run() {
-  local TIMEFORMAT='%3R %3U %3S' status=0
-  { time "$@" > "$work/out" 2>&1 || status=$?; } 2> "$work/time"
+  local TIMEFORMAT='%3R %3U %3S' status=0 meter=()
+  [[ -x /usr/bin/time ]] && meter=(/usr/bin/time -f %M -o "$work/rss")
+  { time "${meter[@]}" "$@" > "$work/out" 2>&1 || status=$?; } 2> "$work/time"
   (( status == 0 )) || { echo "failed ($status): $*" >&2; tail -3 "$work/out" >&2; exit 1; }
   read -r wall user sys < "$work/time"
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.3f", u + s }')
+  rss=$( [[ -s $work/rss ]] && awk '{ printf "%.0f", $1 / 1024 }' "$work/rss" || echo "?")
 }
 fresh() { rm -f "$1" "$1-journal" "$1-wal" "$1-shm"; }
 # syncs COMMAND...: the fdatasync and fsync calls the command makes.
@@ -50,16 +53,17 @@ syncs() {
   fi
 }
 
-best_wall="" best_cpu=""
+best_wall="" best_cpu="" ours_rss=""
 for _ in 1 2 3; do
   fresh "$work/benchlog.db"
   run "$benchlog" merge -q "${extra[@]}" -d "$work/benchlog.db" "${logs[@]}"
+  ours_rss=$rss
   if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
   if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
 done
 fresh "$work/reference.db"
 run "$reference" -d "$work/reference.db" "${logs[@]}"
-ref_wall=$wall ref_cpu=$cpu
+ref_wall=$wall ref_cpu=$cpu ref_rss=$rss
 
 fresh "$work/sync.db"
 ours_syncs=$(syncs "$benchlog" merge -q "${extra[@]}" -d "$work/sync.db" "${logs[@]}")
@@ -96,8 +100,8 @@ rows=$(sqlite3 "$work/benchlog.db" "SELECT (SELECT count(*) FROM experiments) ||
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if( b <= 0 ) b = 0.001; printf "%.1f", a / b }'; }
 cores=$(ratio "$best_cpu" "$best_wall")
 echo "${#logs[@]} logs, $mb MB ($rows); load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) CPUs"
-printf '%-28s %8s s wall %8s s CPU  CPU/wall %s  %6s syncs  (best of 3)\n' "benchlog merge" "$best_wall" "$best_cpu" "$cores" "$ours_syncs"
-printf '%-28s %8s s wall %8s s CPU  %16s %6s syncs\n' "ompl_benchmark_statistics" "$ref_wall" "$ref_cpu" "" "$ref_syncs"
+printf '%-28s %8s s wall %8s s CPU  CPU/wall %s  %6s syncs  %5s MiB  (best of 3)\n' "benchlog merge" "$best_wall" "$best_cpu" "$cores" "$ours_syncs" "$ours_rss"
+printf '%-28s %8s s wall %8s s CPU  %16s %6s syncs  %5s MiB\n' "ompl_benchmark_statistics" "$ref_wall" "$ref_cpu" "" "$ref_syncs" "$ref_rss"
 if (( differences == 0 )); then
   echo "the two databases hold the same rows (but for benchlog's documented fixes)"
 fi
@@ -105,6 +109,7 @@ echo "TABLE|merge ${#logs[@]} small logs ($mb MB), wall|$best_wall s|$ref_wall s
 echo "TABLE|merge ${#logs[@]} small logs ($mb MB), CPU|$best_cpu s|$ref_cpu s|$(ratio "$ref_cpu" "$best_cpu")x"
 echo "TABLE|merge ${#logs[@]} small logs, cores busy (CPU/wall)|$cores|$(ratio "$ref_cpu" "$ref_wall")|-"
 echo "TABLE|merge ${#logs[@]} small logs, fdatasync + fsync calls|$ours_syncs|$ref_syncs|-"
+echo "TABLE|merge ${#logs[@]} small logs, peak memory (RSS)|$ours_rss MiB|$ref_rss MiB|-"
 (( differences == 0 )) || exit 1
 if awk -v a="$ref_wall" -v b="$best_wall" 'BEGIN { exit !(a / b < 5) }'; then
   echo "below the target of 5x the reference's wall time" >&2
