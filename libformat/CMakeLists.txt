@@ -1,8 +1,10 @@
 # benchlog::format: grammar, data model, streaming parser, validator, writer.
 add_library(benchlog_format
+  src/cell_check.cpp
   src/columns.cpp
   src/diagnostic.cpp
   src/dialect.cpp
+  src/input_files.cpp
   src/document.cpp
   src/parser.cpp
   src/validator.cpp

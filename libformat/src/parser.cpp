@@ -2,6 +2,7 @@
 // into the events of parser.hpp.
 #include "benchlog/parser.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <tao/pegtl.hpp>
 
 #include "grammar.hpp"
+#include "input_files.hpp"
 #include "text.hpp"
 
 namespace benchlog {
@@ -46,14 +48,18 @@ struct parse_state {
    std::vector< std::vector< std::string_view > > samples;
    std::size_t sample_count = 0;
 
-   parse_state( handler& h, const parse_options& o, std::string_view in ) : out( h ), options( o ), input( in ) {}
+   bool split_rows = true;   // false when no handler reads the cells (handler::wants_cells)
+
+   parse_state( handler& h, const parse_options& o, std::string_view in ) : out( h ), options( o ), input( in ), split_rows( h.wants_cells() ) {}
 };
 
+// From the input's iterator: in.position() would copy the source name (a heap
+// allocation per row for a long path).
 template< typename ActionInput >
 position position_of( const ActionInput& in )
 {
-   const auto p = in.position();
-   return position{ p.line, p.column, p.byte };
+   const auto& i = in.iterator();
+   return position{ i.line, i.column, i.byte };
 }
 
 // The line matched by a line rule, without its line end.
@@ -451,8 +457,10 @@ struct action< g::run_measurement >
       row.line = line_of( in );
       enforce_line_length( row.line, in, s );
       enforce( s.row_index < s.options.max.max_runs, in, "number of runs of one planner", s.options.max.max_runs );
-      row.trailing_separator = detail::split_run_row( row.line, s.cells, s.options.max.max_properties + 1 );
-      row.cells = &s.cells;
+      if( s.split_rows ) {
+         row.trailing_separator = detail::split_run_row( row.line, s.cells, s.options.max.max_properties + 1 );
+         row.cells = &s.cells;
+      }
       row.index = s.row_index++;
       row.pos = position_of( in );
       s.out.on_run( row );
@@ -505,11 +513,18 @@ struct action< g::progress_measurement >
       row.line = line_of( in );
       enforce_line_length( row.line, in, s );
       enforce( s.row_index < s.options.max.max_runs, in, "number of progress rows of one planner", s.options.max.max_runs );
-      s.sample_count = detail::split_progress_row( row.line, s.samples, s.options.max.max_progress_samples );
+      if( s.split_rows ) {
+         s.sample_count = detail::split_progress_row( row.line, s.samples, s.options.max.max_progress_samples );
+      }
+      else {
+         s.sample_count = detail::count_progress_samples( row.line, s.options.max.max_progress_samples );
+      }
       enforce( s.sample_count < s.options.max.max_progress_samples, in, "number of samples in one progress row", s.options.max.max_progress_samples );
-      // samples keeps its capacity across rows; only the first sample_count are this row's.
-      s.samples.resize( s.sample_count );
-      row.samples = &s.samples;
+      if( s.split_rows ) {
+         // samples keeps its capacity across rows; only the first sample_count are this row's.
+         s.samples.resize( s.sample_count );
+         row.samples = &s.samples;
+      }
       row.index = s.row_index++;
       row.pos = position_of( in );
       s.out.on_progress_run( row );
@@ -611,44 +626,6 @@ parse_result io_failure( const std::string& name, const std::string& why )
    return r;
 }
 
-// An unlinked-on-destruction temporary file in $TMPDIR (or /tmp), for input the
-// parser must map but cannot map where it is.
-struct temp_file {
-   explicit temp_file( const char* stem )
-   {
-      const char* tmpdir = std::getenv( "TMPDIR" );
-      path = std::string( tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp" ) + "/" + stem + "-XXXXXX";
-      fd = ::mkstemp( path.data() );
-   }
-   ~temp_file()
-   {
-      if( fd >= 0 ) {
-         ::close( fd );
-         ::unlink( path.c_str() );
-      }
-   }
-   temp_file( const temp_file& ) = delete;
-   temp_file& operator=( const temp_file& ) = delete;
-
-   bool write( const char* data, std::size_t size )
-   {
-      for( std::size_t done = 0; done < size; ) {
-         const ssize_t w = ::write( fd, data + done, size - done );
-         if( w < 0 && errno == EINTR ) {
-            continue;
-         }
-         if( w <= 0 ) {
-            return false;
-         }
-         done += std::size_t( w );
-      }
-      return true;
-   }
-
-   std::string path;
-   int fd = -1;
-};
-
 // Lines that end with a lone CR (classic Mac OS), told by the first line end.
 // Python's universal newlines read them as LF, and so does the reference reader.
 bool cr_line_ends( std::string_view whole ) noexcept
@@ -662,7 +639,7 @@ bool cr_line_ends( std::string_view whole ) noexcept
 // stay as they are (the grammar reads them as line ends too).
 parse_result parse_cr_copy( std::string_view whole, const std::string& name, handler& h, const parse_options& options )
 {
-   temp_file copy( "benchlog-cr" );
+   detail::temp_file copy( "benchlog-cr" );
    if( copy.fd < 0 ) {
       return io_failure( name, fmt::format( "cannot create a temporary file for a log with CR line ends: {}", std::strerror( errno ) ) );
    }
@@ -680,8 +657,9 @@ parse_result parse_cr_copy( std::string_view whole, const std::string& name, han
       }
    }
    try {
-      pegtl::mmap_input<> in( copy.path, name );
-      return run_parser( in, std::string_view( in.begin(), in.size() ), name, h, options, true );
+      const detail::mapped_file mapped( copy.path );
+      pegtl::memory_input<> in( mapped.text().data(), mapped.text().size(), name );
+      return run_parser( in, mapped.text(), name, h, options, true );
    }
    catch( const std::system_error& e ) {
       return io_failure( name, fmt::format( "cannot read: {}", e.code().message() ) );
@@ -697,6 +675,10 @@ parse_result empty_input( const std::string& name )
 
 }  // namespace
 
+bool tee_handler::wants_cells() const
+{
+   return std::any_of( m_targets.begin(), m_targets.end(), []( const handler* t ) { return t->wants_cells(); } );
+}
 void tee_handler::on_begin( std::string_view name, std::string_view input )
 {
    for( auto* t : m_targets ) t->on_begin( name, input );
@@ -772,11 +754,12 @@ parse_result parse_file( const std::string& path, handler& h, const parse_option
       return io_failure( path, fmt::format( "file of {} bytes exceeds the limit of {} bytes", st.st_size, options.max.max_input_size ) );
    }
    try {
-      pegtl::mmap_input<> in( path );
-      const std::string_view whole( in.begin(), in.size() );
+      const detail::mapped_file mapped( path );
+      const std::string_view whole = mapped.text();
       if( cr_line_ends( whole ) ) {
          return parse_cr_copy( whole, path, h, options );
       }
+      pegtl::memory_input<> in( whole.data(), whole.size(), path );
       return run_parser( in, whole, path, h, options );
    }
    catch( const std::system_error& e ) {
@@ -788,7 +771,7 @@ parse_result parse_stream( std::istream& stream, const std::string& name, handle
 {
    // Spool to an unlinked temporary file so that the parser can map it: the
    // heap stays small however long the stream is.
-   temp_file spooled( "benchlog-stdin" );
+   detail::temp_file spooled( "benchlog-stdin" );
    if( spooled.fd < 0 ) {
       return io_failure( name, fmt::format( "cannot create a temporary file: {}", std::strerror( errno ) ) );
    }
@@ -809,11 +792,12 @@ parse_result parse_stream( std::istream& stream, const std::string& name, handle
       return empty_input( name );
    }
    try {
-      pegtl::mmap_input<> in( spooled.path, name );
-      const std::string_view whole( in.begin(), in.size() );
+      const detail::mapped_file mapped( spooled.path );
+      const std::string_view whole = mapped.text();
       if( cr_line_ends( whole ) ) {
          return parse_cr_copy( whole, name, h, options );
       }
+      pegtl::memory_input<> in( whole.data(), whole.size(), name );
       return run_parser( in, whole, name, h, options );
    }
    catch( const std::system_error& e ) {

@@ -86,4 +86,15 @@ inline std::size_t split_progress_row( std::string_view row, std::vector< std::v
    return count;
 }
 
+// The number of samples split_progress_row finds in the row, without splitting it.
+inline std::size_t count_progress_samples( std::string_view row, std::size_t max_samples = std::size_t( -1 ) ) noexcept
+{
+   std::size_t count = 0;
+   for( std::size_t start = 0; start < row.size() && count < max_samples; ++count ) {
+      const std::size_t semi = row.find( ';', start );
+      start = semi == std::string_view::npos ? row.size() : semi + 1;
+   }
+   return count;
+}
+
 }  // namespace benchlog::detail

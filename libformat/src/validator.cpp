@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "cell_check.hpp"
 #include "sql_words.hpp"
 #include "text.hpp"
 
@@ -20,107 +21,10 @@ namespace benchlog {
 
 namespace {
 
-// What a cell is, found without converting it (validation must run at hundreds of MB/s).
-enum class cell_check { ok, nonstandard, comma, sentinel, bad };
-
-bool all_digits( std::string_view t ) noexcept
-{
-   if( t.empty() ) {
-      return false;
-   }
-   for( char c : t ) {
-      if( c < '0' || c > '9' ) {
-         return false;
-      }
-   }
-   return true;
-}
-
-cell_check check_cell( std::string_view t, value_kind kind, std::size_t enum_size ) noexcept
-{
-   if( t.empty() ) {
-      return cell_check::ok;
-   }
-   switch( kind ) {
-      case value_kind::boolean:
-         if( t.size() == 1 && ( t[ 0 ] == '0' || t[ 0 ] == '1' ) ) {
-            return cell_check::ok;
-         }
-         if( t == "true" || t == "false" ) {
-            return cell_check::nonstandard;
-         }
-         // nan/inf in a BOOLEAN column: the reference stores NULL for the exact words.
-         if( t == "nan" || t == "inf" ) {
-            return cell_check::ok;
-         }
-         return cell_check::bad;
-      case value_kind::integer:
-         if( is_integer_text( t ) ) {
-            return cell_check::ok;
-         }
-         if( t == "nan" || t == "inf" ) {
-            return cell_check::ok;
-         }
-         return cell_check::bad;
-      case value_kind::enum_index:
-         if( all_digits( t ) ) {
-            if( enum_size == 0 || t.size() > 9 ) {
-               return t.size() > 9 ? cell_check::bad : cell_check::ok;
-            }
-            std::size_t v = 0;
-            for( char c : t ) {
-               v = v * 10 + std::size_t( c - '0' );
-            }
-            return v < enum_size ? cell_check::ok : cell_check::bad;
-         }
-         return cell_check::bad;
-      case value_kind::real: {
-         if( is_real_text( t ) && !( t[ 0 ] == 'n' || t[ 0 ] == 'i' || t[ 0 ] == '-' || t[ 0 ] == '+' || t[ 0 ] == 'N' || t[ 0 ] == 'I' ) ) {
-            // A plain decimal; only DBL_MAX needs a second look.
-            return t.compare( 0, 5, "1.797" ) == 0 && interpret( t, value_kind::real ).sentinel ? cell_check::sentinel : cell_check::ok;
-         }
-         const typed_value v = interpret( t, value_kind::real );
-         if( v.t == typed_value::tag::invalid ) {
-            return cell_check::bad;
-         }
-         if( v.comma_decimal ) {
-            return cell_check::comma;
-         }
-         if( v.nonstandard ) {
-            return cell_check::nonstandard;
-         }
-         if( v.sentinel ) {
-            return cell_check::sentinel;
-         }
-         return cell_check::ok;
-      }
-      case value_kind::text:
-      case value_kind::unknown:
-         break;
-   }
-   return cell_check::ok;
-}
-
-// Fast path for the common REAL cell: plain decimal digits with one point.
-bool plain_decimal( std::string_view t ) noexcept
-{
-   std::size_t i = ( !t.empty() && t[ 0 ] == '-' ) ? 1 : 0;
-   bool digit = false;
-   bool point = false;
-   for( ; i < t.size(); ++i ) {
-      const char c = t[ i ];
-      if( c >= '0' && c <= '9' ) {
-         digit = true;
-      }
-      else if( c == '.' && !point ) {
-         point = true;
-      }
-      else {
-         return false;
-      }
-   }
-   return digit && !( t.size() >= 7 && t.compare( t[ 0 ] == '-' ? 1 : 0, 7, "1.79769" ) == 0 );
-}
+using detail::all_digits;
+using detail::cell_check;
+using detail::check_cell;
+using detail::plain_decimal;
 
 // A message quotes log text: control bytes are escaped so that a terminal shows
 // them, and a huge cell (a garbage line of megabytes) is cut in the middle.
@@ -229,6 +133,15 @@ struct validator::impl {
    std::optional< std::size_t > time_column;
    std::set< std::string_view > times;
 
+   // The fast path (cell_check.hpp): the columns' rules, and scratch space for
+   // the exact path when the parser did not split the row.
+   std::vector< detail::column_rule > run_rules;
+   std::vector< detail::column_rule > progress_rules;
+   static constexpr std::size_t max_plain_samples = 64;
+   std::array< std::string_view, max_plain_samples > plain_times;
+   std::vector< std::string_view > split_cells;
+   std::vector< std::vector< std::string_view > > split_samples;
+
    // Repeated warnings of one column are reported once, with a count.
    struct repeat {
       std::size_t index;
@@ -281,6 +194,15 @@ struct validator::impl {
          }
       }
       repeats.clear();
+   }
+
+   // How far the fast path may read from a row: to the end of the input when the
+   // row is part of it (it is when the parser made it).
+   const char* readable_end( std::string_view line ) const noexcept
+   {
+      const char* const end = line.data() + line.size();
+      const char* const input_end = input.data() + input.size();
+      return line.data() >= input.data() && end <= input_end ? input_end : end;
    }
 
    static position shifted( position p, std::size_t columns )
@@ -559,6 +481,10 @@ struct validator::impl {
             }
          }
       }
+      run_rules.clear();
+      for( std::size_t k = 0; k < kinds.size(); ++k ) {
+         run_rules.push_back( detail::column_rule{ kinds[ k ], enum_size_of[ k ] } );
+      }
       declared_runs = count_of( h.run_count );
       if( declared_runs && *declared_runs == 0 ) {
          add( code::zero_runs, h.run_count.pos, fmt::format( "planner '{}' has no runs", h.name.value ) );
@@ -623,15 +549,28 @@ struct validator::impl {
          // '.' that ends the planner is missing, and then they are the next planner's
          // lines, each of which would give errors of its own.
          if( rows == *declared_runs + 1 ) {
-            const bool not_a_row = row.cells->size() <= 1 && row.line.find( ';' ) == std::string_view::npos;
+            // One cell or none, and no ';' at all: the same as no ';' at all.
+            const bool not_a_row = row.line.find( ';' ) == std::string_view::npos;
             add( code::run_count_mismatch, row.pos, fmt::format( "more run rows than the {} declared for planner '{}'{}", *declared_runs, planner.name.value, not_a_row ? " (is the '.' that ends the planner missing?)" : "" ) );
          }
          return;
       }
-      if( !row.trailing_separator ) {
+      if( detail::plain_run_row( row.line, readable_end( row.line ), run_rules ) ) {
+         return;
+      }
+      bool trailing = row.trailing_separator;
+      if( row.cells == nullptr ) {
+         trailing = detail::split_run_row( row.line, split_cells, options.max.max_properties + 1 );
+      }
+      check_run_cells( row, row.cells != nullptr ? *row.cells : split_cells, trailing );
+   }
+
+   // The exact path: every diagnostic of a run row.
+   void check_run_cells( const run_view& row, const std::vector< std::string_view >& cells, bool trailing )
+   {
+      if( !trailing ) {
          add_once_per_column( kinds.size() + 1, code::no_trailing_separator, shifted( row.pos, row.line.size() ), "the row does not end with '; ' (the reference reader loses its last value)" );
       }
-      const auto& cells = *row.cells;
       if( cells.size() != kinds.size() ) {
          const position at = cells.size() > kinds.size() ? shifted( row.pos, std::size_t( cells[ kinds.size() ].data() - row.line.data() ) ) : shifted( row.pos, row.line.size() );
          add( code::cell_count_mismatch, at, fmt::format( "the row has {} values, expected {} (one per run property)", cells.size(), kinds.size() ) );
@@ -675,6 +614,10 @@ struct validator::impl {
             time_column = k;
          }
       }
+      progress_rules.clear();
+      for( const value_kind kind : progress_kinds ) {
+         progress_rules.push_back( detail::column_rule{ kind == value_kind::unknown ? value_kind::text : kind, 0 } );
+      }
       if( !time_column ) {
          add( code::progress_without_time, h.property_count.pos, "the progress properties have no 'time REAL': the progress table's key needs it" );
       }
@@ -693,9 +636,21 @@ struct validator::impl {
       if( declared_progress_rows && progress_rows == *declared_progress_rows + 1 ) {
          add( code::progress_run_count_mismatch, row.pos, fmt::format( "more progress rows than the {} declared", *declared_progress_rows ) );
       }
+      if( detail::plain_progress_row( row.line, readable_end( row.line ), progress_rules, time_column.value_or( progress_rules.size() ), plain_times.data(), plain_times.size() ) ) {
+         return;
+      }
+      if( row.samples == nullptr ) {
+         split_samples.resize( detail::split_progress_row( row.line, split_samples, options.max.max_progress_samples ) );
+      }
+      check_progress_samples( row, row.samples != nullptr ? *row.samples : split_samples );
+   }
+
+   // The exact path: every diagnostic of a progress row.
+   void check_progress_samples( const progress_run_view& row, const std::vector< std::vector< std::string_view > >& row_samples )
+   {
       times.clear();
       const std::size_t base = kinds.size() + 2;   // repeat keys apart from the run columns
-      for( const auto& sample : *row.samples ) {
+      for( const auto& sample : row_samples ) {
          const std::size_t offset = sample.empty() ? 0 : std::size_t( sample.front().data() - row.line.data() );
          if( sample.size() != progress_kinds.size() ) {
             add( code::progress_value_count_mismatch, shifted( row.pos, offset ), fmt::format( "the progress sample has {} values, expected {}", sample.size(), progress_kinds.size() ) );

@@ -6,6 +6,7 @@ set(format_test_sources
   fixtures_test.cpp
   roundtrip_test.cpp
   cli_test.cpp
+  fast_path_test.cpp
   reference_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/spec_test.cpp)
   list(APPEND format_test_sources spec_test.cpp)

@@ -20,8 +20,8 @@ namespace benchlog {
 struct run_view {
    std::size_t index = 0;                      // 0-based within its planner
    std::string_view line;                      // the row without its line end
-   const std::vector< std::string_view >* cells = nullptr;
-   bool trailing_separator = true;             // row ended with "; "
+   const std::vector< std::string_view >* cells = nullptr;   // null when no handler wants_cells()
+   bool trailing_separator = true;             // row ended with "; " (set with cells)
    position pos;                               // of the row's first byte
 };
 
@@ -29,7 +29,7 @@ struct run_view {
 struct progress_run_view {
    std::size_t index = 0;
    std::string_view line;
-   const std::vector< std::vector< std::string_view > >* samples = nullptr;
+   const std::vector< std::vector< std::string_view > >* samples = nullptr;   // null when no handler wants_cells()
    position pos;
 };
 
@@ -38,6 +38,9 @@ struct progress_run_view {
 class handler {
 public:
    virtual ~handler() = default;
+   // False when the handler reads only the rows' line text: the parser then skips
+   // splitting rows into cells (the validator scans the bytes itself).
+   virtual bool wants_cells() const { return true; }
    // The whole input (memory-mapped); lets a handler quote source lines.
    virtual void on_begin( std::string_view /*name*/, std::string_view /*input*/ ) {}
    virtual void on_preamble( const preamble& /*pre*/, dialect /*detected*/ ) {}
@@ -54,6 +57,7 @@ public:
 class tee_handler : public handler {
 public:
    explicit tee_handler( std::vector< handler* > targets ) : m_targets( std::move( targets ) ) {}
+   bool wants_cells() const override;
    void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;

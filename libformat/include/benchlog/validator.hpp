@@ -41,6 +41,7 @@ public:
    explicit validator( std::string file, validate_options options = {} );
    ~validator() override;
 
+   bool wants_cells() const override { return false; }   // it scans the rows' bytes itself
    void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;

@@ -1,0 +1,165 @@
+// The validator's fast path (libformat/src/cell_check.hpp) against its exact
+// path: whenever plain_run_row or plain_progress_row accepts a row, splitting it
+// and checking every cell with check_cell must find nothing to report. Rows are
+// built at random from pieces that make numbers, near-numbers, words and
+// separators, so most are rejected and many are accepted near the edges
+// (signs, exponents, DBL_MAX, enum bounds, empty cells, missing separators).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cell_check.hpp"
+#include "text.hpp"
+
+namespace benchlog::test {
+namespace {
+
+using detail::cell_check;
+using detail::column_rule;
+
+const std::vector< std::string > pieces = { "0", "1", "7", "42", "123456", "9999999999", ".", "e", "E", "-", "+", "e-05", "e+308", "1.797", "1.79769313486232e+308", "nan", "inf", "-inf", "true", "x", " ", ";", "; ", ",", ",;", "", "0.5", "10.3398" };
+
+std::string random_cell( std::mt19937& random )
+{
+   std::uniform_int_distribution< std::size_t > count( 0, 3 );
+   std::uniform_int_distribution< std::size_t > which( 0, pieces.size() - 1 );
+   std::string cell;
+   for( std::size_t n = count( random ); n > 0; --n ) {
+      cell += pieces[ which( random ) ];
+   }
+   return cell;
+}
+
+std::vector< column_rule > random_columns( std::mt19937& random, bool progress )
+{
+   std::uniform_int_distribution< int > kind( 0, 5 );
+   std::uniform_int_distribution< std::size_t > size( 0, 12 );
+   std::vector< column_rule > columns( std::uniform_int_distribution< std::size_t >( progress ? 1 : 0, 6 )( random ) );
+   for( auto& c : columns ) {
+      c.kind = value_kind( kind( random ) );
+      if( progress && c.kind == value_kind::unknown ) {
+         c.kind = value_kind::text;   // as the validator maps it
+      }
+      c.enum_size = c.kind == value_kind::enum_index && !progress ? size( random ) : 0;
+   }
+   return columns;
+}
+
+// The exact path's verdict on a run row: no diagnostic at all.
+bool exact_run_row_clean( const std::string& line, const std::vector< column_rule >& columns )
+{
+   std::vector< std::string_view > cells;
+   const bool trailing = detail::split_run_row( line, cells );
+   if( !trailing || cells.size() != columns.size() ) {
+      return false;
+   }
+   for( std::size_t k = 0; k < cells.size(); ++k ) {
+      if( columns[ k ].kind == value_kind::real && detail::plain_decimal( cells[ k ] ) ) {
+         continue;
+      }
+      if( detail::check_cell( cells[ k ], columns[ k ].kind, columns[ k ].enum_size ) != cell_check::ok ) {
+         return false;
+      }
+   }
+   return true;
+}
+
+// The exact path's verdict on a progress row: no diagnostic (values not bad,
+// not nonstandard, no comma decimals, each sample complete, times distinct).
+bool exact_progress_row_clean( const std::string& line, const std::vector< column_rule >& columns, std::size_t time_column )
+{
+   std::vector< std::vector< std::string_view > > samples;
+   samples.resize( detail::split_progress_row( line, samples ) );
+   std::set< std::string_view > times;
+   for( const auto& sample : samples ) {
+      if( sample.size() != columns.size() ) {
+         return false;
+      }
+      for( std::size_t k = 0; k < sample.size(); ++k ) {
+         const cell_check c = detail::check_cell( sample[ k ], columns[ k ].kind, 0 );
+         if( c == cell_check::bad || c == cell_check::nonstandard || c == cell_check::comma ) {
+            return false;
+         }
+      }
+      if( time_column < columns.size() && !times.insert( sample[ time_column ] ).second ) {
+         return false;
+      }
+   }
+   return true;
+}
+
+TEST( fast_path, accepted_run_rows_are_clean )
+{
+   std::mt19937 random( 16 );
+   std::size_t accepted = 0;
+   for( int i = 0; i < 400000; ++i ) {
+      const auto columns = random_columns( random, false );
+      std::string line;
+      for( std::size_t k = 0; k < columns.size(); ++k ) {
+         line += random_cell( random );
+         if( random() % 8 != 0 ) {
+            line += "; ";
+         }
+      }
+      // The fast path may read 16 bytes past the row: the input goes on.
+      const std::string input = line + "\n" + std::string( random() % 20, '7' );
+      const std::string_view row( input.data(), line.size() );
+      if( detail::plain_run_row( row, input.data() + input.size(), columns ) ) {
+         ++accepted;
+         EXPECT_TRUE( exact_run_row_clean( line, columns ) ) << "row '" << line << "'";
+      }
+   }
+   EXPECT_GT( accepted, 1000u );
+}
+
+TEST( fast_path, accepted_progress_rows_are_clean )
+{
+   std::mt19937 random( 17 );
+   std::size_t accepted = 0;
+   std::vector< std::string_view > times( 8 );
+   for( int i = 0; i < 300000; ++i ) {
+      const auto columns = random_columns( random, true );
+      const std::size_t time_column = random() % ( columns.size() + 1 );
+      std::string line;
+      for( std::size_t s = random() % 4; s > 0; --s ) {
+         for( std::size_t k = 0; k < columns.size(); ++k ) {
+            line += random_cell( random );
+            if( random() % 8 != 0 ) {
+               line += ",";
+            }
+         }
+         if( random() % 8 != 0 ) {
+            line += ";";
+         }
+      }
+      const std::string input = line + "\n" + std::string( random() % 20, '7' );
+      const std::string_view row( input.data(), line.size() );
+      if( detail::plain_progress_row( row, input.data() + input.size(), columns, time_column, times.data(), times.size() ) ) {
+         ++accepted;
+         EXPECT_TRUE( exact_progress_row_clean( line, columns, time_column ) ) << "row '" << line << "'";
+      }
+   }
+   EXPECT_GT( accepted, 1000u );
+}
+
+// Rows as OMPL writes them are accepted (else the fast path would not be one).
+TEST( fast_path, common_rows_are_accepted )
+{
+   const std::vector< column_rule > run = { { value_kind::real, 0 }, { value_kind::boolean, 0 }, { value_kind::integer, 0 }, { value_kind::enum_index, 10 }, { value_kind::real, 0 }, { value_kind::text, 0 } };
+   const std::string row = "0.000105363; 1; 35; 6; 10.3398; RRT; ";
+   EXPECT_TRUE( detail::plain_run_row( row, row.data() + row.size(), run ) );
+   const std::string exponent = "5.8779e-05; 0; -3; 9; 2; a;b; ";
+   EXPECT_TRUE( detail::plain_run_row( exponent, exponent.data() + exponent.size(), run ) );
+   const std::vector< column_rule > progress = { { value_kind::real, 0 }, { value_kind::integer, 0 }, { value_kind::real, 0 } };
+   const std::string samples = "1.93631,1302,0.05,;1.9347,1802,0.1,;";
+   std::vector< std::string_view > times( 4 );
+   EXPECT_TRUE( detail::plain_progress_row( samples, samples.data() + samples.size(), progress, 2, times.data(), times.size() ) );
+   const std::string repeated = "1.93631,1302,0.05,;1.9347,1802,0.05,;";
+   EXPECT_FALSE( detail::plain_progress_row( repeated, repeated.data() + repeated.size(), progress, 2, times.data(), times.size() ) );
+}
+
+}  // namespace
+}  // namespace benchlog::test
