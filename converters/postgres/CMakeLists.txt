@@ -9,6 +9,7 @@ add_library(benchlog_postgres
   src/backend.cpp
   src/connection.cpp
   src/export.cpp
+  src/libpq_on_demand.cpp
   src/log_state.cpp
   src/schema.cpp
   src/statements.cpp
@@ -25,11 +26,13 @@ target_include_directories(benchlog_postgres PUBLIC
 target_compile_features(benchlog_postgres PUBLIC cxx_std_17)
 # Whatever links this library (the CLI) may use it: BENCHLOG_HAVE_POSTGRESQL.
 target_compile_definitions(benchlog_postgres PUBLIC BENCHLOG_HAVE_POSTGRESQL)
-# libpq stays out of the installed package's target list (its config does not look
-# for PostgreSQL): the library file is named directly there.
+# In the build, libpq is loaded on first use (src/libpq_on_demand.cpp): only its
+# headers are needed here. It stays out of the installed package's target list
+# (its config does not look for PostgreSQL): the library file is named directly there.
+target_include_directories(benchlog_postgres SYSTEM PRIVATE ${PostgreSQL_INCLUDE_DIRS})
 target_link_libraries(benchlog_postgres
-  PUBLIC benchlog::storage benchlog::sqlite $<INSTALL_INTERFACE:${PostgreSQL_LIBRARIES}>
-  PRIVATE $<BUILD_INTERFACE:PostgreSQL::PostgreSQL> benchlog::format SQLite::SQLite3 $<BUILD_INTERFACE:benchlog_warnings>)
+  PUBLIC benchlog::storage benchlog::sqlite $<INSTALL_INTERFACE:${PostgreSQL_LIBRARIES}> ${CMAKE_DL_LIBS}
+  PRIVATE benchlog::format SQLite::SQLite3 $<BUILD_INTERFACE:benchlog_warnings>)
 
 install(TARGETS benchlog_postgres EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
