@@ -2,7 +2,7 @@
 # registers itself, so the object library keeps them all (a static library would
 # let the linker drop them).
 file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_library(benchlog_cli OBJECT command.cpp output.cpp ${benchlog_command_sources})
+add_library(benchlog_cli OBJECT command.cpp output.cpp progress_bar.cpp ${benchlog_command_sources})
 target_include_directories(benchlog_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads

@@ -1,10 +1,12 @@
-// benchlog validate [--strict] [--format text|json] [--dialect NAME] LOG...
+// benchlog validate [--strict] [--format text|json] [--dialect NAME] [-j N] LOG...
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "benchlog/validator.hpp"
 #include "command.hpp"
+#include "parallel.hpp"
+#include "progress_bar.hpp"
 
 namespace benchlog::cli {
 
@@ -23,6 +25,8 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
    app.add_option( "--format", format, "output format" )->check( CLI::IsMember( { "text", "json" } ) );
    app.add_option( "--dialect", dialect_name, "skip detection: ompl, moveit-legacy-setup, moveit-legacy, moveit-legacy-start, moveit, moveit2, robowflex, moveit-benchmark-suite" );
    app.add_flag( "-q,--quiet", quiet, "print errors only, no warnings and no summary" );
+   std::size_t jobs = default_jobs();
+   app.add_option( "-j,--jobs", jobs, "logs validated at once (default: the number of cores); the output is in the order of the arguments" )->check( CLI::PositiveNumber );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
    }
@@ -41,8 +45,10 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
    std::size_t warnings = 0;
    nlohmann::ordered_json json_files = nlohmann::ordered_json::array();
    std::string json_diagnostics;
-   for( const auto& file : files ) {
-      const validation_report report = validate_file( file, options );
+   progress_bar bar( err, files.size(), "logs" );
+   const auto validate_one = [ & ]( std::size_t i ) { return validate_file( files[ i ], options ); };
+   const auto print_one = [ & ]( std::size_t i, const validation_report& report ) {
+      bar.clear();
       invalid += report.valid() ? 0 : 1;
       errors += report.errors;
       warnings += report.warnings;
@@ -52,7 +58,8 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
             json_diagnostics += json_diagnostics.empty() ? "" : ",";
             json_diagnostics += format_json_object( d );
          }
-         continue;
+         bar.advance( i + 1 );
+         return;
       }
       for( const auto& d : report.diagnostics ) {
          if( !quiet || d.is_error() ) {
@@ -65,7 +72,10 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
       if( !quiet ) {
          out << report.file << ": " << ( report.valid() ? "valid" : "invalid" ) << " (" << to_string( report.detected ) << ", " << report.planners << " planners, " << report.runs << " runs, " << report.errors << " errors, " << report.warnings << " warnings)\n";
       }
-   }
+      bar.advance( i + 1 );
+   };
+   for_each_in_order< validation_report >( files.size(), jobs, validate_one, print_one );
+   bar.clear();
    if( format == "json" ) {
       out << "{\"valid\":" << ( invalid == 0 ? "true" : "false" ) << ",\"files\":" << json_files.dump() << ",\"diagnostics\":[" << json_diagnostics << "]}\n";
    }
