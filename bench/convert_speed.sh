@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Usage: bench/convert_speed.sh [BUILD_DIR]     (default: build)
+#   `benchlog convert LOG --to csv|jsonl|json -o FILE` of the 20 MB, 100,000-run
+#   log of validate_benchmark --write-log (parse, validate and convert in one
+#   pass), best of 3 each. Prints MB/s of input by wall-clock and by CPU time
+#   (user + system; the target of issue 16 is 500 MB/s of CPU time) and ends with
+#   TABLE|job|benchlog|-|- lines for bench/run_all.sh (no other tool converts
+#   these logs).
+set -euo pipefail
+
+build=${1:-build}
+bench="$build/bin/validate_benchmark"
+benchlog="$build/bin/benchlog"
+for exe in "$bench" "$benchlog"; do
+  [[ -x $exe ]] || { echo "missing $exe: cmake --build $build --target validate_benchmark benchlog" >&2; exit 2; }
+done
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/benchlog-convert-speed-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+log="$work/big.log"
+"$bench" --write-log="$log" > /dev/null
+bytes=$(stat -c %s "$log")
+cat "$log" > /dev/null
+mb=$(awk -v b="$bytes" 'BEGIN { printf "%.0f", b / 1e6 }')
+echo "log: $mb MB; load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) CPUs"
+
+run() {
+  local TIMEFORMAT='%3R %3U %3S' status=0
+  { time "$@" > "$work/out" 2>&1 || status=$?; } 2> "$work/time"
+  (( status == 0 )) || { echo "failed ($status): $*" >&2; tail -3 "$work/out" >&2; exit 1; }
+  read -r wall user sys < "$work/time"
+  cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.3f", u + s }')
+}
+rate() { awk -v b="$bytes" -v t="$1" 'BEGIN { if( t <= 0 ) t = 0.001; printf "%.0f", b / 1e6 / t }'; }
+
+table=()
+for to in csv jsonl json; do
+  best_wall="" best_cpu=""
+  for _ in 1 2 3; do
+    run "$benchlog" convert "$log" --to "$to" -o "$work/converted.$to"
+    if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
+    if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
+  done
+  out_mb=$(awk -v b="$(stat -c %s "$work/converted.$to")" 'BEGIN { printf "%.0f", b / 1e6 }')
+  printf '%-30s %8s s wall %6s MB/s   %8s s CPU %6s MB/s   (%s MB out, best of 3)\n' "benchlog convert --to $to" "$best_wall" "$(rate "$best_wall")" "$best_cpu" "$(rate "$best_cpu")" "$out_mb"
+  table+=("TABLE|convert one $mb MB log --to $to, CPU|$(rate "$best_cpu") MB/s|-|-")
+  rm -f "$work/converted.$to"
+done
+printf '%s\n' "${table[@]}"
