@@ -166,7 +166,7 @@ TEST( safety, two_writers_at_once_both_succeed )
    EXPECT_EQ( d.scalar( "SELECT count(DISTINCT hash) FROM benchlog_logs" ), 9 );
    EXPECT_EQ( d.scalar( "SELECT count(*) FROM runs" ), 8 * 20001 + runs_of( fixture( "ompl-2.0.log" ) ) );
    EXPECT_EQ( d.query( "PRAGMA integrity_check" )[ 0 ][ 0 ].text, "ok" );
-   // Each log's runs are contiguous: one transaction each.
+   // Each log's runs are contiguous: a log is written whole, in order, by one writer at a time.
    EXPECT_EQ( d.scalar( "SELECT count(*) FROM (SELECT experimentid FROM runs GROUP BY experimentid HAVING max(id) - min(id) + 1 != count(*))" ), 0 );
 }
 
