@@ -16,8 +16,13 @@ target_compile_features(benchlog_report_data PUBLIC cxx_std_17)
 target_link_libraries(benchlog_report_data PRIVATE SQLite::SQLite3 $<BUILD_INTERFACE:benchlog_warnings>)
 
 add_library(benchlog_report
+  src/comparison_sections.cpp
+  src/labels.cpp
   src/plots.cpp
+  src/progress_sections.cpp
   src/report.cpp
+  src/run_sections.cpp
+  src/setup_section.cpp
   src/svg.cpp
 )
 add_library(benchlog::report ALIAS benchlog_report)
@@ -31,7 +36,6 @@ target_link_libraries(benchlog_report PUBLIC benchlog_report_data PRIVATE SQLite
 # The comparison section (benchlog::compare, built after this directory).
 if(EXISTS ${PROJECT_SOURCE_DIR}/converters/compare/CMakeLists.txt)
   target_link_libraries(benchlog_report PRIVATE benchlog_compare)
-  target_compile_definitions(benchlog_report PRIVATE BENCHLOG_HAVE_COMPARE)
 endif()
 
 install(TARGETS benchlog_report_data benchlog_report EXPORT benchlog-targets

@@ -153,3 +153,28 @@ TEST( compare_command, real_logs_of_benchlog_produce )
    EXPECT_NE( several.out.find( "maze / RRTConnect" ), std::string::npos );
 }
 #endif
+
+TEST( compare_command, report_gains_the_comparison_section_and_parameter_panels )
+{
+   temp_dir dir;
+   const auto db = versions( dir, 1.6 );
+   const auto html = dir / "r.html";
+   const std::string report = "NO_COLOR= " + quote( benchlog_exe() ) + " report " + quote( db ) + " -o " + quote( html );
+   ASSERT_EQ( run_shell( report + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --facet num_obstacles >/dev/null" ), 0 );
+   const std::string page = slurp( html );
+   EXPECT_NE( page.find( "id=\"comparison\" data-verdict=\"regression\"" ), std::string::npos );
+   EXPECT_NE( page.find( "data-attribute=\"time\" data-verdict=\"regression\"" ), std::string::npos );
+   EXPECT_NE( page.find( "baseline: version=OMPL 1.5.2" ), std::string::npos );
+   // num_obstacles is 1 and 0 in the rows of the shown (newest) version: a panel each.
+   EXPECT_NE( page.find( "data-facet=\"num_obstacles\"" ), std::string::npos );
+   for( const char* value : { "data-value=\"0\"", "data-value=\"1\"" } ) {
+      EXPECT_NE( page.find( value ), std::string::npos ) << value;
+   }
+   EXPECT_EQ( run_shell( "/usr/bin/python3 " + quote( source_dir() / "tests" / "report" / "check_html.py" ) + ' ' + quote( html ) + " >/dev/null" ), 0 );
+   // Two planners instead of two versions.
+   ASSERT_EQ( run_shell( report + " --planners RRTConnect,RRT >/dev/null" ), 0 );
+   EXPECT_NE( slurp( html ).find( "maze / RRTConnect -&gt; RRT" ), std::string::npos );
+   EXPECT_EQ( run_shell( report + " --facet no_such_column >/dev/null 2>&1" ), 1 );
+   EXPECT_EQ( run_shell( report + " --baseline novalue >/dev/null 2>&1" ), 2 );
+   EXPECT_EQ( run_shell( report + " --baseline version=none --candidate 'version=OMPL 1.6.0' >/dev/null 2>&1" ), 1 );
+}

@@ -334,6 +334,12 @@ attribute_comparison compare_numeric( const std::string& name, const std::vector
       a.minimum_detectable = infinity;
       return a;
    }
+   const auto [ bmin, bmax ] = std::minmax_element( b.begin(), b.end() );
+   const auto [ cmin, cmax ] = std::minmax_element( c.begin(), c.end() );
+   a.constant = *bmin == *bmax && *cmin == *cmax && *bmin == *cmin;
+   if( a.constant ) {
+      a.notes.push_back( "every run of both sides has the value " + std::to_string( *bmin ) + ": nothing to test" );
+   }
    const mann_whitney_result mw = mann_whitney( b, c );
    a.test = mw.exact ? "Mann-Whitney U (exact)" : "Mann-Whitney U (normal, tie-corrected)";
    a.p = mw.p;
@@ -519,6 +525,9 @@ result compare( const input& baseline, const input& candidate, const options& o 
          }
          else if( a.better == direction::none ) {
             a.outcome = verdict::not_judged;
+         }
+         else if( a.constant ) {
+            a.outcome = verdict::no_change;
          }
          else {
             a.in_family = true;

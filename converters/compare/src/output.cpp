@@ -116,24 +116,32 @@ std::string verdict_cell( const attribute_comparison& a, double power )
    return v;
 }
 
+}  // namespace
+
 std::string group_title( const group_comparison& g )
 {
    std::string planner = g.baseline_planner == g.candidate_planner ? g.baseline_planner : g.baseline_planner + " -> " + g.candidate_planner;
    return g.experiment + " / " + planner;
 }
 
+namespace {
+
 const char* correction_name( correction c )
 {
    return c == correction::holm ? "Holm" : c == correction::bh ? "Benjamini-Hochberg" : "no correction";
 }
 
-std::string summary_line( const result& r )
+}  // namespace
+
+std::string summary_text( const result& r )
 {
    std::string s = r.regression() ? "REGRESSION: " : "No regression: ";
    s += std::to_string( r.regressions ) + " regression" + ( r.regressions == 1 ? "" : "s" ) + ", " + std::to_string( r.improvements ) + " improvement" + ( r.improvements == 1 ? "" : "s" ) + " in " +
         std::to_string( r.tests ) + " tests (" + correction_name( r.used.adjust ) + ", alpha " + number( r.used.alpha ) + ")";
    return s;
 }
+
+namespace {
 
 std::vector< std::string > finding_lines( const result& r )
 {
@@ -149,7 +157,9 @@ std::vector< std::string > finding_lines( const result& r )
    return out;
 }
 
-std::vector< std::vector< std::string > > table_rows( const group_comparison& g, double power )
+}  // namespace
+
+std::vector< std::vector< std::string > > table_cells( const group_comparison& g, double power )
 {
    std::vector< std::vector< std::string > > rows;
    for( const auto& a : g.attributes ) {
@@ -159,7 +169,15 @@ std::vector< std::vector< std::string > > table_rows( const group_comparison& g,
    return rows;
 }
 
-const std::vector< std::string > headers = { "attribute", "n", "baseline", "candidate", "change", "p (adjusted)", "verdict" };
+const std::vector< std::string >& table_header()
+{
+   static const std::vector< std::string > header = { "attribute", "n", "baseline", "candidate", "change", "p (adjusted)", "verdict" };
+   return header;
+}
+
+namespace {
+
+const std::vector< std::string >& headers = table_header();
 
 std::string needed_line( const attribute_comparison& a )
 {
@@ -185,7 +203,7 @@ void write_text( const result& r, std::ostream& out, bool colour, bool show_runs
       for( const auto& n : g.notes ) {
          out << "  note: " << n << '\n';
       }
-      const auto rows = table_rows( g, r.used.power );
+      const auto rows = table_cells( g, r.used.power );
       std::vector< std::size_t > width( headers.size() );
       for( std::size_t c = 0; c < headers.size(); ++c ) {
          width[ c ] = headers[ c ].size();
@@ -225,7 +243,7 @@ void write_text( const result& r, std::ostream& out, bool colour, bool show_runs
    for( const auto& u : r.unmatched ) {
       out << "\nnot compared: " << u;
    }
-   out << ( r.unmatched.empty() ? "" : "\n" ) << '\n' << ( r.regression() ? red : bold ) << summary_line( r ) << reset << '\n';
+   out << ( r.unmatched.empty() ? "" : "\n" ) << '\n' << ( r.regression() ? red : bold ) << summary_text( r ) << reset << '\n';
    for( const auto& f : finding_lines( r ) ) {
       out << "  " << f << '\n';
    }
@@ -246,7 +264,7 @@ void write_markdown( const result& r, std::ostream& out, bool show_runs_needed )
       return o;
    };
    out << "### benchlog compare: " << cell( r.baseline_label ) << " → " << cell( r.candidate_label ) << "\n\n";
-   out << "**" << summary_line( r ) << "**\n\n";
+   out << "**" << summary_text( r ) << "**\n\n";
    for( const auto& f : finding_lines( r ) ) {
       out << "- " << cell( f ) << '\n';
    }
@@ -264,7 +282,7 @@ void write_markdown( const result& r, std::ostream& out, bool show_runs_needed )
          out << ( c == 0 || c == headers.size() - 1 ? "---|" : "---:|" );
       }
       out << '\n';
-      const auto rows = table_rows( g, r.used.power );
+      const auto rows = table_cells( g, r.used.power );
       for( std::size_t i = 0; i < rows.size(); ++i ) {
          out << '|';
          for( std::size_t c = 0; c < rows[ i ].size(); ++c ) {

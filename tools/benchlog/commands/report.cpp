@@ -1,4 +1,5 @@
-// `benchlog report DB [-o report.html] [--experiment NAME]... [--attribute NAME]...`
+// `benchlog report DB [-o report.html] [--experiment NAME]... [--attribute NAME]...
+//  [--baseline COLUMN=VALUE --candidate COLUMN=VALUE | --planners A,B] [--facet COLUMN]`
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -6,6 +7,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "benchlog/compare.hpp"
 #include "benchlog/report.hpp"
 #include "command.hpp"
 
@@ -23,10 +25,37 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
    app.add_option( "--experiment", options.experiments, "only this experiment (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--attribute", options.attributes, "only plot this run or progress attribute (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--title", options.title, "page title (default: the database's file name)" );
+   std::vector< std::string > baseline;
+   std::vector< std::string > candidate;
+   std::string planners;
+   app.add_option( "--baseline", baseline, "add a comparison section (benchlog compare): the baseline's experiments, COLUMN=VALUE (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
+   app.add_option( "--candidate", candidate, "the candidate's experiments of the comparison, COLUMN=VALUE (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
+   app.add_option( "--planners", planners, "A,B: a comparison section of planner A (baseline) against planner B (candidate)" );
+   app.add_option( "--facet", options.facet, "an experiments column (a benchmark parameter): the solve time in one panel per value" );
    app.footer( "Exit codes: 0 written, 1 not a benchmark database or unknown --experiment/--attribute, 2 usage, 3 I/O error.\n"
                "Example: benchlog report results.db -o results.html --experiment wall2d" );
    if( const int rc = cli::parse_arguments( app, args, out, err ); rc >= 0 ) {
       return rc;
+   }
+   try {
+      for( const auto& w : baseline ) {
+         options.baseline.push_back( benchlog::compare::parse_condition( w ) );
+      }
+      for( const auto& w : candidate ) {
+         options.candidate.push_back( benchlog::compare::parse_condition( w ) );
+      }
+   }
+   catch( const benchlog::compare::compare_error& e ) {
+      err << "benchlog report: error: " << e.what() << '\n';
+      return cli::exit_usage;
+   }
+   if( !planners.empty() ) {
+      const auto comma = planners.find( ',' );
+      if( comma == std::string::npos || comma == 0 || comma + 1 == planners.size() ) {
+         err << "benchlog report: error: --planners takes two planner names: A,B\n";
+         return cli::exit_usage;
+      }
+      options.planners = { planners.substr( 0, comma ), planners.substr( comma + 1 ) };
    }
    try {
       if( output == "-" ) {

@@ -111,6 +111,7 @@ struct attribute_comparison {
    double p = 1;
    double p_adjusted = 1;
    bool in_family = false;      // counted in the correction
+   bool constant = false;       // every value of both sides is the same: nothing to test
    double minimum_detectable = 0;   // at `power`: relative (time, numeric) or points (rates); inf = none
    std::vector< runs_needed > needed;
    verdict outcome = verdict::no_change;
@@ -147,6 +148,12 @@ result compare( const input& baseline, const input& candidate, const options& o 
 void write_text( const result& r, std::ostream& out, bool colour, bool show_runs_needed );
 void write_markdown( const result& r, std::ostream& out, bool show_runs_needed );
 void write_json( const result& r, std::ostream& out );
+
+// The pieces of the tables, for other renderers (the HTML report).
+const std::vector< std::string >& table_header();
+std::vector< std::vector< std::string > > table_cells( const group_comparison& g, double power );
+std::string group_title( const group_comparison& g );   // "maze / RRTConnect", "maze / RRT -> RRTConnect"
+std::string summary_text( const result& r );            // "REGRESSION: 1 regression, ..."
 
 // Parses "time=10%,solved=5pt" into o.thresholds, "length=lower" into o.directions;
 // throw compare_error(usage).

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace benchlog::report {
@@ -22,6 +23,15 @@ struct report_options {
    std::vector< std::string > attributes;
    // Page title; empty = the database's file name.
    std::string title;
+   // A comparison section (benchlog compare's tests, spec/compare.md) when either is
+   // set: the baseline's and the candidate's experiments (COLUMN=VALUE of the
+   // experiments table, all must hold), or a planner pair (baseline, candidate).
+   std::vector< std::pair< std::string, std::string > > baseline;
+   std::vector< std::pair< std::string, std::string > > candidate;
+   std::pair< std::string, std::string > planners;
+   // An experiments column (a benchmark parameter such as num_obstacles): the solve
+   // time is also drawn in one panel per value, as Planner Arena's "all (separate)".
+   std::string facet;
 };
 
 // Thrown by write_report. Nothing is written to the stream before the database
