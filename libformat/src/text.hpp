@@ -6,6 +6,10 @@
 #include <string_view>
 #include <vector>
 
+#if defined( __SSE2__ )
+#include <emmintrin.h>
+#endif
+
 namespace benchlog::detail {
 
 // The line without its "\n" or "\r\n".
@@ -34,15 +38,31 @@ inline bool split_run_row( std::string_view row, std::vector< std::string_view >
       row.remove_suffix( 2 );
       trailing = true;
    }
-   // A plain loop: cells are a few bytes long, too short for memchr to pay off.
    const char* const begin = row.data();
    const std::size_t n = row.size();
    std::size_t cell = 0;
-   for( std::size_t k = 0; k + 1 < n; ++k ) {
-      if( begin[ k ] == ';' && begin[ k + 1 ] == ' ' && cells.size() + 1 < max_cells ) {
+   // A cut at the ';' at k when a space follows (k + 1 < n).
+   const auto cut = [ & ]( std::size_t k ) {
+      if( begin[ k + 1 ] == ' ' && cells.size() + 1 < max_cells && k >= cell ) {
          cells.emplace_back( begin + cell, k - cell );
          cell = k + 2;
-         ++k;
+      }
+   };
+   std::size_t k = 0;
+#if defined( __SSE2__ )
+   // 16 bytes at a time: the ';' of a chunk as bits, each cut in order.
+   for( ; k + 17 <= n; k += 16 ) {
+      const __m128i chunk = _mm_loadu_si128( reinterpret_cast< const __m128i* >( begin + k ) );
+      auto semis = unsigned( _mm_movemask_epi8( _mm_cmpeq_epi8( chunk, _mm_set1_epi8( ';' ) ) ) );
+      while( semis != 0 ) {
+         cut( k + std::size_t( __builtin_ctz( semis ) ) );
+         semis &= semis - 1;
+      }
+   }
+#endif
+   for( ; k + 1 < n; ++k ) {
+      if( begin[ k ] == ';' ) {
+         cut( k );
       }
    }
    const char* const end = begin + n;

@@ -161,5 +161,47 @@ TEST( fast_path, common_rows_are_accepted )
    EXPECT_FALSE( detail::plain_progress_row( repeated, repeated.data() + repeated.size(), progress, 2, times.data(), times.size() ) );
 }
 
+// split_run_row (16 bytes at a time) against the byte loop it replaced.
+std::vector< std::string_view > split_byte_by_byte( std::string_view row, std::size_t max_cells, bool& trailing )
+{
+   std::vector< std::string_view > cells;
+   trailing = row.empty();
+   if( row.empty() ) {
+      return cells;
+   }
+   if( row.size() >= 2 && row[ row.size() - 2 ] == ';' && row.back() == ' ' ) {
+      row.remove_suffix( 2 );
+      trailing = true;
+   }
+   std::size_t cell = 0;
+   for( std::size_t k = 0; k + 1 < row.size(); ++k ) {
+      if( row[ k ] == ';' && row[ k + 1 ] == ' ' && cells.size() + 1 < max_cells ) {
+         cells.push_back( row.substr( cell, k - cell ) );
+         cell = k + 2;
+         ++k;
+      }
+   }
+   cells.push_back( row.substr( cell ) );
+   return cells;
+}
+
+TEST( fast_path, split_run_row_cuts_as_the_byte_loop )
+{
+   std::mt19937 random( 18 );
+   std::vector< std::string_view > cells;
+   for( int i = 0; i < 200000; ++i ) {
+      std::string row;
+      for( std::size_t n = random() % 24; n > 0; --n ) {
+         row += random_cell( random );
+      }
+      const std::size_t max_cells = random() % 4 == 0 ? 1 + random() % 5 : std::size_t( -1 );
+      bool expected_trailing = false;
+      const auto expected = split_byte_by_byte( row, max_cells, expected_trailing );
+      const bool trailing = detail::split_run_row( row, cells, max_cells );
+      EXPECT_EQ( trailing, expected_trailing ) << "row '" << row << "'";
+      EXPECT_EQ( cells, expected ) << "row '" << row << "'";
+   }
+}
+
 }  // namespace
 }  // namespace benchlog::test
