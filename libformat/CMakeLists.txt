@@ -11,6 +11,8 @@ add_library(benchlog_format
   src/value.cpp
   src/writer.cpp
   src/log_writer.cpp
+  src/log_writer_output.cpp
+  src/log_writer_rules.cpp
 )
 add_library(benchlog::format ALIAS benchlog_format)
 set_target_properties(benchlog_format PROPERTIES OUTPUT_NAME benchlog_format EXPORT_NAME format)
