@@ -1,5 +1,6 @@
 // benchlog validate [--strict] [--format text|json] [--dialect NAME] [-j N] LOG...
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -48,7 +49,11 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
    progress_bar bar( err, files.size(), "logs" );
    const auto validate_one = [ & ]( std::size_t i ) { return validate_file( files[ i ], options ); };
    const auto print_one = [ & ]( std::size_t i, const validation_report& report ) {
-      bar.clear();
+      // The bar is cleared only for a line to print: a redraw per log would flicker.
+      const bool prints = format != "json" && ( !quiet || report.dropped > 0 || std::any_of( report.diagnostics.begin(), report.diagnostics.end(), []( const diagnostic& d ) { return d.is_error(); } ) );
+      if( prints ) {
+         bar.clear();
+      }
       invalid += report.valid() ? 0 : 1;
       errors += report.errors;
       warnings += report.warnings;
