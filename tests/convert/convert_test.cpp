@@ -457,7 +457,7 @@ TEST( Csv, ValuesAndQuoting )
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table experiments -o " + quote( dir / "experiments.csv" ) ), 0 );
    EXPECT_EQ( slurp( dir / "experiments.csv" ),
               "name,totaltime,timelimit,memorylimit,runcount,version,hostname,cpuinfo,date,seed,setup,long,robot\n"
-              "values,0.5,1.50,1000,3,OMPL 1.6.0,host,,2026-01-01 00:00:00,18439175917001470142,\"setup \"\"quoted\"\" \\ and\ttab\n\",0.10000000000000001,panda arm\n" );
+              "values,0.5,1.50,1000.0,3,OMPL 1.6.0,host,,2026-01-01 00:00:00,18439175917001470142,\"setup \"\"quoted\"\" \\ and\ttab\n\",0.10000000000000001,panda arm\n" );
    if( python_has( "csv" ) ) {
       // Python's csv module reads back every field.
       const std::string script = "import csv,sys; rows=list(csv.reader(open(sys.argv[1],newline=''))); "

@@ -132,6 +132,16 @@ void write_nonfinite( output_buffer& out, typed_value::tag t, nonfinite_form for
    }
 }
 
+// A REAL written as digits only (a time limit of "10") makes every reader type
+// the column as integers: ".0" keeps it a float column, the same double.
+void write_real( output_buffer& out, std::string_view text )
+{
+   out.put( text );
+   if( is_integer_text( text ) ) {
+      out.put( ".0" );
+   }
+}
+
 bool is_nonfinite( typed_value::tag t ) noexcept
 {
    return t == typed_value::tag::nan || t == typed_value::tag::pos_inf || t == typed_value::tag::neg_inf;
@@ -167,7 +177,13 @@ void write_field( output_buffer& out, std::string_view text, value_kind kind, no
          // 1e999 overflows: pandas then takes the column for text, so it is written as infinity.
          const bool fits = !benchlog::detail::may_overflow( shape ) || std::isfinite( parse_double( text ).value_or( HUGE_VAL ) );
          if( shape.json && fits && ( kind == value_kind::real || shape.integer ) && text != "-0" ) {
-            out.put( text );   // already a plain decimal
+            // already a plain decimal
+            if( kind == value_kind::real ) {
+               write_real( out, text );
+            }
+            else {
+               out.put( text );
+            }
             return;
          }
          const typed_value v = interpret( text, kind );
@@ -182,7 +198,7 @@ void write_field( output_buffer& out, std::string_view text, value_kind kind, no
          }
          else if( v.t == typed_value::tag::real ) {
             char buffer[ 32 ];
-            out.put( format_shortest( v.r, buffer ) );
+            write_real( out, format_shortest( v.r, buffer ) );
          }
          else {
             write_text( out, text );

@@ -62,6 +62,16 @@ void lines_writer::on_planner_begin( const planner_header& header )
    }
 }
 
+namespace {
+
+bool is_json_integer( std::string_view text )
+{
+   const auto shape = benchlog::detail::shape_of( text );
+   return shape.json && shape.integer && text != "-0" && !benchlog::detail::may_overflow( shape );
+}
+
+}  // namespace
+
 void lines_writer::on_run( const run_view& row )
 {
    auto& out = m->out;
@@ -69,6 +79,12 @@ void lines_writer::on_run( const run_view& row )
    const auto& cells = *row.cells;
    for( std::size_t k = 0; k < cells.size() && k < m->keys.size(); ++k ) {
       out.put( m->keys[ k ] );
+      if( m->kinds[ k ] == value_kind::real && is_json_integer( cells[ k ] ) ) {
+         // Digits only would make readers type the column as integers.
+         out.put( cells[ k ] );
+         out.put( ".0" );
+         continue;
+      }
       detail::write_cell( out, cells[ k ], m->kinds[ k ], m->form );
    }
    out.put( "}\n" );
