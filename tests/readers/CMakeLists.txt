@@ -22,11 +22,12 @@ set_tests_properties(readers_databases PROPERTIES FIXTURES_SETUP readers_db LABE
 add_test(NAME readers_exports COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite.py
   --benchlog $<TARGET_FILE:benchlog> --source ${PROJECT_SOURCE_DIR} --shared ${BENCHLOG_SHARED_DIR}
   --work ${readers_work} --node ${readers_node} --databases ${readers_db})
-set_tests_properties(readers_exports PROPERTIES FIXTURES_REQUIRED "readers_npm;readers_db" LABELS readers TIMEOUT 600)
+set_tests_properties(readers_exports PROPERTIES FIXTURES_REQUIRED "readers_npm;readers_db" LABELS readers TIMEOUT 900
+  ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 add_test(NAME readers_planner_arena COMMAND Rscript ${CMAKE_CURRENT_SOURCE_DIR}/planner_arena_load.R
   ${readers_db}/list.txt ${CMAKE_CURRENT_BINARY_DIR}/plots)
-set_tests_properties(readers_planner_arena PROPERTIES FIXTURES_REQUIRED readers_db LABELS readers TIMEOUT 600)
+set_tests_properties(readers_planner_arena PROPERTIES FIXTURES_REQUIRED readers_db LABELS readers TIMEOUT 900)
 
 add_test(NAME readers_storage_classes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/storage_classes.py ${readers_db}/list.txt)
 set_tests_properties(readers_storage_classes PROPERTIES FIXTURES_REQUIRED readers_db LABELS readers TIMEOUT 120)

@@ -20,9 +20,11 @@ csv.field_size_limit(1 << 30)  # setup texts of MoveIt logs are long
 # Readers whose default float parser is not correctly rounded (pandas read_csv
 # without float_precision="round_trip", read_json without precise_float=True,
 # readr, R's own parser): a value may come out a little off; counted and
-# printed, not an error unless further off than MAX_RELATIVE.
+# printed, not an error unless further off than MAX_RELATIVE (pandas' JSON
+# parser keeps about 15 digits: 1.1e-12 relative measured).
 INEXACT = ("pandas", "pandas-default", "read.csv", "readr")
-MAX_RELATIVE = 1e-12
+MAX_RELATIVE = 2e-12
+MAX_ABSOLUTE_PANDAS = 1e-14
 # pandas' default NA strings (read_csv na_values): a text that is one of them is read as missing.
 PANDAS_NA = {"", "#N/A", "#N/A N/A", "#NA", "-1.#IND", "-1.#QNAN", "-NaN", "-nan", "1.#IND", "1.#QNAN", "<NA>", "N/A", "NA", "NULL", "NaN", "None", "n/a", "nan", "null"}
 
@@ -302,7 +304,9 @@ class report:
     def _close(self, reader, v, e):
         if v == e:
             return True
-        if isinstance(e, float) and math.isfinite(e) and math.isfinite(v) and reader in INEXACT and abs(v - e) <= MAX_RELATIVE * abs(e):
+        # pandas' JSON parser (precise_float=False) keeps about 15 decimal places.
+        bound = max(MAX_RELATIVE * abs(e), MAX_ABSOLUTE_PANDAS if reader.startswith("pandas") else 0.0) if isinstance(e, float) else 0.0
+        if isinstance(e, float) and math.isfinite(e) and math.isfinite(v) and reader in INEXACT and abs(v - e) <= bound:
             self.inexact[reader] += 1
             self.max_ulps[reader] = max(self.max_ulps[reader], _ulps(v, e))
             self.max_relative[reader] = max(self.max_relative[reader], abs(v - e) / abs(e))

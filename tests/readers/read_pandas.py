@@ -19,8 +19,8 @@ def _value(v):
 
 def read(path, fmt, default=False):
     """JSON Lines with dtype=False (read_json makes a float column whose values
-    are all whole numbers int64) and precise_float=True (its default parser is
-    off by up to 1e-12); default=True: read_json with no options."""
+    are all whole numbers int64); default=True: read_json with no options.
+    (precise_float=True would give exact doubles, but refuses 1e999.)"""
     with warnings.catch_warnings():
         # DtypeWarning (mixed types in one column) would be a failure the
         # comparison reports by value; the warning itself is noise here.
@@ -30,7 +30,7 @@ def read(path, fmt, default=False):
         elif default:
             frame = pandas.read_json(path, lines=True)
         else:
-            frame = pandas.read_json(path, lines=True, dtype=False, precise_float=True)
+            frame = pandas.read_json(path, lines=True, dtype=False)
     columns = []
     for name in frame.columns:
         series = frame[name]
