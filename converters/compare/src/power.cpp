@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "benchlog/compare/distributions.hpp"
+#include "benchlog/compare/ranks.hpp"
 #include "benchlog/compare/survival.hpp"
 
 namespace benchlog::compare {
@@ -115,19 +116,8 @@ double rank_reference_z( const std::vector< double >& sorted, double shift )
    }
    std::vector< double > all( 2 * n );
    std::merge( sorted.begin(), sorted.end(), b.begin(), b.end(), all.begin() );
-   double tie_sum = 0;
-   for( std::size_t i = 0; i < all.size(); ) {
-      std::size_t j = i;
-      while( j < all.size() && all[ j ] == all[ i ] ) {
-         ++j;
-      }
-      const double t = static_cast< double >( j - i );
-      tie_sum += t * t * t - t;
-      i = j;
-   }
    const double m = static_cast< double >( n );
-   const double big_n = 2 * m;
-   const double sigma = std::sqrt( m * m / 12 * ( ( big_n + 1 ) - tie_sum / ( big_n * ( big_n - 1 ) ) ) );
+   const double sigma = u_sigma_sorted( all, n, n );
    return sigma > 0 ? ( u - m * m / 2 ) / sigma : 0.0;
 }
 

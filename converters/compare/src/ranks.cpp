@@ -80,20 +80,7 @@ double u_sigma( const std::vector< double >& x, const std::vector< double >& y )
    std::vector< double > all( x );
    all.insert( all.end(), y.begin(), y.end() );
    std::sort( all.begin(), all.end() );
-   double tie_sum = 0;
-   for( std::size_t i = 0; i < all.size(); ) {
-      std::size_t j = i;
-      while( j < all.size() && all[ j ] == all[ i ] ) {
-         ++j;
-      }
-      const double t = static_cast< double >( j - i );
-      tie_sum += t * t * t - t;
-      i = j;
-   }
-   const double m = static_cast< double >( x.size() );
-   const double n = static_cast< double >( y.size() );
-   const double big_n = m + n;
-   return std::sqrt( m * n / 12 * ( ( big_n + 1 ) - tie_sum / ( big_n * ( big_n - 1 ) ) ) );
+   return u_sigma_sorted( all, x.size(), y.size() );
 }
 
 // For each y_j, the first x_i with y_j - x_i <= d (x sorted ascending: the x_i with
@@ -120,6 +107,24 @@ double count_at_most( const std::vector< double >& x, const std::vector< double 
 }
 
 }  // namespace
+
+double u_sigma_sorted( const std::vector< double >& all, std::size_t m_count, std::size_t n_count )
+{
+   double tie_sum = 0;
+   for( std::size_t i = 0; i < all.size(); ) {
+      std::size_t j = i;
+      while( j < all.size() && all[ j ] == all[ i ] ) {
+         ++j;
+      }
+      const double t = static_cast< double >( j - i );
+      tie_sum += t * t * t - t;
+      i = j;
+   }
+   const double m = static_cast< double >( m_count );
+   const double n = static_cast< double >( n_count );
+   const double big_n = m + n;
+   return big_n > 1 ? std::sqrt( m * n / 12 * ( ( big_n + 1 ) - tie_sum / ( big_n * ( big_n - 1 ) ) ) ) : 0.0;
+}
 
 double mann_whitney_cdf( std::size_t m, std::size_t n, double u )
 {

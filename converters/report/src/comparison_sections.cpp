@@ -37,6 +37,24 @@ line_series ecdf( const std::string& label, std::size_t colour, const std::vecto
    return s;
 }
 
+line_chart_options solve_time_chart( double width, double height, double limit )
+{
+   line_chart_options chart;
+   chart.x_label = "time (s)";
+   chart.y_label = "solved within time";
+   chart.y_percent = true;
+   chart.x_allow_log = true;
+   chart.x_min = nan;
+   chart.x_max = nan;
+   if( limit > 0 ) {
+      chart.x_marker = limit;
+      chart.x_marker_label = "time limit";
+   }
+   chart.width = width;
+   chart.height = height;
+   return chart;
+}
+
 }  // namespace
 
 void report_builder::write_comparison()
@@ -91,19 +109,7 @@ void report_builder::write_comparison()
       m_out += "</tbody></table></div>\n";
       if( !g.baseline_times.empty() || !g.candidate_times.empty() ) {
          std::vector< line_series > series{ ecdf( r.baseline_label, 0, g.baseline_times ), ecdf( r.candidate_label, 1, g.candidate_times ) };
-         line_chart_options chart;
-         chart.x_label = "time (s)";
-         chart.y_label = "solved within time";
-         chart.y_percent = true;
-         chart.x_allow_log = true;
-         chart.x_min = nan;
-         chart.x_max = nan;
-         if( g.time_limit > 0 ) {
-            chart.x_marker = g.time_limit;
-            chart.x_marker_label = "time limit";
-         }
-         chart.width = 860;
-         chart.height = 300;
+         const line_chart_options chart = solve_time_chart( 860, 300, g.time_limit );
          m_out += "<figure class=\"solve\"><div class=\"legend\"><span class=\"chip\"><span class=\"swatch\" style=\"background:" + std::string( planner_colour( 0 ) ) + "\"></span>baseline: " + h( r.baseline_label ) +
                   "</span><span class=\"chip\"><span class=\"swatch\" style=\"background:" + planner_colour( 1 ) + "\"></span>candidate: " + h( r.candidate_label ) + "</span></div>" + line_chart( series, chart ) +
                   "<figcaption>The share of all runs solved within t seconds, baseline and candidate overlaid; unsolved runs are censored at the time limit and never count.</figcaption></figure>\n";
@@ -161,15 +167,7 @@ void report_builder::write_facets( const problem& p )
          const auto& s = series.back();
          caption += ( caption.empty() ? "" : ", " ) + m_db.planners[ planner ].label + " " + format_number( s.ecdf_total > 0 ? 100.0 * static_cast< double >( s.ecdf_values.size() ) / static_cast< double >( s.ecdf_total ) : 0, 3 ) + "%";
       }
-      line_chart_options chart;
-      chart.x_label = "time (s)";
-      chart.y_label = "solved within time";
-      chart.y_percent = true;
-      chart.x_allow_log = true;
-      chart.x_min = nan;
-      chart.x_max = nan;
-      chart.width = 440;
-      chart.height = 240;
+      const line_chart_options chart = solve_time_chart( 440, 240, 0 );
       m_out += "<figure data-value=\"" + h( value ) + "\"><h4>" + h( m_options.facet ) + " = " + h( value ) + "</h4>" + line_chart( series, chart ) + "<figcaption>" + std::to_string( runs ) + " runs; solved: " + h( caption ) +
                "</figcaption></figure>\n";
    }

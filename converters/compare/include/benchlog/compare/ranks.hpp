@@ -39,6 +39,10 @@ struct shift_estimate {
 };
 shift_estimate hodges_lehmann( std::vector< double > x, std::vector< double > y, double confidence = 0.95, rank_method method = rank_method::automatic );
 
+// The null standard deviation of U for samples of m and n values whose pooled values,
+// sorted, are `pooled_sorted` (the tie correction: sum of t^3 - t over tied groups).
+double u_sigma_sorted( const std::vector< double >& pooled_sorted, std::size_t m, std::size_t n );
+
 // Cliff's delta = P(y > x) - P(y < x) = 2 U / (m n) - 1.
 double cliffs_delta( const mann_whitney_result& r );
 
