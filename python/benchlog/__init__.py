@@ -130,8 +130,8 @@ def _first_error(diagnostics: Sequence[Diagnostic]) -> str:
     return str(diagnostics[0]) if diagnostics else "invalid log"
 
 
-def read(log: Union[PathLike, bytes]) -> Log:
-    """Parse and validate a log (a path, or its content as bytes) and return it as a Log.
+def read(path: Union[PathLike, bytes]) -> Log:
+    """Parse and validate a log (its path, or its content as bytes) and return it as a Log.
 
     Raises InvalidLogError (with .diagnostics, the validator's) if the log has an error;
     warnings do not stop it (they are in log.report.diagnostics).
@@ -139,7 +139,7 @@ def read(log: Union[PathLike, bytes]) -> Log:
         >>> log = benchlog.read("maze.log")
         >>> log.runs().groupby("planner")["time"].median()
     """
-    core, report = _benchlog._read(log)
+    core, report = _benchlog._read(path)
     if core is None:
         raise InvalidLogError(_first_error(report.diagnostics), report.diagnostics)
     return Log(core, report)

@@ -265,9 +265,9 @@ warnings, dropped (diagnostics beyond the first 1000), planners, runs.
 
    m.def(
       "validate",
-      []( const py::handle& log, std::optional< std::string > dialect_name, bool strict ) {
+      []( const py::handle& path, std::optional< std::string > dialect_name, bool strict ) {
          const validate_options options = options_for( dialect_name, strict );
-         const source s = source_of( log );
+         const source s = source_of( path );
          validation_report report;
          {
             py::gil_scoped_release unlocked;
@@ -275,10 +275,10 @@ warnings, dropped (diagnostics beyond the first 1000), planners, runs.
          }
          return report_of( report );
       },
-      py::arg( "log" ), py::arg( "dialect" ) = py::none(), py::arg( "strict" ) = false,
+      py::arg( "path" ), py::arg( "dialect" ) = py::none(), py::arg( "strict" ) = false,
       R"doc(Check a log against the format (spec/format.md) and report every problem.
 
-log: a path (str or os.PathLike) or the log's content as bytes.
+path: the log's path (str or os.PathLike), or its content as bytes.
 dialect: skip detection ("ompl", "moveit-legacy-setup", "moveit-legacy",
 "moveit-legacy-start", "moveit", "moveit2", "robowflex",
 "moveit-benchmark-suite"); ValueError for another name.
@@ -300,8 +300,8 @@ with the same diagnostics in the same order as `benchlog validate --format json`
 
    m.def(
       "_read",
-      []( const py::handle& log ) -> py::tuple {
-         const source s = source_of( log );
+      []( const py::handle& path ) -> py::tuple {
+         const source s = source_of( path );
          read_result r;
          {
             py::gil_scoped_release unlocked;
@@ -314,7 +314,7 @@ with the same diagnostics in the same order as `benchlog validate --format json`
          auto doc = std::make_shared< const document >( std::move( r.doc ) );
          return py::make_tuple( std::make_shared< log_core >( std::move( doc ), s.path ), report );
       },
-      py::arg( "log" ), "(core or None, Report): the parse behind benchlog.read()." );
+      py::arg( "path" ), "(core or None, Report): the parse behind benchlog.read()." );
 }
 
 }  // namespace benchlog::python

@@ -4,6 +4,12 @@
 if(NOT BENCHLOG_PYTHON)
   return()
 endif()
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy, pandas, matplotlib" RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+if(NOT missing EQUAL 0)
+  message(WARNING "tests/python not registered: ${Python3_EXECUTABLE} lacks pytest, numpy, pandas or matplotlib "
+    "(Debian: python3-pytest python3-numpy python3-pandas python3-matplotlib)")
+  return()
+endif()
 
 set(python_test_env
   PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}

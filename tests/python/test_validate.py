@@ -3,7 +3,7 @@
 import pytest
 
 import benchlog
-from conftest import ALL_LOGS, INVALID, cli_validate_json, log_id
+from conftest import ALL_LOGS, INVALID, VALID, cli_validate_json, log_id
 
 
 @pytest.mark.parametrize("path", ALL_LOGS, ids=log_id)
@@ -52,3 +52,10 @@ def test_unreadable_and_unknown_dialect(tmp):
     assert not report.valid and report.diagnostics[0].code == "E001"
     with pytest.raises(ValueError, match="unknown dialect"):
         benchlog.validate(tmp / "missing.log", dialect="nonsense")
+
+
+def test_keyword_names_are_the_issues(tmp):
+    assert benchlog.validate(path=VALID[0], dialect=None, strict=False).valid
+    assert benchlog.read(path=VALID[0]).runs() is not None
+    assert benchlog.convert(path=VALID[0], to="csv", table="planners", output=None).startswith("experiment,planner")
+    assert benchlog.merge(database=tmp / "k.db", paths=[VALID[0]], replace=False).merged == 1
