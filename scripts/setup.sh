@@ -170,10 +170,13 @@ sanitize() {
     # input (exit 1) would take for success: they exit 86 here, and ASan's reports also
     # go to files (UBSan's ignore log_path in GCC's combined runtime). Excluded labels:
     # produce (benchlog-produce runs OMPL's planners on wall-clock budgets), no_sanitize
-    # (tests that cannot run instrumented, e.g. the fuzz runs). No leak suppressions needed.
+    # (tests that cannot run instrumented, e.g. the fuzz runs), readers (their time goes to
+    # pandas, polars, DuckDB and R; the exports they read are made by the convert, export and
+    # merge code that the convert and database suites run instrumented on the same fixtures).
+    # No leak suppressions needed.
     (cd "$sanitize_build" && ASAN_OPTIONS="detect_leaks=1:exitcode=86:log_path=$reports/asan" \
       UBSAN_OPTIONS="print_stacktrace=1:exitcode=86" \
-      ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce" > ctest.log 2>&1) || status=$?
+      ctest --output-on-failure -j "$jobs" --timeout 900 -LE "no_sanitize|produce|readers" > ctest.log 2>&1) || status=$?
     grep -E "\*\*\*|Total Test time|runtime error" "$sanitize_build/ctest.log" | head -50 | sed 's/^/sanitize| /' >&2 || true
     if grep -q "runtime error" "$sanitize_build/ctest.log" && ((status == 0)); then status=1; fi
     if compgen -G "$reports/*" >/dev/null; then
