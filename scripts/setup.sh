@@ -21,6 +21,7 @@ jobs="${JOBS:-$(nproc)}"
 demo_packages=(
   cmake g++ make pkg-config ca-certificates
   tao-pegtl-dev libsqlite3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libompl-dev
+  python3 python3-dev pybind11-dev python3-numpy python3-pandas
 )
 test_packages=(
   "${demo_packages[@]}" git sqlite3 ompl-demos
@@ -59,9 +60,9 @@ print_timings() {
     echo "== timing ($mode, $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
     local i
     for i in "${!phase_names[@]}"; do
-      printf '   %-48s %3d:%02d\n' "${phase_names[$i]}" $((phase_seconds[i] / 60)) $((phase_seconds[i] % 60)) >&2
+      printf '   %-58s %3d:%02d\n' "${phase_names[$i]}" $((phase_seconds[i] / 60)) $((phase_seconds[i] % 60)) >&2
     done
-    printf '   %-48s %3d:%02d\n' "total" $((SECONDS / 60)) $((SECONDS % 60)) >&2
+    printf '   %-58s %3d:%02d\n' "total" $((SECONDS / 60)) $((SECONDS % 60)) >&2
   fi
   exit $status
 }
@@ -197,8 +198,13 @@ case "$mode" in
   demo)
     begin_phase "install Debian packages (demo)"
     install_missing "${demo_packages[@]}"
-    begin_phase "build benchlog and benchlog-produce"
+    begin_phase "build benchlog, benchlog-produce and the Python module"
     configure_and_build "$build" benchlog benchlog-produce -- "${optimised[@]}" -DBENCHLOG_BUILD_TESTS=OFF -DBENCHLOG_BUILD_BENCHMARKS=OFF
+    python_module=false
+    if grep -q '^BENCHLOG_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+      cmake --build "$build" -j "$jobs" --target benchlog_python benchlog_python_package
+      python_module=true
+    fi
     out="$root/benchlog-demo"
     mkdir -p "$out"
     begin_phase "benchmark OMPL planners (benchlog-produce)"
@@ -211,6 +217,10 @@ case "$mode" in
     "$build/bin/benchlog" info "$out/benchmark.db"
     if "$build/bin/benchlog" report "$out/benchmark.db" -o "$out/report.html" 2>/dev/null; then
       echo "report: $out/report.html" >&2
+    fi
+    if $python_module; then
+      begin_phase "read the log from Python (PYTHONPATH=$(basename "$build")/python)"
+      PYTHONPATH="$build/python" /usr/bin/python3 -c "import benchlog, sys; runs = benchlog.read(sys.argv[1]).runs(); print(runs.shape); print(runs.groupby('planner')['time'].median())" "$out/benchmark.log"
     fi
     ;;
   test)
