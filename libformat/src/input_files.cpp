@@ -33,7 +33,13 @@ mapped_file::mapped_file( const std::string& path )
    }
    m_size = std::size_t( st.st_size );
    if( m_size > 0 ) {
-      void* p = ::mmap( nullptr, m_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0 );
+      // Populating the mapping at once saves a page fault per page, but makes the whole log
+      // resident at once: only up to 32 MiB, so that a merge, which releases the pages behind
+      // it (storage's reader), stays flat in memory on bigger logs (bench/merge_big_vs_reference.sh:
+      // 91 MiB for the 79 MB log with the whole file populated).
+      constexpr std::size_t populate_limit = std::size_t( 32 ) << 20;
+      const int flags = MAP_PRIVATE | ( m_size <= populate_limit ? MAP_POPULATE : 0 );
+      void* p = ::mmap( nullptr, m_size, PROT_READ, flags, fd, 0 );
       if( p == MAP_FAILED ) {
          const int error = errno;
          ::close( fd );
