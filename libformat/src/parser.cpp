@@ -1,6 +1,6 @@
 // The streaming parser: the grammar of grammar.hpp with actions that turn lines
 // into the events of parser.hpp.
-// Over 700 lines on purpose: the actions of every rule and the state they share (the block
+// Long because the actions of every rule and the state they share (the block
 // being read, positions, the row buffers) form one state machine; the row splitting and
 // file mapping it uses live in text.hpp and input_files.cpp.
 #include "benchlog/parser.hpp"

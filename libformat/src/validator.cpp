@@ -1,5 +1,5 @@
 // The semantic rules of spec/format.md section 4, checked over parser events.
-// Over 700 lines on purpose: one handler whose checks share the state of the log being read,
+// Long because it is one handler whose checks share the state of the log being read,
 // in the order of section 4; the one-pass row check is cell_check.cpp.
 #include "benchlog/validator.hpp"
 #include "benchlog/columns.hpp"

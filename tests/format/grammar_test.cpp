@@ -1,7 +1,7 @@
 // The grammar of libformat/src/grammar.hpp rule by rule (spec/format.md, section 2):
 // one test per rule, named after it, with inputs it accepts and rejects, plus
 // PEGTL's grammar analysis and the error messages of the rules that must match.
-// One file on purpose (about 770 lines): one test per rule, in the order of grammar.hpp,
+// Long because it is one file on purpose: one test per rule, in the order of grammar.hpp,
 // so that the grammar and its tests read side by side.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // A JSON document back into the log model (spec/json.md, "Reading").
-// Over 700 lines: one reader, section by section of spec/json.md, each with its own diagnostics.
+// Long because it is one reader, section by section of spec/json.md, each with its own diagnostics.
 #include <algorithm>
 #include <cmath>
 #include <cstring>

@@ -3,7 +3,7 @@
 // savepoint of a transaction that commits every few hundred logs or every second
 // (one transaction per log for a back end without savepoints; spec/database.md,
 // "Merging").
-// Over 700 lines: the batch, its savepoints and the worker threads share one state (what the
+// Long because the batch, its savepoints and the worker threads share one state (what the
 // open transaction holds, what a rolled-back log must undo); splitting it would expose it.
 #include <algorithm>
 #include <chrono>

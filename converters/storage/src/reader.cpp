@@ -1,7 +1,7 @@
 // The parser side of a merge: one log, parsed and validated in one pass on a
 // worker thread, turned into rows with the reference's conventions
 // (spec/database.md, "Values" and "Conventions").
-// Over 700 lines: the reference's value conventions and the one handler that applies them
+// Long because it holds the reference's value conventions and the one handler that applies them
 // to the parser's events, with the input's hashing and mapping, kept with the reader they serve.
 #include <fcntl.h>
 #include <sys/mman.h>
