@@ -290,7 +290,6 @@ void fill( table_builder& b, const document& doc, csv::table which )
       case csv::table::experiments: {
          // The cells of csv::writer's experiments row (spec/csv.md), typed.
          const preamble& pre = doc.pre;
-         static const std::string minus_one = "-1";
          std::string_view version;
          if( const std::size_t k = b.find( "version" ); k < b.columns.size() ) {
             version = b.columns[ k ].owned.emplace_back( csv::reference_version( pre ) );
@@ -302,17 +301,7 @@ void fill( table_builder& b, const document& doc, csv::table which )
                b.declare( k, kind );
             }
          };
-         set( "name", pre.experiment.value, value_kind::text );
-         set( "totaltime", pre.total_time.value, value_kind::real );
-         set( "timelimit", pre.time_limit.value, value_kind::real );
-         set( "memorylimit", pre.memory_limit ? std::string_view( pre.memory_limit->value ) : std::string_view(), value_kind::real );
-         set( "runcount", pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ), value_kind::integer );
-         set( "version", version, value_kind::text );
-         set( "hostname", pre.hostname.value, value_kind::text );
-         set( "cpuinfo", pre.cpuinfo ? std::string_view( pre.cpuinfo->text ) : std::string_view(), value_kind::text );
-         set( "date", pre.date.value, value_kind::text );
-         set( "seed", pre.seed ? std::string_view( pre.seed->value ) : std::string_view(), value_kind::text );
-         set( "setup", pre.setup ? std::string_view( pre.setup->text ) : std::string_view(), value_kind::text );
+         csv::for_each_experiment_cell( pre, version, set );
          for( const auto& p : pre.experiment_properties ) {
             set( experiment_column_name( p.name ), p.value, kind_of_type( p.type ) );
          }

@@ -501,19 +501,8 @@ void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
          m->row[ k ] = text;
          m->row_kinds[ k ] = kind;
       };
-      static const std::string minus_one = "-1";
       const std::string version = reference_version( pre );
-      set( "name", pre.experiment.value, value_kind::text );
-      set( "totaltime", pre.total_time.value, value_kind::real );
-      set( "timelimit", pre.time_limit.value, value_kind::real );
-      set( "memorylimit", pre.memory_limit ? std::string_view( pre.memory_limit->value ) : std::string_view(), value_kind::real );
-      set( "runcount", pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ), value_kind::integer );
-      set( "version", version, value_kind::text );
-      set( "hostname", pre.hostname.value, value_kind::text );
-      set( "cpuinfo", pre.cpuinfo ? std::string_view( pre.cpuinfo->text ) : std::string_view(), value_kind::text );
-      set( "date", pre.date.value, value_kind::text );
-      set( "seed", pre.seed ? std::string_view( pre.seed->value ) : std::string_view(), value_kind::text );
-      set( "setup", pre.setup ? std::string_view( pre.setup->text ) : std::string_view(), value_kind::text );
+      for_each_experiment_cell( pre, version, set );
       for( const auto& p : pre.experiment_properties ) {
          const auto it = m->index.find( experiment_column_name( p.name ) );
          if( it != m->index.end() ) {

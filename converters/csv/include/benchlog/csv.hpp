@@ -70,4 +70,24 @@ std::optional< std::vector< planner_columns > > scan_planners( std::string_view 
 // The reference's experiments.version: "<library> <version>", "OMPL 0.0.0" without a version line.
 std::string reference_version( const preamble& pre );
 
+// The fixed columns of a log's experiments row, in the table's order, with the reference's
+// conventions (runcount -1 when absent, `version` as reference_version gives it, which the
+// caller keeps alive); used by the CSV writer and the Python module's experiment table.
+template< typename Cell >
+void for_each_experiment_cell( const preamble& pre, std::string_view version, Cell&& cell )
+{
+   static const std::string minus_one = "-1";
+   cell( "name", std::string_view( pre.experiment.value ), value_kind::text );
+   cell( "totaltime", std::string_view( pre.total_time.value ), value_kind::real );
+   cell( "timelimit", std::string_view( pre.time_limit.value ), value_kind::real );
+   cell( "memorylimit", pre.memory_limit ? std::string_view( pre.memory_limit->value ) : std::string_view(), value_kind::real );
+   cell( "runcount", pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ), value_kind::integer );
+   cell( "version", version, value_kind::text );
+   cell( "hostname", std::string_view( pre.hostname.value ), value_kind::text );
+   cell( "cpuinfo", pre.cpuinfo ? std::string_view( pre.cpuinfo->text ) : std::string_view(), value_kind::text );
+   cell( "date", std::string_view( pre.date.value ), value_kind::text );
+   cell( "seed", pre.seed ? std::string_view( pre.seed->value ) : std::string_view(), value_kind::text );
+   cell( "setup", pre.setup ? std::string_view( pre.setup->text ) : std::string_view(), value_kind::text );
+}
+
 }  // namespace benchlog::csv
