@@ -1,8 +1,11 @@
 # benchlog::json: the JSON document of a log (both ways) and JSON Lines (spec/json.md).
 add_library(benchlog_json
+  src/document_fields.cpp
   src/document_reader.cpp
   src/document_writer.cpp
+  src/json_tree.cpp
   src/lines_writer.cpp
+  src/planner_reader.cpp
   src/replay.cpp
 )
 add_library(benchlog::json ALIAS benchlog_json)
