@@ -3,6 +3,9 @@
 # reader, and the spec documents against the code. Fast: well under a minute.
 set(format_test_sources
   grammar_test.cpp
+  grammar_tokens_test.cpp
+  grammar_preamble_test.cpp
+  grammar_planner_test.cpp
   fixtures_test.cpp
   roundtrip_test.cpp
   cli_test.cpp
