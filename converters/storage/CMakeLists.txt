@@ -14,7 +14,7 @@ target_include_directories(benchlog_storage PUBLIC
   PRIVATE src)
 target_compile_features(benchlog_storage PUBLIC cxx_std_17)
 target_link_libraries(benchlog_storage PUBLIC benchlog::format Threads::Threads
-  PRIVATE fmt::fmt $<BUILD_INTERFACE:benchlog_warnings>)
+  PRIVATE $<BUILD_INTERFACE:benchlog_warnings>)
 
 install(TARGETS benchlog_storage EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -519,8 +519,12 @@ struct action< g::progress_measurement >
       if( s.split_rows ) {
          s.sample_count = detail::split_progress_row( row.line, s.samples, s.options.max.max_progress_samples );
       }
-      else {
+      else if( row.line.size() >= s.options.max.max_progress_samples ) {
+         // A shorter row cannot hold as many samples as the limit: no need to count.
          s.sample_count = detail::count_progress_samples( row.line, s.options.max.max_progress_samples );
+      }
+      else {
+         s.sample_count = 0;
       }
       enforce( s.sample_count < s.options.max.max_progress_samples, in, "number of samples in one progress row", s.options.max.max_progress_samples );
       if( s.split_rows ) {

@@ -48,6 +48,18 @@ std::vector< column_rule > random_columns( std::mt19937& random, bool progress )
    return columns;
 }
 
+// What follows a row in the input: nothing, or bytes that would make the row
+// plain if the scanner read past its end.
+std::string random_padding( std::mt19937& random )
+{
+   static const char bytes[] = "0123456789.; e-,\n";
+   std::string padding( random() % 100, ' ' );
+   for( char& c : padding ) {
+      c = bytes[ random() % ( sizeof( bytes ) - 1 ) ];
+   }
+   return padding;
+}
+
 // The exact path's verdict on a run row: no diagnostic at all.
 bool exact_run_row_clean( const std::string& line, const std::vector< column_rule >& columns )
 {
@@ -105,7 +117,7 @@ TEST( fast_path, accepted_run_rows_are_clean )
          }
       }
       // The fast path may read 16 bytes past the row: the input goes on.
-      const std::string input = line + "\n" + std::string( random() % 20, '7' );
+      const std::string input = line + "\n" + random_padding( random );
       const std::string_view row( input.data(), line.size() );
       if( detail::plain_run_row( row, input.data() + input.size(), columns ) ) {
          ++accepted;
@@ -135,7 +147,7 @@ TEST( fast_path, accepted_progress_rows_are_clean )
             line += ";";
          }
       }
-      const std::string input = line + "\n" + std::string( random() % 20, '7' );
+      const std::string input = line + "\n" + random_padding( random );
       const std::string_view row( input.data(), line.size() );
       if( detail::plain_progress_row( row, input.data() + input.size(), columns, time_column, times.data(), times.size() ) ) {
          ++accepted;
@@ -143,6 +155,86 @@ TEST( fast_path, accepted_progress_rows_are_clean )
       }
    }
    EXPECT_GT( accepted, 1000u );
+}
+
+// Long rows cross the scanner's 64-byte windows: every row of plain cells is
+// accepted wherever its cells fall, and a damaged one never is.
+TEST( fast_path, long_run_rows_across_windows )
+{
+   std::mt19937 random( 19 );
+   const std::vector< std::string > plain = { "0", "1", "35", "10.3398", "0.000105363", "5.8779e-05", "-3", "1.94679", "378.791", "123456789012345678901234567890.5" };
+   std::size_t damaged = 0;
+   for( int i = 0; i < 100000; ++i ) {
+      std::vector< column_rule > columns( 1 + random() % 40 );
+      std::string line;
+      for( auto& c : columns ) {
+         std::string cell = plain[ random() % plain.size() ];
+         const bool integral = cell.find_first_not_of( "0123456789" ) == std::string::npos;
+         c.kind = integral && random() % 2 == 0 ? value_kind::integer : value_kind::real;
+         if( random() % 16 == 0 ) {
+            c.kind = value_kind::text;
+            cell = "a;b c";
+         }
+         line += cell + "; ";
+      }
+      const bool damage = random() % 4 == 0;
+      if( damage ) {
+         line[ random() % line.size() ] = "x;  "[ random() % 4 ];
+      }
+      const std::string input = line + "\n" + random_padding( random );
+      const std::string_view row( input.data(), line.size() );
+      const bool accepted = detail::plain_run_row( row, input.data() + input.size(), columns );
+      const bool clean = exact_run_row_clean( line, columns );
+      if( accepted ) {
+         EXPECT_TRUE( clean ) << "row '" << line << "'";
+      }
+      if( !damage ) {
+         EXPECT_TRUE( accepted ) << "row '" << line << "'";
+      }
+      damaged += damage && !accepted ? 1 : 0;
+   }
+   EXPECT_GT( damaged, 1000u );
+}
+
+// Progress rows of many samples cross the windows too.
+TEST( fast_path, long_progress_rows_across_windows )
+{
+   std::mt19937 random( 20 );
+   const std::vector< std::string > plain = { "0", "1302", "1.93631", "0.05", "5.8779e-05", "-2", "123456789012345678901234567890123456789012345678901234567890123456789.5" };   // no nan or inf: those take the exact path
+   std::vector< std::string_view > times( 64 );
+   std::size_t damaged = 0;
+   for( int i = 0; i < 50000; ++i ) {
+      std::vector< column_rule > columns( 1 + random() % 4 );
+      for( auto& c : columns ) {
+         c.kind = random() % 8 == 0 ? value_kind::text : value_kind::real;
+      }
+      const std::size_t time_column = random() % columns.size();
+      std::string line;
+      const std::size_t samples = 1 + random() % 40;
+      for( std::size_t s = 0; s < samples; ++s ) {
+         for( std::size_t k = 0; k < columns.size(); ++k ) {
+            // Distinct times; other values at random, words in text columns.
+            line += k == time_column ? std::to_string( s ) + ".5" : columns[ k ].kind == value_kind::text ? "a b" : plain[ random() % plain.size() ];
+            line += ",";
+         }
+         line += ";";
+      }
+      const bool damage = random() % 4 == 0;
+      if( damage ) {
+         line[ random() % line.size() ] = "x;,."[ random() % 4 ];
+      }
+      const std::string input = line + "\n" + random_padding( random );
+      const std::string_view row( input.data(), line.size() );
+      const bool accepted = detail::plain_progress_row( row, input.data() + input.size(), columns, time_column, times.data(), times.size() );
+      if( accepted ) {
+         EXPECT_TRUE( exact_progress_row_clean( line, columns, time_column ) ) << "row '" << line << "'";
+      }
+      if( !damage ) {
+         EXPECT_TRUE( accepted ) << "row '" << line << "'";
+      }
+      damaged += damage && !accepted ? 1 : 0;
+   }
+   EXPECT_GT( damaged, 1000u );
 }
 
 // Rows as OMPL writes them are accepted (else the fast path would not be one).

@@ -5,7 +5,7 @@ file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(benchlog_cli OBJECT command.cpp output.cpp progress_bar.cpp ${benchlog_command_sources})
 target_include_directories(benchlog_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
+target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
   PRIVATE benchlog_warnings)
 # Libraries of converters/ that exist are linked in; a command uses only what it needs.
 foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::postgres benchlog::json benchlog::csv benchlog::migrate benchlog::report benchlog::compare)
@@ -16,4 +16,10 @@ endforeach()
 
 add_executable(benchlog main.cpp)
 target_link_libraries(benchlog PRIVATE benchlog_cli benchlog_warnings)
+# The C++ runtime linked in: loading and relocating libstdc++.so took about 2 ms
+# of every run (50 page faults of a validation's 190), a tenth of validating a
+# 20 MB log. Not under the sanitizers, whose runtime replaces operator new.
+if(NOT BENCHLOG_SANITIZE)
+  target_link_options(benchlog PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 install(TARGETS benchlog EXPORT benchlog-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
