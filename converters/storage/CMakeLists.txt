@@ -2,9 +2,12 @@
 # planner dedup, enums, ids, value mapping, fixes) over a back-end interface.
 add_library(benchlog_storage
   src/backend.cpp
+  src/input_files.cpp
   src/merge.cpp
   src/reader.cpp
+  src/reference_text.cpp
   src/sha256.cpp
+  src/value_rules.cpp
 )
 add_library(benchlog::storage ALIAS benchlog_storage)
 set_target_properties(benchlog_storage PROPERTIES OUTPUT_NAME benchlog_storage EXPORT_NAME storage)
