@@ -4,8 +4,11 @@ add_library(benchlog_storage
   src/backend.cpp
   src/input_files.cpp
   src/merge.cpp
+  src/merge_writer.cpp
   src/reader.cpp
   src/reference_text.cpp
+  src/row_writer.cpp
+  src/schema_evolution.cpp
   src/sha256.cpp
   src/value_rules.cpp
 )
