@@ -8,6 +8,8 @@ add_library(benchlog_format
   src/document.cpp
   src/parser.cpp
   src/validator.cpp
+  src/validator_headers.cpp
+  src/validator_rows.cpp
   src/value.cpp
   src/writer.cpp
   src/log_writer.cpp
