@@ -432,6 +432,34 @@ TEST( Convert, StandardInputAndOutput )
    EXPECT_EQ( shell( exe() + " convert --from log " + quote( dir / "file.json" ) + " 2>/dev/null >/dev/null" ), 1 );
 }
 
+// An output file gets the mode a shell redirection would give it (0666 less the
+// umask), or keeps its own when it exists, as `cp` onto it does: not mkstemp's 0600.
+TEST( Convert, OutputFileModeAsARedirectionGivesIt )
+{
+   const fs::path dir = scratch( "mode" );
+   spit( dir / "odd.log", odd_values_log );
+   const auto mode = []( const fs::path& p ) { return unsigned( fs::status( p ).permissions() ) & 0777u; };
+   for( const char* target : { "csv", "jsonl", "json", "log" } ) {
+      const fs::path out = dir / ( std::string( "new." ) + target );
+      ASSERT_EQ( shell( "umask 027 && " + exe() + " convert " + quote( dir / "odd.log" ) + " --to " + target + " -o " + quote( out ) ), 0 );
+      EXPECT_EQ( mode( out ), 0640u ) << target;
+      fs::permissions( out, fs::perms( 0604 ) );
+      ASSERT_EQ( shell( "umask 077 && " + exe() + " convert " + quote( dir / "odd.log" ) + " --to " + target + " -o " + quote( out ) ), 0 );
+      EXPECT_EQ( mode( out ), 0604u ) << target << ": an existing file keeps its mode";
+   }
+   // export writes its files through the same atomic output.
+   ASSERT_EQ( shell( exe() + " merge -q -d " + quote( dir / "odd.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   ASSERT_EQ( shell( "umask 022 && " + exe() + " export " + quote( dir / "odd.db" ) + " -o " + quote( dir / "export" ) + " >/dev/null" ), 0 );
+   std::size_t files = 0;
+   for( const auto& e : fs::recursive_directory_iterator( dir / "export" ) ) {
+      if( e.is_regular_file() ) {
+         ++files;
+         EXPECT_EQ( mode( e.path() ), 0644u ) << e.path();
+      }
+   }
+   EXPECT_GT( files, 0u );
+}
+
 TEST( Csv, ValuesAndQuoting )
 {
    const fs::path dir = scratch( "csv" );

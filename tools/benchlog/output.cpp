@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <ostream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace benchlog::cli {
@@ -46,6 +47,20 @@ void install_interrupt_handlers()
       return true;
    }();
    (void)installed;
+}
+
+// The mode the target gets: its own when it exists (as `cp` onto it keeps it),
+// otherwise 0666 less the umask, as a shell redirection creates it (mkstemp's
+// 0600 would hide a CSV from the group that reads the results).
+mode_t mode_for( const std::string& target )
+{
+   struct stat st {};
+   if( ::stat( target.c_str(), &st ) == 0 && S_ISREG( st.st_mode ) ) {
+      return st.st_mode & 07777;
+   }
+   const mode_t mask = ::umask( 0 );
+   ::umask( mask );
+   return 0666 & ~mask;
 }
 
 }  // namespace
@@ -90,6 +105,7 @@ atomic_output::atomic_output( const std::string& path, std::ostream& standard_ou
       m_error = "cannot create a file in " + dir.string() + ": " + std::strerror( errno );
       return;
    }
+   ::fchmod( fd, mode_for( path ) );
    ::close( fd );
    m_temp = pattern;
    m_guard = std::make_unique< removed_on_interrupt >( m_temp );
