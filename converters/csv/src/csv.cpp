@@ -1,6 +1,7 @@
 // Tables of a log as CSV (spec/csv.md).
 #include "benchlog/csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <ostream>
@@ -8,6 +9,7 @@
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
+#include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
 #include "benchlog/value.hpp"
 
@@ -336,6 +338,12 @@ struct writer::impl {
    std::vector< value_kind > kind_of;          // property k -> its kind
    std::vector< std::string_view > row;        // cells by column
    std::vector< value_kind > row_kinds;
+   // The run table's columns after the fixed ones: the property whose cell goes
+   // there (the last one of that name), or -1; computed once per planner.
+   std::vector< std::size_t > property_of;
+   bool repeated_column = false;               // two properties go to one column: slots decide
+   std::vector< benchlog::detail::scanned_cell > cells;
+   std::vector< std::vector< std::string_view > > samples;
 
    void add_column( const std::string& name )
    {
@@ -402,6 +410,14 @@ struct writer::impl {
          const auto it = index.find( run_column_name( p.name ) );
          column_of.push_back( it == index.end() ? std::size_t( -1 ) : it->second );
          kind_of.push_back( kind_of_type( p.type ) );
+      }
+      property_of.assign( columns.size(), std::size_t( -1 ) );
+      repeated_column = false;
+      for( std::size_t k = 0; k < column_of.size(); ++k ) {
+         if( column_of[ k ] < columns.size() ) {
+            repeated_column = repeated_column || property_of[ column_of[ k ] ] != std::size_t( -1 );
+            property_of[ column_of[ k ] ] = k;
+         }
       }
    }
 
@@ -535,30 +551,68 @@ void writer::on_planner_begin( const planner_header& header )
 
 void writer::on_run( const run_view& row )
 {
+   using benchlog::detail::number_class;
    if( m->which != table::runs ) {
       return;
    }
    auto& out = m->out;
+   auto& cells = m->cells;
+   if( row.cells != nullptr ) {
+      cells.clear();
+      for( const std::string_view c : *row.cells ) {
+         cells.push_back( benchlog::detail::classify( c ) );
+      }
+   }
+   else {
+      benchlog::detail::scan_run_row( row.line, cells );
+   }
    write_text( out, m->experiment );
    out.put( ',' );
    write_text( out, m->planner );
-   const auto& cells = *row.cells;
    const std::size_t n = m->columns.size();
-   // Cells go to their columns; a planner usually fills the columns in order.
-   auto& slots = m->row;
-   auto& kinds = m->row_kinds;
-   slots.assign( n, std::string_view() );
-   kinds.resize( n );
-   for( std::size_t k = 0; k < cells.size() && k < m->column_of.size(); ++k ) {
-      const std::size_t c = m->column_of[ k ];
-      if( c < n ) {
-         slots[ c ] = cells[ k ];
-         kinds[ c ] = m->kind_of[ k ];
+   const std::size_t used = std::min( cells.size(), m->column_of.size() );
+   if( m->repeated_column ) {
+      // Cells go to their columns in order, a later one of the same name winning.
+      auto& slots = m->row;
+      auto& kinds = m->row_kinds;
+      slots.assign( n, std::string_view() );
+      kinds.resize( n );
+      for( std::size_t k = 0; k < used; ++k ) {
+         const std::size_t c = m->column_of[ k ];
+         if( c < n ) {
+            slots[ c ] = cells[ k ].text();
+            kinds[ c ] = m->kind_of[ k ];
+         }
       }
+      for( std::size_t c = m->fixed; c < n; ++c ) {
+         out.put( ',' );
+         write_field( out, slots[ c ], kinds[ c ], m->form );
+      }
+      out.put( '\n' );
+      return;
    }
    for( std::size_t c = m->fixed; c < n; ++c ) {
       out.put( ',' );
-      write_field( out, slots[ c ], kinds[ c ], m->form );
+      const std::size_t k = m->property_of[ c ];
+      if( k >= used ) {
+         continue;   // no such property, or a short row: an empty field
+      }
+      const std::string_view text = cells[ k ].text();
+      const value_kind kind = m->kind_of[ k ];
+      const number_class shape = cells[ k ].kind;
+      // The numbers write_field copies as they are, without scanning them again.
+      if( kind == value_kind::real && shape != number_class::other ) {
+         out.put( text );
+         if( shape == number_class::integer ) {
+            out.put( ".0" );
+         }
+         continue;
+      }
+      if( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) {
+         out.put( text );
+         continue;
+      }
+      write_field( out, text, kind, m->form );
    }
    out.put( '\n' );
 }
@@ -578,7 +632,10 @@ void writer::on_progress_run( const progress_run_view& row )
    auto& out = m->out;
    const std::string run = std::to_string( row.index );
    const std::size_t n = m->columns.size();
-   for( const auto& sample : *row.samples ) {
+   if( row.samples == nullptr ) {
+      benchlog::detail::scan_progress_row( row.line, m->samples );
+   }
+   for( const auto& sample : row.samples != nullptr ? *row.samples : m->samples ) {
       write_text( out, m->experiment );
       out.put( ',' );
       write_text( out, m->planner );

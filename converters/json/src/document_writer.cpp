@@ -4,6 +4,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
 #include "benchlog/value.hpp"
 #include "encode.hpp"
@@ -100,6 +101,9 @@ struct document_writer::impl {
    // The planner being written.
    std::vector< value_kind > run_kinds;
    std::vector< std::string > run_keys;
+   std::vector< std::string > encoded_keys;   // ,"<key>": of each run property
+   std::vector< benchlog::detail::scanned_cell > cells;
+   std::vector< std::vector< std::string_view > > samples;
    planner_header header_copy;
    std::vector< std::tuple< std::size_t, std::size_t, std::string > > run_text;   // run, property, text
    std::vector< std::size_t > rows_without_separator;
@@ -347,6 +351,17 @@ void document_writer::on_planner_begin( const planner_header& header )
       m->run_kinds.push_back( kind_of_type( p.type ) );
    }
    m->run_keys = detail::run_keys( header.properties );
+   m->encoded_keys.clear();
+   for( const auto& key : m->run_keys ) {
+      std::ostringstream text;
+      {
+         output_buffer b( text, 64 );
+         b.put( ',' );
+         write_string( b, key );
+         b.put( ':' );
+      }
+      m->encoded_keys.push_back( text.str() );
+   }
    object_writer o( out );
    o.string( "name", header.name.value );
    o.key( "common_properties" );
@@ -369,32 +384,53 @@ void document_writer::on_planner_begin( const planner_header& header )
 
 void document_writer::on_run( const run_view& row )
 {
+   using benchlog::detail::number_class;
    auto& out = m->out;
    if( m->runs > 0 ) {
       out.put( ',' );
    }
-   const auto& cells = *row.cells;
-   const auto& keys = m->run_keys;
+   auto& cells = m->cells;
+   bool trailing = row.trailing_separator;
+   if( row.cells != nullptr ) {
+      cells.clear();
+      for( const std::string_view c : *row.cells ) {
+         cells.push_back( benchlog::detail::classify( c ) );
+      }
+   }
+   else {
+      trailing = benchlog::detail::scan_run_row( row.line, cells );
+   }
+   const auto& keys = m->encoded_keys;
    out.put( '{' );
    for( std::size_t k = 0; k < cells.size(); ++k ) {
-      if( k > 0 ) {
-         out.put( ',' );
-      }
+      const std::string_view text = cells[ k ].text();
       if( k < keys.size() ) {
-         write_string( out, keys[ k ] );
+         out.put( std::string_view( keys[ k ] ).substr( k == 0 ? 1 : 0 ) );
       }
       else {
          // More cells than properties (an invalid log): numbered keys keep them.
+         if( k > 0 ) {
+            out.put( ',' );
+         }
          write_string( out, "#" + std::to_string( k ) );
+         out.put( ':' );
       }
-      out.put( ':' );
       const value_kind kind = k < m->run_kinds.size() ? m->run_kinds[ k ] : value_kind::unknown;
-      if( write_cell( out, cells[ k ], kind ) ) {
-         m->run_text.emplace_back( m->runs, k, std::string( cells[ k ] ) );
+      // The numbers write_cell copies as they are, without scanning them again.
+      const number_class shape = cells[ k ].kind;
+      if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ) {
+         out.put( text );
+         if( kind == value_kind::real && cells[ k ].long_digits ) {
+            m->run_text.emplace_back( m->runs, k, std::string( text ) );
+         }
+         continue;
+      }
+      if( write_cell( out, text, kind ) ) {
+         m->run_text.emplace_back( m->runs, k, std::string( text ) );
       }
    }
    out.put( '}' );
-   if( !row.trailing_separator ) {
+   if( !trailing ) {
       m->rows_without_separator.push_back( m->runs );
    }
    ++m->runs;
@@ -422,7 +458,10 @@ void document_writer::on_progress_run( const progress_run_view& row )
       out.put( ',' );
    }
    out.put( '[' );
-   const auto& samples = *row.samples;
+   if( row.samples == nullptr ) {
+      benchlog::detail::scan_progress_row( row.line, m->samples );
+   }
+   const auto& samples = row.samples != nullptr ? *row.samples : m->samples;
    for( std::size_t s = 0; s < samples.size(); ++s ) {
       if( s > 0 ) {
          out.put( ',' );

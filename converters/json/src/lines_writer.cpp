@@ -3,6 +3,7 @@
 #include <sstream>
 #include <string>
 
+#include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
 #include "encode.hpp"
 
@@ -19,6 +20,7 @@ struct lines_writer::impl {
    std::string prefix;                  // {"experiment":"..","planner":".."
    std::vector< std::string > keys;     // ,"column":
    std::vector< value_kind > kinds;
+   std::vector< benchlog::detail::scanned_cell > cells;
 };
 
 lines_writer::lines_writer( std::ostream& out, nonfinite_form form ) : m( std::make_unique< impl >( out, form ) ) {}
@@ -62,30 +64,39 @@ void lines_writer::on_planner_begin( const planner_header& header )
    }
 }
 
-namespace {
-
-bool is_json_integer( std::string_view text )
-{
-   const auto shape = benchlog::detail::shape_of( text );
-   return shape.json && shape.integer && text != "-0" && !benchlog::detail::may_overflow( shape );
-}
-
-}  // namespace
-
 void lines_writer::on_run( const run_view& row )
 {
+   using benchlog::detail::number_class;
    auto& out = m->out;
+   auto& cells = m->cells;
+   if( row.cells != nullptr ) {
+      cells.clear();
+      for( const std::string_view c : *row.cells ) {
+         cells.push_back( benchlog::detail::classify( c ) );
+      }
+   }
+   else {
+      benchlog::detail::scan_run_row( row.line, cells );
+   }
    out.put( m->prefix );
-   const auto& cells = *row.cells;
    for( std::size_t k = 0; k < cells.size() && k < m->keys.size(); ++k ) {
       out.put( m->keys[ k ] );
-      if( m->kinds[ k ] == value_kind::real && is_json_integer( cells[ k ] ) ) {
-         // Digits only would make readers type the column as integers.
-         out.put( cells[ k ] );
-         out.put( ".0" );
+      const std::string_view text = cells[ k ].text();
+      const value_kind kind = m->kinds[ k ];
+      const number_class shape = cells[ k ].kind;
+      if( kind == value_kind::real && shape != number_class::other ) {
+         out.put( text );
+         if( shape == number_class::integer ) {
+            // Digits only would make readers type the column as integers.
+            out.put( ".0" );
+         }
          continue;
       }
-      detail::write_cell( out, cells[ k ], m->kinds[ k ], m->form );
+      if( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) {
+         out.put( text );
+         continue;
+      }
+      detail::write_cell( out, text, kind, m->form );
    }
    out.put( "}\n" );
 }

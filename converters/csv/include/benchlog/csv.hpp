@@ -39,6 +39,8 @@ public:
    // The header row alone (a table without rows); done by the first preamble otherwise.
    void write_header();
 
+   // The writer splits the rows itself (benchlog/detail/row_scan.hpp).
+   bool wants_cells() const override { return false; }
    void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;

@@ -30,6 +30,8 @@ public:
    document_writer( const document_writer& ) = delete;
    document_writer& operator=( const document_writer& ) = delete;
 
+   // The writer splits the rows itself (benchlog/detail/row_scan.hpp).
+   bool wants_cells() const override { return false; }
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;
    void on_run( const run_view& row ) override;
@@ -53,6 +55,7 @@ public:
    lines_writer( const lines_writer& ) = delete;
    lines_writer& operator=( const lines_writer& ) = delete;
 
+   bool wants_cells() const override { return false; }
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;
    void on_run( const run_view& row ) override;

@@ -11,7 +11,7 @@ namespace benchlog::detail {
 
 class output_buffer {
 public:
-   explicit output_buffer( std::ostream& out, std::size_t capacity = std::size_t( 1 ) << 16 ) : m_out( out ), m_data( capacity ) {}
+   explicit output_buffer( std::ostream& out, std::size_t capacity = std::size_t( 1 ) << 18 ) : m_out( out ), m_data( capacity ) {}
    ~output_buffer() { drain(); }
    output_buffer( const output_buffer& ) = delete;
    output_buffer& operator=( const output_buffer& ) = delete;
@@ -36,6 +36,20 @@ public:
       std::memcpy( m_data.data() + m_used, s.data(), s.size() );
       m_used += s.size();
    }
+
+   // Room for n more bytes written through cursor() and advance(): a row's
+   // worst case is reserved once, then its pieces are copied without checks.
+   void reserve( std::size_t n )
+   {
+      if( n > m_data.size() - m_used ) {
+         drain();
+         if( n > m_data.size() ) {
+            m_data.resize( n );
+         }
+      }
+   }
+   char* cursor() noexcept { return m_data.data() + m_used; }
+   void advance( char* to ) noexcept { m_used = std::size_t( to - m_data.data() ); }
 
    // Hands everything buffered to the stream.
    void drain()

@@ -1,0 +1,219 @@
+// A row's cells found and classified in one pass over its bytes, for the
+// converters: the parser does not split the rows for them (wants_cells() false),
+// since a writer that knows the separator and the number syntax at once copies
+// a number cell with a single scan. The cuts are the parser's (spec/format.md):
+// a run row "v1; v2; ...; vK; " at each "; " (an empty row has no cells), a
+// progress row "a,b,;a,b,;" at each ';', then at each ','.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "benchlog/limits.hpp"
+
+namespace benchlog::detail {
+
+// How a converter may copy a cell's text: `integer` and `decimal` follow JSON's
+// number grammar, stay below 1e309 (no reader overflows) and are not "-0".
+enum class number_class : unsigned char { other, integer, decimal };
+
+struct scanned_cell {
+   const char* data = nullptr;
+   std::uint32_t size = 0;
+   number_class kind = number_class::other;
+   bool long_digits = false;   // more than 15 significant digits: a double may not give the text back
+   std::string_view text() const noexcept { return std::string_view( data, size ); }
+};
+
+struct number_scan {
+   const char* stop = nullptr;   // where the number ends (when kind is not other)
+   number_class kind = number_class::other;
+   bool long_digits = false;
+};
+
+// The number that starts at p: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+inline number_scan scan_number( const char* p, const char* end ) noexcept
+{
+   number_scan r;
+   const auto digit = []( char c ) { return static_cast< unsigned char >( c - '0' ) < 10; };
+   const char* const start = p;
+   if( p < end && *p == '-' ) {
+      ++p;
+   }
+   const char* const int_begin = p;
+   if( p < end && *p == '0' ) {
+      ++p;
+   }
+   else if( p < end && digit( *p ) ) {
+      while( p < end && digit( *p ) ) {
+         ++p;
+      }
+   }
+   else {
+      return r;
+   }
+   const long int_digits = *int_begin == '0' ? 0 : long( p - int_begin );
+   long significant = int_digits;
+   long leading_zeros = 0;
+   bool integer = true;
+   if( p < end && *p == '.' ) {
+      const char* const fraction = ++p;
+      while( p < end && digit( *p ) ) {
+         ++p;
+      }
+      if( p == fraction ) {
+         return r;
+      }
+      integer = false;
+      if( int_digits > 0 ) {
+         significant += long( p - fraction );
+      }
+      else {
+         const char* q = fraction;
+         while( q < p && *q == '0' ) {
+            ++q;
+         }
+         leading_zeros = long( q - fraction );
+         significant = long( p - q );
+      }
+   }
+   long exponent = 0;
+   if( p < end && ( *p == 'e' || *p == 'E' ) ) {
+      ++p;
+      bool negative = false;
+      if( p < end && ( *p == '+' || *p == '-' ) ) {
+         negative = *p == '-';
+         ++p;
+      }
+      const char* const digits = p;
+      while( p < end && digit( *p ) ) {
+         if( exponent < 100000 ) {
+            exponent = exponent * 10 + ( *p - '0' );
+         }
+         ++p;
+      }
+      if( p == digits ) {
+         return r;
+      }
+      exponent = negative ? -exponent : exponent;
+      integer = false;
+   }
+   if( ( int_digits > 0 ? int_digits : -leading_zeros ) + exponent >= 309 ) {
+      return r;   // may overflow a double: the writers decide with strtod
+   }
+   if( integer && p - start == 2 && *start == '-' ) {
+      return r;   // "-0"
+   }
+   r.stop = p;
+   r.kind = integer ? number_class::integer : number_class::decimal;
+   r.long_digits = significant > 15;
+   return r;
+}
+
+inline scanned_cell scanned( const char* begin, const char* end, const number_scan& n ) noexcept
+{
+   scanned_cell c;
+   c.data = begin;
+   c.size = std::uint32_t( end - begin );
+   if( n.kind != number_class::other && n.stop == end ) {
+      c.kind = n.kind;
+      c.long_digits = n.long_digits;
+   }
+   return c;
+}
+
+inline scanned_cell classify( std::string_view text ) noexcept
+{
+   const char* const end = text.data() + text.size();
+   return scanned( text.data(), end, scan_number( text.data(), end ) );
+}
+
+// The first "; " in [p, end), or nullptr.
+inline const char* find_separator( const char* p, const char* end ) noexcept
+{
+   for( ; p + 1 < end; ++p ) {
+      if( *p == ';' && p[ 1 ] == ' ' ) {
+         return p;
+      }
+   }
+   return nullptr;
+}
+
+// The cells of a run row (at most max_cells: the rest stays in the last, as the
+// parser cuts with its default limits). Returns true when the row ended with "; ".
+inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, std::size_t max_cells = limits{}.max_properties + 1 )
+{
+   cells.clear();
+   if( row.empty() ) {
+      return true;
+   }
+   bool trailing = false;
+   if( row.size() >= 2 && row[ row.size() - 2 ] == ';' && row.back() == ' ' ) {
+      row.remove_suffix( 2 );
+      trailing = true;
+   }
+   const char* p = row.data();
+   const char* const end = p + row.size();
+   while( true ) {
+      if( cells.size() + 1 >= max_cells ) {
+         cells.push_back( classify( std::string_view( p, std::size_t( end - p ) ) ) );
+         break;
+      }
+      const number_scan n = scan_number( p, end );
+      if( n.kind != number_class::other ) {
+         if( n.stop == end ) {
+            cells.push_back( scanned( p, end, n ) );
+            break;
+         }
+         if( *n.stop == ';' && n.stop + 1 < end && n.stop[ 1 ] == ' ' ) {
+            cells.push_back( scanned( p, n.stop, n ) );
+            p = n.stop + 2;
+            continue;
+         }
+      }
+      const char* const cut = find_separator( p, end );
+      if( cut == nullptr ) {
+         cells.push_back( classify( std::string_view( p, std::size_t( end - p ) ) ) );
+         break;
+      }
+      cells.push_back( classify( std::string_view( p, std::size_t( cut - p ) ) ) );
+      p = cut + 2;
+   }
+   return trailing;
+}
+
+// The samples of a progress row, each a list of values; `samples` keeps the
+// capacity of earlier rows and is resized to this row's samples.
+inline void scan_progress_row( std::string_view row, std::vector< std::vector< std::string_view > >& samples )
+{
+   std::size_t count = 0;
+   for( std::size_t start = 0; start < row.size(); ) {
+      std::size_t semi = row.find( ';', start );
+      if( semi == std::string_view::npos ) {
+         semi = row.size();
+      }
+      std::string_view sample = row.substr( start, semi - start );
+      start = semi + 1;
+      if( count == samples.size() ) {
+         samples.emplace_back();
+      }
+      auto& values = samples[ count++ ];
+      values.clear();
+      if( !sample.empty() && sample.back() == ',' ) {
+         sample.remove_suffix( 1 );
+      }
+      for( std::size_t v = 0;; ) {
+         const std::size_t comma = sample.find( ',', v );
+         values.push_back( sample.substr( v, comma == std::string_view::npos ? std::string_view::npos : comma - v ) );
+         if( comma == std::string_view::npos ) {
+            break;
+         }
+         v = comma + 1;
+      }
+   }
+   samples.resize( count );
+}
+
+}  // namespace benchlog::detail
