@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <ostream>
+#include <sstream>
 #include <unordered_map>
 
 #include "benchlog/detail/number_text.hpp"
@@ -344,6 +345,7 @@ struct writer::impl {
    bool repeated_column = false;               // two properties go to one column: slots decide
    std::vector< benchlog::detail::scanned_cell > cells;
    std::vector< std::vector< std::string_view > > samples;
+   std::string row_prefix;                     // experiment,planner as the runs rows start
 
    void add_column( const std::string& name )
    {
@@ -535,6 +537,14 @@ void writer::on_planner_begin( const planner_header& header )
    m->planner = header.name.value;
    if( m->which == table::runs ) {
       m->map_properties( header.properties );
+      std::ostringstream prefix;
+      {
+         output_buffer b( prefix, 256 );
+         write_text( b, m->experiment );
+         b.put( ',' );
+         write_text( b, m->planner );
+      }
+      m->row_prefix = prefix.str();
    }
    else if( m->which == table::planners ) {
       m->clear_row();
@@ -566,13 +576,11 @@ void writer::on_run( const run_view& row )
    else {
       benchlog::detail::scan_run_row( row.line, cells );
    }
-   write_text( out, m->experiment );
-   out.put( ',' );
-   write_text( out, m->planner );
    const std::size_t n = m->columns.size();
    const std::size_t used = std::min( cells.size(), m->column_of.size() );
    if( m->repeated_column ) {
       // Cells go to their columns in order, a later one of the same name winning.
+      out.put( m->row_prefix );
       auto& slots = m->row;
       auto& kinds = m->row_kinds;
       slots.assign( n, std::string_view() );
@@ -591,8 +599,17 @@ void writer::on_run( const run_view& row )
       out.put( '\n' );
       return;
    }
+   // Room for what this loop copies without checks: the prefix, each cell with
+   // ",", ".0", and the line end.
+   std::size_t text_size = 0;
+   for( std::size_t k = 0; k < used; ++k ) {
+      text_size += cells[ k ].size;
+   }
+   const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1;
+   out.reserve( room );
+   char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );
    for( std::size_t c = m->fixed; c < n; ++c ) {
-      out.put( ',' );
+      *w++ = ',';
       const std::size_t k = m->property_of[ c ];
       if( k >= used ) {
          continue;   // no such property, or a short row: an empty field
@@ -600,21 +617,24 @@ void writer::on_run( const run_view& row )
       const std::string_view text = cells[ k ].text();
       const value_kind kind = m->kind_of[ k ];
       const number_class shape = cells[ k ].kind;
-      // The numbers write_field copies as they are, without scanning them again.
-      if( kind == value_kind::real && shape != number_class::other ) {
-         out.put( text );
-         if( shape == number_class::integer ) {
-            out.put( ".0" );
+      // The numbers and booleans write_field copies as they are, without scanning them again.
+      if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ||
+          ( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) ) {
+         w = benchlog::detail::copy_piece( w, text );
+         if( kind == value_kind::real && shape == number_class::integer ) {
+            w[ 0 ] = '.';
+            w[ 1 ] = '0';
+            w += 2;
          }
          continue;
       }
-      if( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) {
-         out.put( text );
-         continue;
-      }
+      out.advance( w );
       write_field( out, text, kind, m->form );
+      out.reserve( room );
+      w = out.cursor();
    }
-   out.put( '\n' );
+   *w++ = '\n';
+   out.advance( w );
 }
 
 void writer::on_progress_begin( const progress_header& header )

@@ -102,6 +102,7 @@ struct document_writer::impl {
    std::vector< value_kind > run_kinds;
    std::vector< std::string > run_keys;
    std::vector< std::string > encoded_keys;   // ,"<key>": of each run property
+   std::size_t keys_size = 0;                  // their bytes
    std::vector< benchlog::detail::scanned_cell > cells;
    std::vector< std::vector< std::string_view > > samples;
    planner_header header_copy;
@@ -352,6 +353,7 @@ void document_writer::on_planner_begin( const planner_header& header )
    }
    m->run_keys = detail::run_keys( header.properties );
    m->encoded_keys.clear();
+   m->keys_size = 0;
    for( const auto& key : m->run_keys ) {
       std::ostringstream text;
       {
@@ -361,6 +363,7 @@ void document_writer::on_planner_begin( const planner_header& header )
          b.put( ':' );
       }
       m->encoded_keys.push_back( text.str() );
+      m->keys_size += m->encoded_keys.back().size();
    }
    object_writer o( out );
    o.string( "name", header.name.value );
@@ -401,34 +404,54 @@ void document_writer::on_run( const run_view& row )
       trailing = benchlog::detail::scan_run_row( row.line, cells );
    }
    const auto& keys = m->encoded_keys;
-   out.put( '{' );
+   // Room for what the loop copies without checks: keys, cells, "false" for a 0.
+   std::size_t room = 2 + m->keys_size + 8 * cells.size();
+   for( const auto& c : cells ) {
+      room += c.size;
+   }
+   out.reserve( room );
+   char* w = out.cursor();
+   *w++ = '{';
    for( std::size_t k = 0; k < cells.size(); ++k ) {
       const std::string_view text = cells[ k ].text();
       if( k < keys.size() ) {
-         out.put( std::string_view( keys[ k ] ).substr( k == 0 ? 1 : 0 ) );
+         w = benchlog::detail::copy_piece( w, std::string_view( keys[ k ] ).substr( k == 0 ? 1 : 0 ) );
       }
       else {
          // More cells than properties (an invalid log): numbered keys keep them.
+         out.advance( w );
          if( k > 0 ) {
             out.put( ',' );
          }
          write_string( out, "#" + std::to_string( k ) );
          out.put( ':' );
+         write_cell( out, text, value_kind::unknown );
+         out.reserve( room );
+         w = out.cursor();
+         continue;
       }
-      const value_kind kind = k < m->run_kinds.size() ? m->run_kinds[ k ] : value_kind::unknown;
-      // The numbers write_cell copies as they are, without scanning them again.
+      const value_kind kind = m->run_kinds[ k ];
+      // The numbers and booleans write_cell writes without scanning them again.
       const number_class shape = cells[ k ].kind;
       if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ) {
-         out.put( text );
+         w = benchlog::detail::copy_piece( w, text );
          if( kind == value_kind::real && cells[ k ].long_digits ) {
             m->run_text.emplace_back( m->runs, k, std::string( text ) );
          }
          continue;
       }
+      if( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) {
+         w = benchlog::detail::copy_piece( w, text[ 0 ] == '1' ? std::string_view( "true" ) : std::string_view( "false" ) );
+         continue;
+      }
+      out.advance( w );
       if( write_cell( out, text, kind ) ) {
          m->run_text.emplace_back( m->runs, k, std::string( text ) );
       }
+      out.reserve( room );
+      w = out.cursor();
    }
+   out.advance( w );
    out.put( '}' );
    if( !trailing ) {
       m->rows_without_separator.push_back( m->runs );

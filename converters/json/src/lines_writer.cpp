@@ -1,4 +1,5 @@
 // JSON Lines: one object per run (spec/json.md, "JSON Lines").
+#include <algorithm>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -19,6 +20,7 @@ struct lines_writer::impl {
    std::string experiment;
    std::string prefix;                  // {"experiment":"..","planner":".."
    std::vector< std::string > keys;     // ,"column":
+   std::size_t keys_size = 0;           // their bytes
    std::vector< value_kind > kinds;
    std::vector< benchlog::detail::scanned_cell > cells;
 };
@@ -44,6 +46,7 @@ void lines_writer::on_planner_begin( const planner_header& header )
    }
    m->prefix = text.str();
    m->keys.clear();
+   m->keys_size = 0;
    m->kinds.clear();
    // Column names; one listed twice becomes "<column> (2)" as in the document.
    std::vector< property_decl > columns = header.properties;
@@ -60,6 +63,7 @@ void lines_writer::on_planner_begin( const planner_header& header )
          b.put( ':' );
       }
       m->keys.push_back( key.str() );
+      m->keys_size += m->keys.back().size();
       m->kinds.push_back( kind_of_type( columns[ k ].type ) );
    }
 }
@@ -78,27 +82,41 @@ void lines_writer::on_run( const run_view& row )
    else {
       benchlog::detail::scan_run_row( row.line, cells );
    }
-   out.put( m->prefix );
-   for( std::size_t k = 0; k < cells.size() && k < m->keys.size(); ++k ) {
-      out.put( m->keys[ k ] );
+   const std::size_t n = std::min( cells.size(), m->keys.size() );
+   // Room for what the loop copies without checks: prefix, keys, cells and ".0".
+   std::size_t room = m->prefix.size() + m->keys_size + 3 * n + 2;
+   for( std::size_t k = 0; k < n; ++k ) {
+      room += cells[ k ].size;
+   }
+   out.reserve( room );
+   char* w = benchlog::detail::copy_piece( out.cursor(), m->prefix );
+   for( std::size_t k = 0; k < n; ++k ) {
+      w = benchlog::detail::copy_piece( w, m->keys[ k ] );
       const std::string_view text = cells[ k ].text();
       const value_kind kind = m->kinds[ k ];
       const number_class shape = cells[ k ].kind;
-      if( kind == value_kind::real && shape != number_class::other ) {
-         out.put( text );
-         if( shape == number_class::integer ) {
+      if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ) {
+         w = benchlog::detail::copy_piece( w, text );
+         if( kind == value_kind::real && shape == number_class::integer ) {
             // Digits only would make readers type the column as integers.
-            out.put( ".0" );
+            w[ 0 ] = '.';
+            w[ 1 ] = '0';
+            w += 2;
          }
          continue;
       }
-      if( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) {
-         out.put( text );
+      if( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) {
+         w = benchlog::detail::copy_piece( w, text[ 0 ] == '1' ? std::string_view( "true" ) : std::string_view( "false" ) );
          continue;
       }
+      out.advance( w );
       detail::write_cell( out, text, kind, m->form );
+      out.reserve( room );
+      w = out.cursor();
    }
-   out.put( "}\n" );
+   w[ 0 ] = '}';
+   w[ 1 ] = '\n';
+   out.advance( w + 2 );
 }
 
 void lines_writer::on_end( const layout& /*lines*/ )

@@ -2,12 +2,48 @@
 // which an ostream handles one virtual call at a time.
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 #include <ostream>
 #include <string_view>
 #include <vector>
 
 namespace benchlog::detail {
+
+// Copies a short piece (a cell, a key) without a call: two overlapping moves.
+inline char* copy_piece( char* to, const char* from, std::size_t n ) noexcept
+{
+   if( n >= 8 && n <= 16 ) {
+      std::uint64_t a;
+      std::uint64_t b;
+      std::memcpy( &a, from, 8 );
+      std::memcpy( &b, from + n - 8, 8 );
+      std::memcpy( to, &a, 8 );
+      std::memcpy( to + n - 8, &b, 8 );
+   }
+   else if( n >= 4 && n < 8 ) {
+      std::uint32_t a;
+      std::uint32_t b;
+      std::memcpy( &a, from, 4 );
+      std::memcpy( &b, from + n - 4, 4 );
+      std::memcpy( to, &a, 4 );
+      std::memcpy( to + n - 4, &b, 4 );
+   }
+   else if( n > 0 && n < 4 ) {
+      to[ 0 ] = from[ 0 ];
+      to[ n / 2 ] = from[ n / 2 ];
+      to[ n - 1 ] = from[ n - 1 ];
+   }
+   else if( n > 16 ) {
+      std::memcpy( to, from, n );
+   }
+   return to + n;
+}
+
+inline char* copy_piece( char* to, std::string_view s ) noexcept
+{
+   return copy_piece( to, s.data(), s.size() );
+}
 
 class output_buffer {
 public:

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
@@ -33,53 +34,65 @@ struct number_scan {
    bool long_digits = false;
 };
 
+// The end of the run of digits at p: eight bytes at a time while they are in
+// [p, end) (a byte is a digit when its high nibble is 3 and adding 6 keeps it so).
+inline const char* skip_digits( const char* p, const char* end ) noexcept
+{
+   constexpr std::uint64_t high = 0xF0F0F0F0F0F0F0F0u;
+   constexpr std::uint64_t threes = 0x3030303030303030u;
+   constexpr std::uint64_t sixes = 0x0606060606060606u;
+   while( end - p >= 8 ) {
+      std::uint64_t x;
+      std::memcpy( &x, p, 8 );
+      // Little-endian: the lowest set bit is the first byte that is not a digit.
+      // (A carry of +6 only reaches bytes after a non-digit.)
+      const std::uint64_t other = ( ( x & high ) ^ threes ) | ( ( ( x + sixes ) & high ) ^ threes );
+      if( other != 0 ) {
+         return p + ( __builtin_ctzll( other ) >> 3 );
+      }
+      p += 8;
+   }
+   while( p < end && static_cast< unsigned char >( *p - '0' ) < 10 ) {
+      ++p;
+   }
+   return p;
+}
+
 // The number that starts at p: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
 inline number_scan scan_number( const char* p, const char* end ) noexcept
 {
    number_scan r;
-   const auto digit = []( char c ) { return static_cast< unsigned char >( c - '0' ) < 10; };
    const char* const start = p;
    if( p < end && *p == '-' ) {
       ++p;
    }
+   if( p == end ) {
+      return r;
+   }
    const char* const int_begin = p;
-   if( p < end && *p == '0' ) {
+   if( *p == '0' ) {
       ++p;
    }
-   else if( p < end && digit( *p ) ) {
-      while( p < end && digit( *p ) ) {
-         ++p;
-      }
+   else if( static_cast< unsigned char >( *p - '0' ) < 10 ) {
+      p = skip_digits( p + 1, end );
    }
    else {
       return r;
    }
    const long int_digits = *int_begin == '0' ? 0 : long( p - int_begin );
-   long significant = int_digits;
-   long leading_zeros = 0;
-   bool integer = true;
+   long fraction_digits = 0;
+   const char* fraction = p;
    if( p < end && *p == '.' ) {
-      const char* const fraction = ++p;
-      while( p < end && digit( *p ) ) {
-         ++p;
-      }
+      fraction = ++p;
+      p = skip_digits( p, end );
       if( p == fraction ) {
          return r;
       }
-      integer = false;
-      if( int_digits > 0 ) {
-         significant += long( p - fraction );
-      }
-      else {
-         const char* q = fraction;
-         while( q < p && *q == '0' ) {
-            ++q;
-         }
-         leading_zeros = long( q - fraction );
-         significant = long( p - q );
-      }
+      fraction_digits = long( p - fraction );
    }
+   bool integer = fraction_digits == 0;
    long exponent = 0;
+   bool has_exponent = false;
    if( p < end && ( *p == 'e' || *p == 'E' ) ) {
       ++p;
       bool negative = false;
@@ -88,7 +101,7 @@ inline number_scan scan_number( const char* p, const char* end ) noexcept
          ++p;
       }
       const char* const digits = p;
-      while( p < end && digit( *p ) ) {
+      while( p < end && static_cast< unsigned char >( *p - '0' ) < 10 ) {
          if( exponent < 100000 ) {
             exponent = exponent * 10 + ( *p - '0' );
          }
@@ -99,11 +112,24 @@ inline number_scan scan_number( const char* p, const char* end ) noexcept
       }
       exponent = negative ? -exponent : exponent;
       integer = false;
+      has_exponent = true;
    }
-   if( ( int_digits > 0 ? int_digits : -leading_zeros ) + exponent >= 309 ) {
-      return r;   // may overflow a double: the writers decide with strtod
+   long significant = int_digits + fraction_digits;
+   if( int_digits == 0 && ( has_exponent || fraction_digits > 15 ) ) {
+      // 0.000123: the zeros after the point are neither significant nor magnitude.
+      long zeros = 0;
+      while( zeros < fraction_digits && fraction[ zeros ] == '0' ) {
+         ++zeros;
+      }
+      significant = fraction_digits - zeros;
+      if( exponent - zeros >= 309 ) {
+         return r;   // may overflow a double: the writers decide with strtod
+      }
    }
-   if( integer && p - start == 2 && *start == '-' ) {
+   else if( ( int_digits > 0 ? int_digits : 0 ) + exponent >= 309 ) {
+      return r;
+   }
+   if( integer && p - start == 2 && *start == '-' && start[ 1 ] == '0' ) {
       return r;   // "-0"
    }
    r.stop = p;
