@@ -1,0 +1,118 @@
+// The converters' own row scan (benchlog/detail/row_scan.hpp) against the
+// parser's split (libformat/src/text.hpp) and the one-cell number_shape rules
+// the writers applied before: random rows of separator, number and other bytes.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "benchlog/detail/number_text.hpp"
+#include "benchlog/detail/row_scan.hpp"
+#include "text.hpp"
+
+namespace {
+
+using benchlog::detail::number_class;
+
+// What the writers decided from shape_of: copy as an integer, as a decimal, or look closer.
+number_class expected_class( std::string_view text )
+{
+   const auto shape = benchlog::detail::shape_of( text );
+   if( !shape.json || benchlog::detail::may_overflow( shape ) ) {
+      return number_class::other;
+   }
+   if( shape.integer ) {
+      return text == "-0" ? number_class::other : number_class::integer;
+   }
+   return number_class::decimal;
+}
+
+std::string random_text( std::mt19937& rng, std::size_t max_size )
+{
+   static const std::string alphabet = "0000111223456789--..eE+;; ; ,,x\t";
+   std::uniform_int_distribution< std::size_t > size( 0, max_size );
+   std::uniform_int_distribution< std::size_t > pick( 0, alphabet.size() - 1 );
+   std::string s( size( rng ), ' ' );
+   for( char& c : s ) {
+      c = alphabet[ pick( rng ) ];
+   }
+   return s;
+}
+
+// Cells as OMPL writes them, now and then one that is not a plain number.
+std::string random_row( std::mt19937& rng )
+{
+   static const char* const cells[] = { "0", "1", "-1", "-0", "10.3398", "0.000105363", "5.8779e-05", "1e308", "1e309", "0.1e310", "123456789012345678", "0.1234567890123456", "00", "1.", ".5", "nan", "inf", "", "a; b", "1;2" };
+   std::uniform_int_distribution< std::size_t > count( 0, 8 );
+   std::uniform_int_distribution< std::size_t > pick( 0, std::size( cells ) - 1 );
+   std::uniform_int_distribution< int > coin( 0, 9 );
+   std::string row;
+   for( std::size_t k = count( rng ); k > 0; --k ) {
+      row += coin( rng ) == 0 ? random_text( rng, 6 ) : std::string( cells[ pick( rng ) ] );
+      row += "; ";
+   }
+   if( coin( rng ) < 2 && row.size() >= 2 ) {
+      row.resize( row.size() - 2 );   // no separator after the last cell
+   }
+   return row;
+}
+
+void expect_same_split( const std::string& row )
+{
+   std::vector< std::string_view > cut;
+   const bool trailing = benchlog::detail::split_run_row( row, cut );
+   std::vector< benchlog::detail::scanned_cell > scanned;
+   EXPECT_EQ( benchlog::detail::scan_run_row( row, scanned ), trailing ) << '"' << row << '"';
+   ASSERT_EQ( scanned.size(), cut.size() ) << '"' << row << '"';
+   for( std::size_t k = 0; k < cut.size(); ++k ) {
+      EXPECT_EQ( scanned[ k ].text(), cut[ k ] ) << '"' << row << "\" cell " << k;
+      EXPECT_EQ( int( scanned[ k ].kind ), int( expected_class( cut[ k ] ) ) ) << '"' << cut[ k ] << '"';
+      if( scanned[ k ].kind != number_class::other ) {
+         EXPECT_EQ( scanned[ k ].long_digits, benchlog::detail::shape_of( cut[ k ] ).significant > 15 ) << '"' << cut[ k ] << '"';
+      }
+   }
+}
+
+}  // namespace
+
+TEST( RowScan, CellsAndClassesAsTheParserAndShapeOf )
+{
+   for( const char* row : { "", "; ", "; ; ", "a; ; ", "1; 2; 3; ", "1; 2; 3", "1;2; ", ";;  ", "-0; 0; -5; ", "0.000000000000000000123; 12345678901234567; " } ) {
+      expect_same_split( row );
+   }
+   std::mt19937 rng( 16 );
+   for( int k = 0; k < 20000; ++k ) {
+      expect_same_split( random_row( rng ) );
+      expect_same_split( random_text( rng, 40 ) );
+   }
+}
+
+TEST( RowScan, NumberClassOfOneCell )
+{
+   std::mt19937 rng( 61 );
+   for( int k = 0; k < 100000; ++k ) {
+      const std::string text = random_text( rng, 24 );
+      const auto cell = benchlog::detail::classify( text );
+      ASSERT_EQ( int( cell.kind ), int( expected_class( text ) ) ) << '"' << text << '"';
+   }
+   // Long digit runs (eight at a time) and the overflow edge.
+   for( const char* text : { "12345678", "123456789012345678901234", "-0.00000000000000001234567890123456", "1e308", "9e308", "10e307", "0.001e311", "1" } ) {
+      const auto cell = benchlog::detail::classify( text );
+      EXPECT_EQ( int( cell.kind ), int( expected_class( text ) ) ) << text;
+      EXPECT_EQ( cell.long_digits, cell.kind != number_class::other && benchlog::detail::shape_of( text ).significant > 15 ) << text;
+   }
+}
+
+TEST( RowScan, ProgressSamplesAsTheParser )
+{
+   std::mt19937 rng( 7 );
+   std::vector< std::vector< std::string_view > > expected;
+   std::vector< std::vector< std::string_view > > scanned;
+   for( int k = 0; k < 20000; ++k ) {
+      const std::string row = random_text( rng, 40 );
+      expected.resize( benchlog::detail::split_progress_row( row, expected ) );
+      benchlog::detail::scan_progress_row( row, scanned );
+      ASSERT_EQ( scanned, expected ) << '"' << row << '"';
+   }
+}
