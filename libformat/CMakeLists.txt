@@ -7,6 +7,7 @@ add_library(benchlog_format
   src/input_files.cpp
   src/document.cpp
   src/parser.cpp
+  src/parser_input.cpp
   src/validator.cpp
   src/validator_headers.cpp
   src/validator_rows.cpp
