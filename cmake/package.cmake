@@ -25,7 +25,8 @@ if(BENCHLOG_PYTHON)
   set(depends "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${next_minor})")
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, python3-pandas")
 endif()
-# find_package(benchlog) needs SQLite (cmake/benchlogConfig.cmake.in).
+# find_package(benchlog) needs libsqlite3-dev for the database libraries only
+# (cmake/benchlogConfig.cmake.in).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${depends}")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libsqlite3-dev, cmake")
 include(CPack)
