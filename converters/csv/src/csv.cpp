@@ -337,6 +337,7 @@ struct writer::impl {
    std::size_t fixed = 0;                      // leading columns that are not properties
    std::vector< std::size_t > column_of;       // property k -> column
    std::vector< value_kind > kind_of;          // property k -> its kind
+   std::vector< unsigned > copied_of;          // property k -> the number classes copied as they are
    std::vector< std::string_view > row;        // cells by column
    std::vector< value_kind > row_kinds;
    // The run table's columns after the fixed ones: the property whose cell goes
@@ -408,10 +409,12 @@ struct writer::impl {
    {
       column_of.clear();
       kind_of.clear();
+      copied_of.clear();
       for( const auto& p : properties ) {
          const auto it = index.find( run_column_name( p.name ) );
          column_of.push_back( it == index.end() ? std::size_t( -1 ) : it->second );
          kind_of.push_back( kind_of_type( p.type ) );
+         copied_of.push_back( benchlog::detail::copied_classes( kind_of.back() ) );
       }
       property_of.assign( columns.size(), std::size_t( -1 ) );
       repeated_column = false;
@@ -618,8 +621,7 @@ void writer::on_run( const run_view& row )
       const value_kind kind = m->kind_of[ k ];
       const number_class shape = cells[ k ].kind;
       // The numbers and booleans write_field copies as they are, without scanning them again.
-      if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ||
-          ( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) ) {
+      if( benchlog::detail::copied( m->copied_of[ k ], shape ) || ( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) ) {
          w = benchlog::detail::copy_piece( w, text );
          if( kind == value_kind::real && shape == number_class::integer ) {
             w[ 0 ] = '.';

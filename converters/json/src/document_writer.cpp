@@ -100,6 +100,7 @@ struct document_writer::impl {
 
    // The planner being written.
    std::vector< value_kind > run_kinds;
+   std::vector< unsigned > run_copied;   // the number classes each property copies as they are
    std::vector< std::string > run_keys;
    std::vector< std::string > encoded_keys;   // ,"<key>": of each run property
    std::size_t keys_size = 0;                  // their bytes
@@ -348,8 +349,10 @@ void document_writer::on_planner_begin( const planner_header& header )
    m->in_progress = false;
    m->rows_without_separator.clear();
    m->run_kinds.clear();
+   m->run_copied.clear();
    for( const auto& p : header.properties ) {
       m->run_kinds.push_back( kind_of_type( p.type ) );
+      m->run_copied.push_back( benchlog::detail::copied_classes( m->run_kinds.back() ) );
    }
    m->run_keys = detail::run_keys( header.properties );
    m->encoded_keys.clear();
@@ -433,7 +436,7 @@ void document_writer::on_run( const run_view& row )
       const value_kind kind = m->run_kinds[ k ];
       // The numbers and booleans write_cell writes without scanning them again.
       const number_class shape = cells[ k ].kind;
-      if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ) {
+      if( benchlog::detail::copied( m->run_copied[ k ], shape ) ) {
          w = benchlog::detail::copy_piece( w, text );
          if( kind == value_kind::real && cells[ k ].long_digits ) {
             m->run_text.emplace_back( m->runs, k, std::string( text ) );

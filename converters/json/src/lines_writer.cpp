@@ -22,6 +22,7 @@ struct lines_writer::impl {
    std::vector< std::string > keys;     // ,"column":
    std::size_t keys_size = 0;           // their bytes
    std::vector< value_kind > kinds;
+   std::vector< unsigned > copied;      // the number classes each column copies as they are
    std::vector< benchlog::detail::scanned_cell > cells;
 };
 
@@ -48,6 +49,7 @@ void lines_writer::on_planner_begin( const planner_header& header )
    m->keys.clear();
    m->keys_size = 0;
    m->kinds.clear();
+   m->copied.clear();
    // Column names; one listed twice becomes "<column> (2)" as in the document.
    std::vector< property_decl > columns = header.properties;
    for( auto& c : columns ) {
@@ -65,6 +67,7 @@ void lines_writer::on_planner_begin( const planner_header& header )
       m->keys.push_back( key.str() );
       m->keys_size += m->keys.back().size();
       m->kinds.push_back( kind_of_type( columns[ k ].type ) );
+      m->copied.push_back( benchlog::detail::copied_classes( m->kinds.back() ) );
    }
 }
 
@@ -95,7 +98,7 @@ void lines_writer::on_run( const run_view& row )
       const std::string_view text = cells[ k ].text();
       const value_kind kind = m->kinds[ k ];
       const number_class shape = cells[ k ].kind;
-      if( ( kind == value_kind::real && shape != number_class::other ) || ( ( kind == value_kind::integer || kind == value_kind::enum_index ) && shape == number_class::integer ) ) {
+      if( benchlog::detail::copied( m->copied[ k ], shape ) ) {
          w = benchlog::detail::copy_piece( w, text );
          if( kind == value_kind::real && shape == number_class::integer ) {
             // Digits only would make readers type the column as integers.

@@ -13,6 +13,14 @@
 #include <vector>
 
 #include "benchlog/limits.hpp"
+#include "benchlog/value.hpp"
+
+// Inlined into the row loop: a call per cell cost a fifth of the scan.
+#if defined( __GNUC__ )
+#define BENCHLOG_ROW_SCAN_INLINE inline __attribute__( ( always_inline ) )
+#else
+#define BENCHLOG_ROW_SCAN_INLINE inline
+#endif
 
 namespace benchlog::detail {
 
@@ -28,6 +36,20 @@ struct scanned_cell {
    std::string_view text() const noexcept { return std::string_view( data, size ); }
 };
 
+// The classes a column of this kind copies as they are, as bits 1 << class:
+// a REAL any number, an INTEGER or ENUM index the integers.
+constexpr unsigned copied_classes( value_kind kind ) noexcept
+{
+   return kind == value_kind::real ? ( 1u << unsigned( number_class::integer ) ) | ( 1u << unsigned( number_class::decimal ) )
+        : kind == value_kind::integer || kind == value_kind::enum_index ? 1u << unsigned( number_class::integer )
+                                                                          : 0u;
+}
+
+inline bool copied( unsigned classes, number_class c ) noexcept
+{
+   return ( classes >> unsigned( c ) ) & 1u;
+}
+
 struct number_scan {
    const char* stop = nullptr;   // where the number ends (when kind is not other)
    number_class kind = number_class::other;
@@ -36,7 +58,7 @@ struct number_scan {
 
 // The end of the run of digits at p: eight bytes at a time while they are in
 // [p, end) (a byte is a digit when its high nibble is 3 and adding 6 keeps it so).
-inline const char* skip_digits( const char* p, const char* end ) noexcept
+BENCHLOG_ROW_SCAN_INLINE const char* skip_digits( const char* p, const char* end ) noexcept
 {
    constexpr std::uint64_t high = 0xF0F0F0F0F0F0F0F0u;
    constexpr std::uint64_t threes = 0x3030303030303030u;
@@ -59,7 +81,7 @@ inline const char* skip_digits( const char* p, const char* end ) noexcept
 }
 
 // The number that starts at p: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
-inline number_scan scan_number( const char* p, const char* end ) noexcept
+BENCHLOG_ROW_SCAN_INLINE number_scan scan_number( const char* p, const char* end ) noexcept
 {
    number_scan r;
    const char* const start = p;
