@@ -498,6 +498,15 @@ void document_writer::on_progress_run( const progress_run_view& row )
             out.put( ',' );
          }
          const value_kind kind = v < m->progress_kinds.size() ? m->progress_kinds[ v ] : value_kind::unknown;
+         // A number write_cell would copy as it is, without its second scan.
+         const auto cell = benchlog::detail::classify( samples[ s ][ v ] );
+         if( benchlog::detail::copied( benchlog::detail::copied_classes( kind ), cell.kind ) ) {
+            out.put( cell.text() );
+            if( kind == value_kind::real && cell.long_digits ) {
+               m->progress_text.emplace_back( m->progress_runs, s, v, std::string( cell.text() ) );
+            }
+            continue;
+         }
          if( write_cell( out, samples[ s ][ v ], kind ) ) {
             m->progress_text.emplace_back( m->progress_runs, s, v, std::string( samples[ s ][ v ] ) );
          }
