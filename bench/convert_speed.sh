@@ -2,7 +2,9 @@
 # Usage: bench/convert_speed.sh [BUILD_DIR]     (default: build)
 #   `benchlog convert LOG --to csv|jsonl|json -o FILE` of the 20 MB, 100,000-run
 #   log of validate_benchmark --write-log (parse, validate and convert in one
-#   pass), best of 3 each. Prints MB/s of input by wall-clock and by CPU time
+#   pass), best of 3 each. The previous output is removed before each run: renaming
+#   over a 76 MB file costs ~5 ms of system time to free its pages, which is the
+#   old file's cost, not the conversion's. Prints MB/s of input by wall-clock and by CPU time
 #   (user + system; the target of issue 16 is 500 MB/s of CPU time) and ends with
 #   TABLE|job|benchlog|-|- lines for bench/run_all.sh (no other tool converts
 #   these logs).
@@ -37,6 +39,7 @@ table=()
 for to in csv jsonl json; do
   best_wall="" best_cpu=""
   for _ in 1 2 3; do
+    rm -f "$work/converted.$to"
     run "$benchlog" convert "$log" --to "$to" -o "$work/converted.$to"
     if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
     if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
