@@ -570,10 +570,13 @@ void writer::on_run( const run_view& row )
    }
    auto& out = m->out;
    auto& cells = m->cells;
+   std::size_t text_size = row.line.size();   // the cells' bytes at most
    if( row.cells != nullptr ) {
       cells.clear();
+      text_size = 0;
       for( const std::string_view c : *row.cells ) {
          cells.push_back( benchlog::detail::classify( c ) );
+         text_size += c.size();
       }
    }
    else {
@@ -604,10 +607,6 @@ void writer::on_run( const run_view& row )
    }
    // Room for what this loop copies without checks: the prefix, each cell with
    // ",", ".0", and the line end.
-   std::size_t text_size = 0;
-   for( std::size_t k = 0; k < used; ++k ) {
-      text_size += cells[ k ].size;
-   }
    const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1;
    out.reserve( room );
    char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );

@@ -397,10 +397,13 @@ void document_writer::on_run( const run_view& row )
    }
    auto& cells = m->cells;
    bool trailing = row.trailing_separator;
+   std::size_t text_size = row.line.size();   // the cells' bytes at most
    if( row.cells != nullptr ) {
       cells.clear();
+      text_size = 0;
       for( const std::string_view c : *row.cells ) {
          cells.push_back( benchlog::detail::classify( c ) );
+         text_size += c.size();
       }
    }
    else {
@@ -408,10 +411,7 @@ void document_writer::on_run( const run_view& row )
    }
    const auto& keys = m->encoded_keys;
    // Room for what the loop copies without checks: keys, cells, "false" for a 0.
-   std::size_t room = 2 + m->keys_size + 8 * cells.size();
-   for( const auto& c : cells ) {
-      room += c.size;
-   }
+   const std::size_t room = 2 + m->keys_size + 8 * cells.size() + text_size;
    out.reserve( room );
    char* w = out.cursor();
    *w++ = '{';

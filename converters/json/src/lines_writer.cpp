@@ -76,10 +76,13 @@ void lines_writer::on_run( const run_view& row )
    using benchlog::detail::number_class;
    auto& out = m->out;
    auto& cells = m->cells;
+   std::size_t text_size = row.line.size();   // the cells' bytes at most
    if( row.cells != nullptr ) {
       cells.clear();
+      text_size = 0;
       for( const std::string_view c : *row.cells ) {
          cells.push_back( benchlog::detail::classify( c ) );
+         text_size += c.size();
       }
    }
    else {
@@ -87,10 +90,7 @@ void lines_writer::on_run( const run_view& row )
    }
    const std::size_t n = std::min( cells.size(), m->keys.size() );
    // Room for what the loop copies without checks: prefix, keys, cells and ".0".
-   std::size_t room = m->prefix.size() + m->keys_size + 3 * n + 2;
-   for( std::size_t k = 0; k < n; ++k ) {
-      room += cells[ k ].size;
-   }
+   const std::size_t room = m->prefix.size() + m->keys_size + 3 * n + 2 + text_size;
    out.reserve( room );
    char* w = benchlog::detail::copy_piece( out.cursor(), m->prefix );
    for( std::size_t k = 0; k < n; ++k ) {

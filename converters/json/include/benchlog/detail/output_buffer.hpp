@@ -13,7 +13,15 @@ namespace benchlog::detail {
 // Copies a short piece (a cell, a key) without a call: two overlapping moves.
 inline char* copy_piece( char* to, const char* from, std::size_t n ) noexcept
 {
-   if( n >= 8 && n <= 16 ) {
+   if( n > 16 && n <= 32 ) {
+      char a[ 16 ];
+      char b[ 16 ];
+      std::memcpy( a, from, 16 );
+      std::memcpy( b, from + n - 16, 16 );
+      std::memcpy( to, a, 16 );
+      std::memcpy( to + n - 16, b, 16 );
+   }
+   else if( n >= 8 && n <= 16 ) {
       std::uint64_t a;
       std::uint64_t b;
       std::memcpy( &a, from, 8 );
@@ -34,7 +42,7 @@ inline char* copy_piece( char* to, const char* from, std::size_t n ) noexcept
       to[ n / 2 ] = from[ n / 2 ];
       to[ n - 1 ] = from[ n - 1 ];
    }
-   else if( n > 16 ) {
+   else if( n > 32 ) {
       std::memcpy( to, from, n );
    }
    return to + n;
