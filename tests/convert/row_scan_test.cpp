@@ -109,10 +109,20 @@ TEST( RowScan, ProgressSamplesAsTheParser )
    std::mt19937 rng( 7 );
    std::vector< std::vector< std::string_view > > expected;
    std::vector< std::vector< std::string_view > > scanned;
-   for( int k = 0; k < 20000; ++k ) {
-      const std::string row = random_text( rng, 40 );
+   std::vector< std::vector< benchlog::detail::scanned_cell > > cells;
+   for( int k = 0; k < 40000; ++k ) {
+      const std::string row = k % 2 == 0 ? random_text( rng, 40 ) : random_row( rng );
       expected.resize( benchlog::detail::split_progress_row( row, expected ) );
       benchlog::detail::scan_progress_row( row, scanned );
       ASSERT_EQ( scanned, expected ) << '"' << row << '"';
+      benchlog::detail::scan_progress_cells( row, cells );
+      ASSERT_EQ( cells.size(), expected.size() ) << '"' << row << '"';
+      for( std::size_t s = 0; s < cells.size(); ++s ) {
+         ASSERT_EQ( cells[ s ].size(), expected[ s ].size() ) << '"' << row << "\" sample " << s;
+         for( std::size_t v = 0; v < cells[ s ].size(); ++v ) {
+            EXPECT_EQ( cells[ s ][ v ].text(), expected[ s ][ v ] ) << '"' << row << '"';
+            EXPECT_EQ( int( cells[ s ][ v ].kind ), int( expected_class( expected[ s ][ v ] ) ) ) << '"' << expected[ s ][ v ] << '"';
+         }
+      }
    }
 }

@@ -105,7 +105,7 @@ struct document_writer::impl {
    std::vector< std::string > encoded_keys;   // ,"<key>": of each run property
    std::size_t keys_size = 0;                  // their bytes
    std::vector< benchlog::detail::scanned_cell > cells;
-   std::vector< std::vector< std::string_view > > samples;
+   std::vector< std::vector< benchlog::detail::scanned_cell > > samples;
    planner_header header_copy;
    std::vector< std::tuple< std::size_t, std::size_t, std::string > > run_text;   // run, property, text
    std::vector< std::size_t > rows_without_separator;
@@ -484,10 +484,19 @@ void document_writer::on_progress_run( const progress_run_view& row )
       out.put( ',' );
    }
    out.put( '[' );
+   auto& samples = m->samples;
    if( row.samples == nullptr ) {
-      benchlog::detail::scan_progress_row( row.line, m->samples );
+      benchlog::detail::scan_progress_cells( row.line, samples );
    }
-   const auto& samples = row.samples != nullptr ? *row.samples : m->samples;
+   else {
+      samples.resize( row.samples->size() );
+      for( std::size_t s = 0; s < samples.size(); ++s ) {
+         samples[ s ].clear();
+         for( const std::string_view v : ( *row.samples )[ s ] ) {
+            samples[ s ].push_back( benchlog::detail::classify( v ) );
+         }
+      }
+   }
    for( std::size_t s = 0; s < samples.size(); ++s ) {
       if( s > 0 ) {
          out.put( ',' );
@@ -499,7 +508,7 @@ void document_writer::on_progress_run( const progress_run_view& row )
          }
          const value_kind kind = v < m->progress_kinds.size() ? m->progress_kinds[ v ] : value_kind::unknown;
          // A number write_cell would copy as it is, without its second scan.
-         const auto cell = benchlog::detail::classify( samples[ s ][ v ] );
+         const auto& cell = samples[ s ][ v ];
          if( benchlog::detail::copied( benchlog::detail::copied_classes( kind ), cell.kind ) ) {
             out.put( cell.text() );
             if( kind == value_kind::real && cell.long_digits ) {
@@ -507,8 +516,8 @@ void document_writer::on_progress_run( const progress_run_view& row )
             }
             continue;
          }
-         if( write_cell( out, samples[ s ][ v ], kind ) ) {
-            m->progress_text.emplace_back( m->progress_runs, s, v, std::string( samples[ s ][ v ] ) );
+         if( write_cell( out, cell.text(), kind ) ) {
+            m->progress_text.emplace_back( m->progress_runs, s, v, std::string( cell.text() ) );
          }
       }
       out.put( ']' );

@@ -264,4 +264,42 @@ inline void scan_progress_row( std::string_view row, std::vector< std::vector< s
    samples.resize( count );
 }
 
+// The same samples with each value classified in the one pass: a number's scan
+// stops at the ',' or ';' after it, so only the other values are looked at twice.
+inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples )
+{
+   std::size_t count = 0;
+   const char* p = row.data();
+   const char* const end = p + row.size();
+   while( p < end ) {
+      if( count == samples.size() ) {
+         samples.emplace_back();
+      }
+      auto& values = samples[ count++ ];
+      values.clear();
+      while( true ) {
+         const number_scan n = scan_number( p, end );
+         const char* q = n.kind != number_class::other ? n.stop : p;
+         while( q < end && *q != ',' && *q != ';' ) {
+            ++q;
+         }
+         values.push_back( scanned( p, q, n ) );
+         if( q == end ) {
+            p = end;
+            break;
+         }
+         if( *q == ';' ) {
+            p = q + 1;
+            break;
+         }
+         if( q + 1 == end || q[ 1 ] == ';' ) {
+            p = q + 1 == end ? end : q + 2;   // the sample's last ',' ends it
+            break;
+         }
+         p = q + 1;
+      }
+   }
+   samples.resize( count );
+}
+
 }  // namespace benchlog::detail
