@@ -458,6 +458,14 @@ TEST( Convert, OutputFileModeAsARedirectionGivesIt )
       }
    }
    EXPECT_GT( files, 0u );
+   // merge: a new database as SQLite creates it; --replace builds a new file that keeps the mode of the one it replaces.
+   ASSERT_EQ( shell( "umask 027 && " + exe() + " merge -q -d " + quote( dir / "new.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   EXPECT_EQ( mode( dir / "new.db" ), 0640u );
+   fs::permissions( dir / "new.db", fs::perms( 0664 ) );
+   ASSERT_EQ( shell( "umask 077 && " + exe() + " merge -q --replace -d " + quote( dir / "new.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   EXPECT_EQ( mode( dir / "new.db" ), 0664u ) << "merge --replace keeps the database's mode";
+   ASSERT_EQ( shell( "umask 022 && " + exe() + " merge -q --replace -d " + quote( dir / "fresh.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   EXPECT_EQ( mode( dir / "fresh.db" ), 0644u ) << "merge --replace of a database that does not exist yet";
 }
 
 TEST( Csv, ValuesAndQuoting )

@@ -206,6 +206,17 @@ TEST( ReportErrors, DatabaseIsOpenedReadOnly )
    EXPECT_FALSE( fs::exists( tmp / "ro.db-journal" ) );
 }
 
+// Temporary files a report to `name` left beside it (.name.tmp-XXXXXX).
+std::size_t leftovers( const fs::path& dir, const std::string& name )
+{
+   std::size_t n = 0;
+   for( const auto& e : fs::directory_iterator( dir ) ) {
+      const std::string f = e.path().filename().string();
+      n += f != name && f.find( name ) != std::string::npos ? 1 : 0;
+   }
+   return n;
+}
+
 TEST( ReportCli, ExitCodesAndOutput )
 {
    temporary_directory tmp;
@@ -216,8 +227,12 @@ TEST( ReportCli, ExitCodesAndOutput )
    std::string output;
    EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " 2>&1", &output ), 0 ) << output;
    EXPECT_TRUE( fs::exists( html ) );
-   EXPECT_FALSE( fs::exists( tmp / "out.html.tmp" ) );
+   EXPECT_EQ( leftovers( tmp.path(), "out.html" ), 0u );
    EXPECT_NE( output.find( "wrote" ), std::string::npos );
+   // A report written over another keeps that file's mode (as the other outputs do).
+   fs::permissions( html, fs::perms( 0604 ) );
+   EXPECT_EQ( run_command( "umask 077 && " + exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " >/dev/null 2>&1" ), 0 );
+   EXPECT_EQ( unsigned( fs::status( html ).permissions() ) & 0777u, 0604u );
 
    EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o - 2>/dev/null", &output ), 0 );
    EXPECT_EQ( output.rfind( "<!DOCTYPE html>", 0 ), 0u );
@@ -241,7 +256,7 @@ TEST( ReportCli, ExitCodesAndOutput )
    const fs::path failed = tmp / "failed.html";
    EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o " + shell_quote( failed.string() ) + " 2>/dev/null" ), 1 );
    EXPECT_FALSE( fs::exists( failed ) );
-   EXPECT_FALSE( fs::exists( tmp / "failed.html.tmp" ) );
+   EXPECT_EQ( leftovers( tmp.path(), "failed.html" ), 0u );
 }
 
 // 100,000 runs with progress: the report summarises, so it stays small.

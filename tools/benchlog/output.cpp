@@ -49,10 +49,10 @@ void install_interrupt_handlers()
    (void)installed;
 }
 
-// The mode the target gets: its own when it exists (as `cp` onto it keeps it),
-// otherwise 0666 less the umask, as a shell redirection creates it (mkstemp's
-// 0600 would hide a CSV from the group that reads the results).
-mode_t mode_for( const std::string& target )
+}  // namespace
+
+// mkstemp's 0600 would hide a CSV or a database from the group that reads the results.
+unsigned mode_for( const std::string& target )
 {
    struct stat st {};
    if( ::stat( target.c_str(), &st ) == 0 && S_ISREG( st.st_mode ) ) {
@@ -62,8 +62,6 @@ mode_t mode_for( const std::string& target )
    ::umask( mask );
    return 0666 & ~mask;
 }
-
-}  // namespace
 
 removed_on_interrupt::removed_on_interrupt( const std::string& path, bool sqlite )
 {

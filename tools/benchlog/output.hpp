@@ -14,6 +14,11 @@ namespace benchlog::cli {
 // -wal and -shm files when `sqlite`), then end the process as the signal would.
 // (SIGKILL cannot be caught: such a file is named `.<target>.benchlog-XXXXXX` or
 // `.<target>.tmp-XXXXXX` beside the target and may be deleted by hand.)
+// The mode a file written in place of `target` gets: the target's own when it
+// exists (as `cp` onto it keeps it), otherwise 0666 less the umask (as a shell
+// redirection creates it). Reads the umask by setting it: call before threads start.
+unsigned mode_for( const std::string& target );
+
 class removed_on_interrupt {
 public:
    explicit removed_on_interrupt( const std::string& path, bool sqlite = false );

@@ -91,6 +91,8 @@ std::string temporary_beside( const std::string& target, std::string& error )
       error = "cannot create a file in " + dir.string() + ": " + std::strerror( errno );
       return {};
    }
+   // The replaced database keeps its mode (a new one: 0666 less the umask).
+   ::fchmod( fd, mode_t( mode_for( target ) ) );
    ::close( fd );
    return pattern;
 }

@@ -10,6 +10,7 @@
 #include "benchlog/compare.hpp"
 #include "benchlog/report.hpp"
 #include "command.hpp"
+#include "output.hpp"
 
 namespace {
 
@@ -70,32 +71,14 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
          err << "benchlog report: error: the output '" << output << "' is the database itself\n";
          return cli::exit_usage;
       }
-      const std::filesystem::path temporary = target.string() + ".tmp";
-      {
-         std::ofstream file( temporary, std::ios::binary | std::ios::trunc );
-         if( !file ) {
-            err << "benchlog report: error: cannot write '" << temporary.string() << "'\n";
-            return cli::exit_io;
-         }
-         try {
-            benchlog::report::write_report( db_path, file, options );
-            file.close();
-            if( !file ) {
-               throw benchlog::report::report_error( benchlog::report::report_error::kind::io, "cannot write '" + temporary.string() + "'" );
-            }
-         }
-         catch( ... ) {
-            file.close();
-            std::error_code ignored;
-            std::filesystem::remove( temporary, ignored );
-            throw;
-         }
+      // The same atomic output as convert and export: removed on failure or a signal,
+      // synced, and with the mode of the report it replaces.
+      cli::atomic_output file( output, out );
+      if( file.ok() ) {
+         benchlog::report::write_report( db_path, file.stream(), options );
       }
-      std::error_code ec;
-      std::filesystem::rename( temporary, target, ec );
-      if( ec ) {
-         std::filesystem::remove( temporary, ec );
-         err << "benchlog report: error: cannot write '" << output << "': " << ec.message() << '\n';
+      if( !file.ok() || !file.commit() ) {
+         err << "benchlog report: error: " << file.error() << '\n';
          return cli::exit_io;
       }
       std::error_code size_ec;
