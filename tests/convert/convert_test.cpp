@@ -1,5 +1,7 @@
 // Converters: log -> JSON -> log byte for byte, the schema, CSV against the
 // reference database, JSON Lines, and database -> logs -> database.
+// Long because every check converts the same fixtures through the command line with
+// the helpers at the top; the row scan has its own file (row_scan_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cstdio>
