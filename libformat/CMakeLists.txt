@@ -25,17 +25,10 @@ target_include_directories(benchlog_format PUBLIC
   PRIVATE src)
 target_compile_features(benchlog_format PUBLIC cxx_std_17)
 # PEGTL and fmt are implementation details: no public header includes them.
-# fmt is used header-only (six files of this library use it), so that no program
-# links libfmt.so, installed consumers need neither, and the command line can
-# carry its C++ runtime inside (tools/benchlog/CMakeLists.txt). The sanitizer
-# tree, which links no static runtime, takes libfmt.so: header-only fmt costs
-# 7 s of compilation per file under ASan.
-if(BENCHLOG_SANITIZE)
-  set(benchlog_fmt fmt::fmt)
-else()
-  set(benchlog_fmt fmt::fmt-header-only)
-endif()
-target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> $<BUILD_INTERFACE:${benchlog_fmt}> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
+# fmt is used header-only (three files use it), so that no program links
+# libfmt.so, installed consumers need neither, and the command line can carry
+# its C++ runtime inside (tools/benchlog/CMakeLists.txt).
+target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
 
 install(TARGETS benchlog_format EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
