@@ -25,7 +25,7 @@ target_include_directories(benchlog_format PUBLIC
   PRIVATE src)
 target_compile_features(benchlog_format PUBLIC cxx_std_17)
 # PEGTL and fmt are implementation details: no public header includes them.
-# fmt is used header-only (three files use it), so that no program links
+# fmt is used header-only (six files of this library), so that no program links
 # libfmt.so, installed consumers need neither, and the command line can carry
 # its C++ runtime inside (tools/benchlog/CMakeLists.txt).
 target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
