@@ -570,18 +570,8 @@ void writer::on_run( const run_view& row )
    }
    auto& out = m->out;
    auto& cells = m->cells;
-   std::size_t text_size = row.line.size();   // the cells' bytes at most
-   if( row.cells != nullptr ) {
-      cells.clear();
-      text_size = 0;
-      for( const std::string_view c : *row.cells ) {
-         cells.push_back( benchlog::detail::classify( c ) );
-         text_size += c.size();
-      }
-   }
-   else {
-      benchlog::detail::scan_run_row( row.line, cells );
-   }
+   std::size_t text_size = 0;
+   benchlog::detail::cells_of_run( row, cells, text_size );
    const std::size_t n = m->columns.size();
    const std::size_t used = std::min( cells.size(), m->column_of.size() );
    if( m->repeated_column ) {

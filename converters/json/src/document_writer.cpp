@@ -396,19 +396,8 @@ void document_writer::on_run( const run_view& row )
       out.put( ',' );
    }
    auto& cells = m->cells;
-   bool trailing = row.trailing_separator;
-   std::size_t text_size = row.line.size();   // the cells' bytes at most
-   if( row.cells != nullptr ) {
-      cells.clear();
-      text_size = 0;
-      for( const std::string_view c : *row.cells ) {
-         cells.push_back( benchlog::detail::classify( c ) );
-         text_size += c.size();
-      }
-   }
-   else {
-      trailing = benchlog::detail::scan_run_row( row.line, cells );
-   }
+   std::size_t text_size = 0;
+   const bool trailing = benchlog::detail::cells_of_run( row, cells, text_size );
    const auto& keys = m->encoded_keys;
    // Room for what the loop copies without checks: keys, cells, "false" for a 0.
    const std::size_t room = 2 + m->keys_size + 8 * cells.size() + text_size;

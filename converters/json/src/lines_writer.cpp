@@ -76,18 +76,8 @@ void lines_writer::on_run( const run_view& row )
    using benchlog::detail::number_class;
    auto& out = m->out;
    auto& cells = m->cells;
-   std::size_t text_size = row.line.size();   // the cells' bytes at most
-   if( row.cells != nullptr ) {
-      cells.clear();
-      text_size = 0;
-      for( const std::string_view c : *row.cells ) {
-         cells.push_back( benchlog::detail::classify( c ) );
-         text_size += c.size();
-      }
-   }
-   else {
-      benchlog::detail::scan_run_row( row.line, cells );
-   }
+   std::size_t text_size = 0;
+   benchlog::detail::cells_of_run( row, cells, text_size );
    const std::size_t n = std::min( cells.size(), m->keys.size() );
    // Room for what the loop copies without checks: prefix, keys, cells and ".0".
    const std::size_t room = m->prefix.size() + m->keys_size + 3 * n + 2 + text_size;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "benchlog/limits.hpp"
+#include "benchlog/parser.hpp"
 #include "benchlog/value.hpp"
 
 // Inlined into the row loop: a call per cell cost a fifth of the scan.
@@ -230,6 +231,24 @@ inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cel
       p = cut + 2;
    }
    return trailing;
+}
+
+// A run row's classified cells: those the parser split (a replay hands them in),
+// else a scan of its line. Returns whether the row ended with "; "; text_size
+// gets the cells' bytes at most (what a writer reserves for them).
+inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cells, std::size_t& text_size )
+{
+   if( row.cells == nullptr ) {
+      text_size = row.line.size();
+      return scan_run_row( row.line, cells );
+   }
+   cells.clear();
+   text_size = 0;
+   for( const std::string_view c : *row.cells ) {
+      cells.push_back( classify( c ) );
+      text_size += c.size();
+   }
+   return row.trailing_separator;
 }
 
 // The samples of a progress row, each a list of values; `samples` keeps the
