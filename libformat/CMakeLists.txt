@@ -27,8 +27,18 @@ target_compile_features(benchlog_format PUBLIC cxx_std_17)
 # PEGTL and fmt are implementation details: no public header includes them.
 # fmt is used header-only (six files of this library), so that no program links
 # libfmt.so, installed consumers need neither, and the command line can carry
-# its C++ runtime inside (tools/benchlog/CMakeLists.txt).
-target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
+# its C++ runtime inside (tools/benchlog/CMakeLists.txt). The sanitizer tree,
+# which carries no runtime inside, links libfmt.so instead: header-only fmt costs
+# 7 s of ASan compilation per file. Its installed package then names fmt
+# (BENCHLOG_FORMAT_NEEDS_FMT, cmake/benchlogConfig.cmake.in).
+if(BENCHLOG_SANITIZE)
+  set(BENCHLOG_FORMAT_NEEDS_FMT ON PARENT_SCOPE)
+  set(benchlog_fmt fmt::fmt)
+else()
+  set(BENCHLOG_FORMAT_NEEDS_FMT OFF PARENT_SCOPE)
+  set(benchlog_fmt $<BUILD_INTERFACE:fmt::fmt-header-only>)
+endif()
+target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> ${benchlog_fmt} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
 
 install(TARGETS benchlog_format EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
