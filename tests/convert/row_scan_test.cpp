@@ -3,6 +3,8 @@
 // the writers applied before: random rows of separator, number and other bytes.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -40,11 +42,14 @@ std::string random_text( std::mt19937& rng, std::size_t max_size )
    return s;
 }
 
-// Cells as OMPL writes them, now and then one that is not a plain number.
-std::string random_row( std::mt19937& rng )
+// Cells as OMPL writes them, now and then one that is not a plain number;
+// up to max_cells of them (rows over 64 bytes cross the masks' words).
+std::string random_row( std::mt19937& rng, std::size_t max_cells = 8 )
 {
-   static const char* const cells[] = { "0", "1", "-1", "-0", "10.3398", "0.000105363", "5.8779e-05", "1e308", "1e309", "0.1e310", "123456789012345678", "0.1234567890123456", "00", "1.", ".5", "nan", "inf", "", "a; b", "1;2" };
-   std::uniform_int_distribution< std::size_t > count( 0, 8 );
+   static const char* const cells[] = { "0", "1", "-1", "-0", "10.3398", "0.000105363", "5.8779e-05", "1e308", "1e309", "0.1e310", "123456789012345678", "0.1234567890123456",
+                                        "00", "1.", ".5", "nan", "inf", "", "a; b", "1;2", "-0.5", "-.5", "01.5", "1234567890123456", "123456789012345", "0.123456789012345", "-12.5e3",
+                                        "0.0000000000000000012", "1.5.5", "--1", "-", "1-", "12345678901234567890123456789012345678901234567890123456789012345.5" };
+   std::uniform_int_distribution< std::size_t > count( 0, max_cells );
    std::uniform_int_distribution< std::size_t > pick( 0, std::size( cells ) - 1 );
    std::uniform_int_distribution< int > coin( 0, 9 );
    std::string row;
@@ -58,12 +63,16 @@ std::string random_row( std::mt19937& rng )
    return row;
 }
 
-void expect_same_split( const std::string& row )
+void expect_same_split( const std::string& text, std::size_t max_cells = benchlog::limits{}.max_properties + 1 )
 {
+   // The row alone in its allocation: the sanitizers see a read past its end.
+   const std::unique_ptr< char[] > copy( new char[ text.size() + 1 ] );
+   std::memcpy( copy.get(), text.data(), text.size() );
+   const std::string_view row( copy.get(), text.size() );
    std::vector< std::string_view > cut;
-   const bool trailing = benchlog::detail::split_run_row( row, cut );
+   const bool trailing = benchlog::detail::split_run_row( row, cut, max_cells );
    std::vector< benchlog::detail::scanned_cell > scanned;
-   EXPECT_EQ( benchlog::detail::scan_run_row( row, scanned ), trailing ) << '"' << row << '"';
+   EXPECT_EQ( benchlog::detail::scan_run_row( row, scanned, max_cells ), trailing ) << '"' << row << '"';
    ASSERT_EQ( scanned.size(), cut.size() ) << '"' << row << '"';
    for( std::size_t k = 0; k < cut.size(); ++k ) {
       EXPECT_EQ( scanned[ k ].text(), cut[ k ] ) << '"' << row << "\" cell " << k;
@@ -84,7 +93,15 @@ TEST( RowScan, CellsAndClassesAsTheParserAndShapeOf )
    std::mt19937 rng( 16 );
    for( int k = 0; k < 20000; ++k ) {
       expect_same_split( random_row( rng ) );
+      expect_same_split( random_row( rng, 40 ) );
       expect_same_split( random_text( rng, 40 ) );
+      expect_same_split( random_text( rng, 200 ) );
+      expect_same_split( random_row( rng, 40 ), 1 + k % 7 );   // the rest of a long row in its last cell
+   }
+   // A "; " across the masks' 64-byte words, and cells of 63, 64 and 65 bytes.
+   for( std::size_t at = 60; at < 68; ++at ) {
+      expect_same_split( std::string( at, '1' ) + "; 2; " );
+      expect_same_split( "0." + std::string( at, '5' ) + "; 0." + std::string( at, '0' ) + "1; " );
    }
 }
 
@@ -111,7 +128,10 @@ TEST( RowScan, ProgressSamplesAsTheParser )
    std::vector< std::vector< std::string_view > > scanned;
    std::vector< std::vector< benchlog::detail::scanned_cell > > cells;
    for( int k = 0; k < 40000; ++k ) {
-      const std::string row = k % 2 == 0 ? random_text( rng, 40 ) : random_row( rng );
+      const std::string text = k % 4 == 0 ? random_text( rng, 40 ) : k % 4 == 1 ? random_text( rng, 200 ) : random_row( rng, k % 4 == 2 ? 8 : 40 );
+      const std::unique_ptr< char[] > copy( new char[ text.size() + 1 ] );
+      std::memcpy( copy.get(), text.data(), text.size() );
+      const std::string_view row( copy.get(), text.size() );
       expected.resize( benchlog::detail::split_progress_row( row, expected ) );
       benchlog::detail::scan_progress_row( row, scanned );
       ASSERT_EQ( scanned, expected ) << '"' << row << '"';
@@ -122,6 +142,9 @@ TEST( RowScan, ProgressSamplesAsTheParser )
          for( std::size_t v = 0; v < cells[ s ].size(); ++v ) {
             EXPECT_EQ( cells[ s ][ v ].text(), expected[ s ][ v ] ) << '"' << row << '"';
             EXPECT_EQ( int( cells[ s ][ v ].kind ), int( expected_class( expected[ s ][ v ] ) ) ) << '"' << expected[ s ][ v ] << '"';
+            if( cells[ s ][ v ].kind != number_class::other ) {
+               EXPECT_EQ( cells[ s ][ v ].long_digits, benchlog::detail::shape_of( expected[ s ][ v ] ).significant > 15 ) << '"' << expected[ s ][ v ] << '"';
+            }
          }
       }
    }

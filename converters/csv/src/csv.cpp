@@ -343,8 +343,17 @@ struct writer::impl {
    // The run table's columns after the fixed ones: the property whose cell goes
    // there (the last one of that name), or -1; computed once per planner.
    std::vector< std::size_t > property_of;
+   // The same for the runs rows' loop, with what it copies without write_field.
+   struct column_plan {
+      std::size_t property;   // or -1
+      unsigned copied;        // the number classes copied as they are
+      bool real;              // an integer gets ".0"
+      bool boolean;           // "0" and "1" are copied
+   };
+   std::vector< column_plan > plan;
    bool repeated_column = false;               // two properties go to one column: slots decide
    std::vector< benchlog::detail::scanned_cell > cells;
+   benchlog::detail::row_masks masks;   // of the row being scanned
    std::vector< std::vector< std::string_view > > samples;
    std::string row_prefix;                     // experiment,planner as the runs rows start
 
@@ -423,6 +432,12 @@ struct writer::impl {
             repeated_column = repeated_column || property_of[ column_of[ k ] ] != std::size_t( -1 );
             property_of[ column_of[ k ] ] = k;
          }
+      }
+      plan.clear();
+      for( std::size_t c = fixed; c < columns.size(); ++c ) {
+         const std::size_t k = property_of[ c ];
+         const value_kind kind = k < kind_of.size() ? kind_of[ k ] : value_kind::text;
+         plan.push_back( { k, k < copied_of.size() ? copied_of[ k ] : 0u, kind == value_kind::real, kind == value_kind::boolean } );
       }
    }
 
@@ -571,7 +586,7 @@ void writer::on_run( const run_view& row )
    auto& out = m->out;
    auto& cells = m->cells;
    std::size_t text_size = 0;
-   benchlog::detail::cells_of_run( row, cells, text_size );
+   benchlog::detail::cells_of_run( row, cells, m->masks, text_size );
    const std::size_t n = m->columns.size();
    const std::size_t used = std::min( cells.size(), m->column_of.size() );
    if( m->repeated_column ) {
@@ -596,23 +611,22 @@ void writer::on_run( const run_view& row )
       return;
    }
    // Room for what this loop copies without checks: the prefix, each cell with
-   // ",", ".0", and the line end.
-   const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1;
+   // ",", ".0", the line end, and the 16 bytes copy_cell may write past a cell.
+   const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1 + 16;
    out.reserve( room );
+   const char* const readable = benchlog::detail::readable_end( row, m->input );
    char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );
-   for( std::size_t c = m->fixed; c < n; ++c ) {
+   for( const auto& column : m->plan ) {
       *w++ = ',';
-      const std::size_t k = m->property_of[ c ];
+      const std::size_t k = column.property;
       if( k >= used ) {
          continue;   // no such property, or a short row: an empty field
       }
-      const std::string_view text = cells[ k ].text();
-      const value_kind kind = m->kind_of[ k ];
-      const number_class shape = cells[ k ].kind;
+      const auto& cell = cells[ k ];
       // The numbers and booleans write_field copies as they are, without scanning them again.
-      if( benchlog::detail::copied( m->copied_of[ k ], shape ) || ( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) ) {
-         w = benchlog::detail::copy_piece( w, text );
-         if( kind == value_kind::real && shape == number_class::integer ) {
+      if( benchlog::detail::copied( column.copied, cell.kind ) || ( column.boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) ) {
+         w = benchlog::detail::copy_cell( w, cell, readable );
+         if( column.real && cell.kind == number_class::integer ) {
             w[ 0 ] = '.';
             w[ 1 ] = '0';
             w += 2;
@@ -620,7 +634,7 @@ void writer::on_run( const run_view& row )
          continue;
       }
       out.advance( w );
-      write_field( out, text, kind, m->form );
+      write_field( out, cell.text(), m->kind_of[ k ], m->form );
       out.reserve( room );
       w = out.cursor();
    }

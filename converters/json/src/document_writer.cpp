@@ -105,6 +105,7 @@ struct document_writer::impl {
    std::vector< std::string > encoded_keys;   // ,"<key>": of each run property
    std::size_t keys_size = 0;                  // their bytes
    std::vector< benchlog::detail::scanned_cell > cells;
+   benchlog::detail::row_masks masks;   // of the row being scanned
    std::vector< std::vector< benchlog::detail::scanned_cell > > samples;
    planner_header header_copy;
    std::vector< std::tuple< std::size_t, std::size_t, std::string > > run_text;   // run, property, text
@@ -397,7 +398,7 @@ void document_writer::on_run( const run_view& row )
    }
    auto& cells = m->cells;
    std::size_t text_size = 0;
-   const bool trailing = benchlog::detail::cells_of_run( row, cells, text_size );
+   const bool trailing = benchlog::detail::cells_of_run( row, cells, m->masks, text_size );
    const auto& keys = m->encoded_keys;
    // Room for what the loop copies without checks: keys, cells, "false" for a 0.
    const std::size_t room = 2 + m->keys_size + 8 * cells.size() + text_size;
@@ -475,7 +476,7 @@ void document_writer::on_progress_run( const progress_run_view& row )
    out.put( '[' );
    auto& samples = m->samples;
    if( row.samples == nullptr ) {
-      benchlog::detail::scan_progress_cells( row.line, samples );
+      benchlog::detail::scan_progress_cells( row.line, samples, m->masks );
    }
    else {
       samples.resize( row.samples->size() );

@@ -24,6 +24,7 @@ struct lines_writer::impl {
    std::vector< value_kind > kinds;
    std::vector< unsigned > copied;      // the number classes each column copies as they are
    std::vector< benchlog::detail::scanned_cell > cells;
+   benchlog::detail::row_masks masks;   // of the row being scanned
 };
 
 lines_writer::lines_writer( std::ostream& out, nonfinite_form form ) : m( std::make_unique< impl >( out, form ) ) {}
@@ -77,7 +78,7 @@ void lines_writer::on_run( const run_view& row )
    auto& out = m->out;
    auto& cells = m->cells;
    std::size_t text_size = 0;
-   benchlog::detail::cells_of_run( row, cells, text_size );
+   benchlog::detail::cells_of_run( row, cells, m->masks, text_size );
    const std::size_t n = std::min( cells.size(), m->keys.size() );
    // Room for what the loop copies without checks: prefix, keys, cells and ".0".
    const std::size_t room = m->prefix.size() + m->keys_size + 3 * n + 2 + text_size;

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <ostream>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace benchlog::detail {
@@ -52,6 +53,39 @@ inline char* copy_piece( char* to, std::string_view s ) noexcept
 {
    return copy_piece( to, s.data(), s.size() );
 }
+
+// Copies n bytes in 16-byte moves: `from` must be readable, and `to` writable,
+// up to n rounded up to 16 (the bytes written past n are overwritten next).
+inline char* copy_over( char* to, const char* from, std::size_t n ) noexcept
+{
+   for( std::size_t k = 0; k < n; k += 16 ) {
+      std::memcpy( to + k, from + k, 16 );
+   }
+   return to + n;
+}
+
+// Texts that copy_over may read whole: kept in one buffer with 16 bytes to spare.
+class padded_texts {
+public:
+   void clear()
+   {
+      m_bytes.clear();
+      m_spans.clear();
+   }
+   void add( std::string_view text )
+   {
+      m_spans.emplace_back( m_bytes.size(), text.size() );
+      m_bytes.insert( m_bytes.end(), text.begin(), text.end() );
+   }
+   // Call after the last add(): the views stay valid until the next add().
+   void seal() { m_bytes.resize( m_bytes.size() + 16 ); }
+   std::size_t size() const noexcept { return m_spans.size(); }
+   std::string_view operator[]( std::size_t k ) const noexcept { return std::string_view( m_bytes.data() + m_spans[ k ].first, m_spans[ k ].second ); }
+
+private:
+   std::vector< char > m_bytes;
+   std::vector< std::pair< std::size_t, std::size_t > > m_spans;
+};
 
 class output_buffer {
 public:

@@ -1,9 +1,11 @@
-// A row's cells found and classified in one pass over its bytes, for the
-// converters: the parser does not split the rows for them (wants_cells() false),
-// since a writer that knows the separator and the number syntax at once copies
-// a number cell with a single scan. The cuts are the parser's (spec/format.md):
-// a run row "v1; v2; ...; vK; " at each "; " (an empty row has no cells), a
-// progress row "a,b,;a,b,;" at each ';', then at each ','.
+// A row's cells found and classified for the converters: the parser does not
+// split the rows for them (wants_cells() false), since a writer that knows the
+// separator and the number syntax at once copies a number cell without a
+// second look. The cuts are the parser's (spec/format.md): a run row
+// "v1; v2; ...; vK; " at each "; " (an empty row has no cells), a progress row
+// "a,b,;a,b,;" at each ';', then at each ','. The cuts and the bytes that are
+// not digits come from bit masks of the row (row_masks.hpp); scan_number
+// decides the few cells the masks leave open.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +16,8 @@
 
 #include "benchlog/limits.hpp"
 #include "benchlog/parser.hpp"
+#include "benchlog/detail/output_buffer.hpp"
+#include "benchlog/detail/row_masks.hpp"
 #include "benchlog/value.hpp"
 
 // Inlined into the row loop: a call per cell cost a fifth of the scan.
@@ -179,68 +183,120 @@ inline scanned_cell classify( std::string_view text ) noexcept
    return scanned( text.data(), end, scan_number( text.data(), end ) );
 }
 
-// The first "; " in [p, end), or nullptr.
-inline const char* find_separator( const char* p, const char* end ) noexcept
+// A cell's class from the bits of its bytes that are not digits (bit k: byte
+// k, 0 < len <= 56): digits, or digits around one '.', after an optional '-',
+// are decided here; anything else (an exponent, a long fraction of "0.") by
+// scan_number, the same rules.
+BENCHLOG_ROW_SCAN_INLINE void classify_masked( scanned_cell& c, const char* s, std::size_t len, std::uint64_t other ) noexcept
 {
-   for( ; p + 1 < end; ++p ) {
-      if( *p == ';' && p[ 1 ] == ' ' ) {
-         return p;
+   c.data = s;
+   c.size = std::uint32_t( len );
+   const std::size_t b = s[ 0 ] == '-' ? 1 : 0;   // the first digit
+   other &= ~std::uint64_t( b );
+   if( other == 0 ) {
+      const std::size_t digits = len - b;
+      const bool ok = digits != 0 && ( s[ b ] != '0' || ( digits == 1 && b == 0 ) );   // not "-", "007", "-0"
+      c.kind = ok ? number_class::integer : number_class::other;
+      c.long_digits = ok && digits > 15;
+      return;
+   }
+   if( ( other & ( other - 1 ) ) == 0 ) {
+      const std::size_t dot = std::size_t( __builtin_ctzll( other ) );
+      if( s[ dot ] == '.' ) {
+         const std::size_t int_size = dot - b;
+         const std::size_t fraction = len - dot - 1;
+         const bool zero = s[ b ] == '0';
+         if( int_size == 0 || fraction == 0 || ( zero && int_size > 1 ) ) {
+            c.kind = number_class::other;   // ".5", "1.", "01.5"
+            c.long_digits = false;
+            return;
+         }
+         const std::size_t int_digits = zero ? 0 : int_size;
+         if( int_digits > 0 || fraction <= 15 ) {
+            c.kind = number_class::decimal;
+            c.long_digits = int_digits + fraction > 15;
+            return;
+         }
       }
    }
-   return nullptr;
+   c = scanned( s, s + len, scan_number( s, s + len ) );
+}
+
+// The cell [s, e) of a row whose masks are built.
+BENCHLOG_ROW_SCAN_INLINE void classify_cut( scanned_cell& c, const char* row, const row_masks& masks, std::size_t s, std::size_t e ) noexcept
+{
+   const std::size_t len = e - s;
+   if( len - 1 >= 56 ) {
+      c = len == 0 ? scanned_cell{ row + s, 0 } : classify( std::string_view( row + s, len ) );
+      return;
+   }
+   classify_masked( c, row + s, len, masks.other_bits( s, len ) );
 }
 
 // The cells of a run row (at most max_cells: the rest stays in the last, as the
 // parser cuts with its default limits). Returns true when the row ended with "; ".
-inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, std::size_t max_cells = limits{}.max_properties + 1 )
+inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, row_masks& masks, std::size_t max_cells = limits{}.max_properties + 1 )
 {
-   cells.clear();
    if( row.empty() ) {
+      cells.clear();
       return true;
    }
-   bool trailing = false;
-   if( row.size() >= 2 && row[ row.size() - 2 ] == ';' && row.back() == ' ' ) {
-      row.remove_suffix( 2 );
-      trailing = true;
+   std::size_t end = row.size();
+   const bool trailing = end >= 2 && row[ end - 2 ] == ';' && row[ end - 1 ] == ' ';
+   if( trailing ) {
+      end -= 2;
    }
-   const char* p = row.data();
-   const char* const end = p + row.size();
-   while( true ) {
-      if( cells.size() + 1 >= max_cells ) {
-         cells.push_back( classify( std::string_view( p, std::size_t( end - p ) ) ) );
-         break;
-      }
-      const number_scan n = scan_number( p, end );
-      if( n.kind != number_class::other ) {
-         if( n.stop == end ) {
-            cells.push_back( scanned( p, end, n ) );
+   const char* const p = row.data();
+   masks.build< cut_kind::run >( p, end );
+   std::size_t count = 1;
+   for( std::size_t w = 0; w < masks.words(); ++w ) {
+      count += std::size_t( __builtin_popcountll( masks.cut_word( w ) ) );
+   }
+   if( count > max_cells ) {
+      // More cells than a planner may have: the rest stays in the last.
+      cells.clear();
+      for( std::size_t s = 0;; ) {
+         if( cells.size() + 1 >= max_cells ) {
+            cells.push_back( classify( std::string_view( p + s, end - s ) ) );
             break;
          }
-         if( *n.stop == ';' && n.stop + 1 < end && n.stop[ 1 ] == ' ' ) {
-            cells.push_back( scanned( p, n.stop, n ) );
-            p = n.stop + 2;
-            continue;
+         const std::size_t e = masks.next_cut( s, end );
+         classify_cut( cells.emplace_back(), p, masks, s, e );
+         if( e == end ) {
+            break;
          }
+         s = e + 2;
       }
-      const char* const cut = find_separator( p, end );
-      if( cut == nullptr ) {
-         cells.push_back( classify( std::string_view( p, std::size_t( end - p ) ) ) );
-         break;
-      }
-      cells.push_back( classify( std::string_view( p, std::size_t( cut - p ) ) ) );
-      p = cut + 2;
+      return trailing;
    }
+   cells.resize( count );
+   scanned_cell* out = cells.data();
+   std::size_t s = 0;
+   for( std::size_t w = 0; w < masks.words(); ++w ) {
+      for( std::uint64_t bits = masks.cut_word( w ); bits != 0; bits &= bits - 1 ) {
+         const std::size_t e = w * 64 + std::size_t( __builtin_ctzll( bits ) );
+         classify_cut( *out++, p, masks, s, e );
+         s = e + 2;   // a cut is followed by its ' ' inside the row
+      }
+   }
+   classify_cut( *out, p, masks, s, end );
    return trailing;
+}
+
+inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, std::size_t max_cells = limits{}.max_properties + 1 )
+{
+   row_masks masks;
+   return scan_run_row( row, cells, masks, max_cells );
 }
 
 // A run row's classified cells: those the parser split (a replay hands them in),
 // else a scan of its line. Returns whether the row ended with "; "; text_size
 // gets the cells' bytes at most (what a writer reserves for them).
-inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cells, std::size_t& text_size )
+inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cells, row_masks& masks, std::size_t& text_size )
 {
    if( row.cells == nullptr ) {
       text_size = row.line.size();
-      return scan_run_row( row.line, cells );
+      return scan_run_row( row.line, cells, masks );
    }
    cells.clear();
    text_size = 0;
@@ -249,6 +305,30 @@ inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cell
       text_size += c.size();
    }
    return row.trailing_separator;
+}
+
+// How far from a cell's start a 16-byte copy may read: to the end of the input
+// that holds the row (as on_begin gave it), else to the row's end; nowhere for
+// the cells a replay hands in (each its own string).
+inline const char* readable_end( const run_view& row, std::string_view input ) noexcept
+{
+   if( row.cells != nullptr ) {
+      return nullptr;
+   }
+   const char* const end = row.line.data() + row.line.size();
+   const bool inside = row.line.data() >= input.data() && end <= input.data() + input.size();
+   return inside ? input.data() + input.size() : end;
+}
+
+// Copies a cell in one 16-byte move when it may (see readable_end; `to` has
+// 16 bytes to spare), else exactly.
+BENCHLOG_ROW_SCAN_INLINE char* copy_cell( char* to, const scanned_cell& cell, const char* readable ) noexcept
+{
+   if( cell.size <= 16 && readable != nullptr && readable - cell.data >= 16 ) {
+      std::memcpy( to, cell.data, 16 );
+      return to + cell.size;
+   }
+   return copy_piece( to, cell.data, cell.size );
 }
 
 // The samples of a progress row, each a list of values; `samples` keeps the
@@ -283,42 +363,44 @@ inline void scan_progress_row( std::string_view row, std::vector< std::vector< s
    samples.resize( count );
 }
 
-// The same samples with each value classified in the one pass: a number's scan
-// stops at the ',' or ';' after it, so only the other values are looked at twice.
-inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples )
+// The same samples with each value classified, from the masks of the row.
+inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples, row_masks& masks )
 {
    std::size_t count = 0;
-   const char* p = row.data();
-   const char* const end = p + row.size();
-   while( p < end ) {
+   const char* const p = row.data();
+   const std::size_t n = row.size();
+   masks.build< cut_kind::progress >( p, n );
+   for( std::size_t s = 0; s < n; ) {
       if( count == samples.size() ) {
          samples.emplace_back();
       }
       auto& values = samples[ count++ ];
       values.clear();
       while( true ) {
-         const number_scan n = scan_number( p, end );
-         const char* q = n.kind != number_class::other ? n.stop : p;
-         while( q < end && *q != ',' && *q != ';' ) {
-            ++q;
-         }
-         values.push_back( scanned( p, q, n ) );
-         if( q == end ) {
-            p = end;
+         const std::size_t q = masks.next_cut( s, n );
+         classify_cut( values.emplace_back(), p, masks, s, q );
+         if( q == n ) {
+            s = n;
             break;
          }
-         if( *q == ';' ) {
-            p = q + 1;
+         if( p[ q ] == ';' ) {
+            s = q + 1;
             break;
          }
-         if( q + 1 == end || q[ 1 ] == ';' ) {
-            p = q + 1 == end ? end : q + 2;   // the sample's last ',' ends it
+         if( q + 1 == n || p[ q + 1 ] == ';' ) {
+            s = q + 1 == n ? n : q + 2;   // the sample's last ',' ends it
             break;
          }
-         p = q + 1;
+         s = q + 1;
       }
    }
    samples.resize( count );
+}
+
+inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples )
+{
+   row_masks masks;
+   scan_progress_cells( row, samples, masks );
 }
 
 }  // namespace benchlog::detail
