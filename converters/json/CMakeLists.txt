@@ -22,5 +22,5 @@ install(TARGETS benchlog_json EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/benchlog/json.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
 install(FILES include/benchlog/detail/output_buffer.hpp include/benchlog/detail/number_text.hpp
-  include/benchlog/detail/row_scan.hpp
+  include/benchlog/detail/row_scan.hpp include/benchlog/detail/row_masks.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog/detail)
