@@ -63,16 +63,31 @@ std::string random_row( std::mt19937& rng, std::size_t max_cells = 8 )
    return row;
 }
 
-void expect_same_split( const std::string& text, std::size_t max_cells = benchlog::limits{}.max_properties + 1 )
+// The row in an allocation of its own, followed by `after` (the bytes a scan
+// may read, up to the allocation's end, but must not take for the row's): the
+// sanitizers see a read past the end.
+struct placed_row {
+   placed_row( const std::string& text, const std::string& after ) : bytes( new char[ text.size() + after.size() + 1 ] )
+   {
+      std::memcpy( bytes.get(), text.data(), text.size() );
+      std::memcpy( bytes.get() + text.size(), after.data(), after.size() );
+      row = std::string_view( bytes.get(), text.size() );
+      end = bytes.get() + text.size() + after.size();
+   }
+   std::unique_ptr< char[] > bytes;
+   std::string_view row;
+   const char* end;
+};
+
+void expect_same_split( const std::string& text, std::size_t max_cells = benchlog::limits{}.max_properties + 1, const std::string& after = "" )
 {
-   // The row alone in its allocation: the sanitizers see a read past its end.
-   const std::unique_ptr< char[] > copy( new char[ text.size() + 1 ] );
-   std::memcpy( copy.get(), text.data(), text.size() );
-   const std::string_view row( copy.get(), text.size() );
+   const placed_row placed( text, after );
+   const std::string_view row = placed.row;
    std::vector< std::string_view > cut;
    const bool trailing = benchlog::detail::split_run_row( row, cut, max_cells );
    std::vector< benchlog::detail::scanned_cell > scanned;
-   EXPECT_EQ( benchlog::detail::scan_run_row( row, scanned, max_cells ), trailing ) << '"' << row << '"';
+   benchlog::detail::row_masks masks;
+   EXPECT_EQ( benchlog::detail::scan_run_row( row, scanned, masks, after.empty() ? nullptr : placed.end, max_cells ), trailing ) << '"' << row << '"';
    ASSERT_EQ( scanned.size(), cut.size() ) << '"' << row << '"';
    for( std::size_t k = 0; k < cut.size(); ++k ) {
       EXPECT_EQ( scanned[ k ].text(), cut[ k ] ) << '"' << row << "\" cell " << k;
@@ -97,6 +112,8 @@ TEST( RowScan, CellsAndClassesAsTheParserAndShapeOf )
       expect_same_split( random_text( rng, 40 ) );
       expect_same_split( random_text( rng, 200 ) );
       expect_same_split( random_row( rng, 40 ), 1 + k % 7 );   // the rest of a long row in its last cell
+      expect_same_split( random_row( rng, 40 ), benchlog::limits{}.max_properties + 1, random_text( rng, 80 ) );   // read in place
+      expect_same_split( random_row( rng ), benchlog::limits{}.max_properties + 1, " " + random_text( rng, 80 ) );
    }
    // A "; " across the masks' 64-byte words, and cells of 63, 64 and 65 bytes.
    for( std::size_t at = 60; at < 68; ++at ) {
@@ -127,15 +144,15 @@ TEST( RowScan, ProgressSamplesAsTheParser )
    std::vector< std::vector< std::string_view > > expected;
    std::vector< std::vector< std::string_view > > scanned;
    std::vector< std::vector< benchlog::detail::scanned_cell > > cells;
+   benchlog::detail::row_masks masks;
    for( int k = 0; k < 40000; ++k ) {
       const std::string text = k % 4 == 0 ? random_text( rng, 40 ) : k % 4 == 1 ? random_text( rng, 200 ) : random_row( rng, k % 4 == 2 ? 8 : 40 );
-      const std::unique_ptr< char[] > copy( new char[ text.size() + 1 ] );
-      std::memcpy( copy.get(), text.data(), text.size() );
-      const std::string_view row( copy.get(), text.size() );
+      const placed_row placed( text, k % 3 == 0 ? std::string() : random_text( rng, 80 ) );
+      const std::string_view row = placed.row;
       expected.resize( benchlog::detail::split_progress_row( row, expected ) );
       benchlog::detail::scan_progress_row( row, scanned );
       ASSERT_EQ( scanned, expected ) << '"' << row << '"';
-      benchlog::detail::scan_progress_cells( row, cells );
+      benchlog::detail::scan_progress_cells( row, cells, masks, placed.end );
       ASSERT_EQ( cells.size(), expected.size() ) << '"' << row << '"';
       for( std::size_t s = 0; s < cells.size(); ++s ) {
          ASSERT_EQ( cells[ s ].size(), expected[ s ].size() ) << '"' << row << "\" sample " << s;

@@ -6,10 +6,12 @@
 #include <cstring>
 #include <ostream>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
+#include "benchlog/detail/row_masks.hpp"
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
 #include "benchlog/value.hpp"
@@ -63,6 +65,15 @@ bool next_line( std::string_view input, std::size_t& at, std::string_view& line 
 
 bool skip_lines( std::string_view input, std::size_t& at, std::uint64_t n )
 {
+   // Whole blocks while the n-th line end lies past them, then a memchr per line.
+   while( n > 64 && input.size() - std::min( at, input.size() ) >= 64 ) {
+      const unsigned ends = benchlog::detail::line_ends_in_block( input.data() + at );
+      if( ends >= n ) {
+         break;
+      }
+      n -= ends;
+      at += 64;
+   }
    for( std::uint64_t k = 0; k < n; ++k ) {
       if( at >= input.size() ) {
          return false;
@@ -586,7 +597,9 @@ void writer::on_run( const run_view& row )
    auto& out = m->out;
    auto& cells = m->cells;
    std::size_t text_size = 0;
-   benchlog::detail::cells_of_run( row, cells, m->masks, text_size );
+   // Cells the writer scanned lie in the input, which may be read past them.
+   const char* const readable = row.cells == nullptr ? benchlog::detail::readable_end( row.line, m->input ) : nullptr;
+   benchlog::detail::cells_of_run( row, cells, m->masks, text_size, readable );
    const std::size_t n = m->columns.size();
    const std::size_t used = std::min( cells.size(), m->column_of.size() );
    if( m->repeated_column ) {
@@ -611,35 +624,50 @@ void writer::on_run( const run_view& row )
       return;
    }
    // Room for what this loop copies without checks: the prefix, each cell with
-   // ",", ".0", the line end, and the 16 bytes copy_cell may write past a cell.
+   // ",", ".0", the line end, and the 16 bytes a move may write past a cell.
    const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1 + 16;
    out.reserve( room );
-   const char* const readable = benchlog::detail::readable_end( row, m->input );
-   char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );
-   for( const auto& column : m->plan ) {
-      *w++ = ',';
-      const std::size_t k = column.property;
-      if( k >= used ) {
-         continue;   // no such property, or a short row: an empty field
-      }
-      const auto& cell = cells[ k ];
-      // The numbers and booleans write_field copies as they are, without scanning them again.
-      if( benchlog::detail::copied( column.copied, cell.kind ) || ( column.boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) ) {
-         w = benchlog::detail::copy_cell( w, cell, readable );
-         if( column.real && cell.kind == number_class::integer ) {
-            w[ 0 ] = '.';
-            w[ 1 ] = '0';
-            w += 2;
+   // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
+   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
+   const auto loop = [ & ]( auto whole_moves ) {
+      char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );
+      for( const auto& column : m->plan ) {
+         *w++ = ',';
+         const std::size_t k = column.property;
+         if( k >= used ) {
+            continue;   // no such property, or a short row: an empty field
          }
-         continue;
+         const auto& cell = cells[ k ];
+         // The numbers and booleans write_field copies as they are, without scanning them again.
+         if( benchlog::detail::copied( column.copied, cell.kind ) || ( column.boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) ) {
+            if( whole_moves && cell.size <= 16 ) {
+               std::memcpy( w, cell.data, 16 );
+               w += cell.size;
+            }
+            else {
+               w = benchlog::detail::copy_piece( w, cell.data, cell.size );
+            }
+            if( column.real && cell.kind == number_class::integer ) {
+               w[ 0 ] = '.';
+               w[ 1 ] = '0';
+               w += 2;
+            }
+            continue;
+         }
+         out.advance( w );
+         write_field( out, cell.text(), m->kind_of[ k ], m->form );
+         out.reserve( room );
+         w = out.cursor();
       }
+      *w++ = '\n';
       out.advance( w );
-      write_field( out, cell.text(), m->kind_of[ k ], m->form );
-      out.reserve( room );
-      w = out.cursor();
+   };
+   if( moves ) {
+      loop( std::true_type() );
    }
-   *w++ = '\n';
-   out.advance( w );
+   else {
+      loop( std::false_type() );
+   }
 }
 
 void writer::on_progress_begin( const progress_header& header )

@@ -1,8 +1,9 @@
-// Bit masks of a row's separators and non-digit bytes, 64 bytes a word, built
-// with SSE2 (baseline x86-64; a byte loop elsewhere): the row scan then finds
-// each cell's end with a count of trailing zeros and its number class from
-// the few bytes that are not digits, instead of looking at every byte. The
-// row is copied to a zero-padded buffer first, so no load reads past it.
+// Bit masks of a row's separators and of its other bytes that are not digits,
+// 64 bytes a word, built with SSE2 (baseline x86-64; a byte loop elsewhere):
+// the row scan then visits only these bytes, one count of trailing zeros
+// each, and decides a cell's number class from the few odd bytes in it
+// instead of looking at every byte. No load reads past the memory the caller
+// says is readable.
 #pragma once
 
 #include <cstddef>
@@ -21,37 +22,48 @@ enum class cut_kind : unsigned char { run, progress };
 
 class row_masks {
 public:
-   // The masks of the n bytes at p; bits past n: no cut, not a digit.
+   // The masks of the n bytes at p. A block is read in place when its 64
+   // bytes and the one after are in the row, or before `readable` (the end of
+   // the memory that holds the row, when the caller knows it); else from a
+   // zeroed copy. Bits past the row are cleared either way.
    template< cut_kind kind >
-   void build( const char* p, std::size_t n )
+   void build( const char* p, std::size_t n, const char* readable = nullptr )
    {
       m_words = ( n + 63 ) / 64;
       if( m_cut.size() < m_words + 1 ) {
          m_cut.resize( m_words + 1 );
-         m_other.resize( m_words + 1 );
-         m_copy.resize( ( m_words + 1 ) * 64 );
+         m_odd.resize( m_words + 1 );
       }
-      char* const copy = m_copy.data();
-      std::memcpy( copy, p, n );
-      std::memset( copy + n, 0, 64 );
+      const std::size_t in_place = readable != nullptr && readable >= p + n ? std::size_t( readable - p ) : n;
+      // A "; " starts before the row's last byte; a ',' or ';' anywhere in it.
+      const std::size_t cut_limit = kind == cut_kind::run && n > 0 ? n - 1 : n;
+      std::uint64_t space_at_0 = 0;   // the ' ' of a "; " at the previous block's byte 63
       for( std::size_t w = 0; w < m_words; ++w ) {
-         block< kind >( copy + w * 64, m_cut[ w ], m_other[ w ] );
+         const std::size_t base = w * 64;
+         const char* q = p + base;
+         alignas( 16 ) char tail[ 80 ];
+         if( base + 65 > in_place ) {
+            std::memset( tail, 0, sizeof( tail ) );
+            std::memcpy( tail, q, n - base );
+            q = tail;
+         }
+         std::uint64_t cut;
+         std::uint64_t other;
+         block< kind >( q, cut, other );
+         cut &= below( cut_limit - base );
+         m_cut[ w ] = cut;
+         m_odd[ w ] = other & ~cut & ~( kind == cut_kind::run ? ( cut << 1 ) | space_at_0 : 0 ) & below( n - base );
+         space_at_0 = cut >> 63;
       }
       m_cut[ m_words ] = 0;
-      m_other[ m_words ] = ~std::uint64_t( 0 );
+      m_odd[ m_words ] = 0;
    }
 
    std::size_t words() const noexcept { return m_words; }
+   // Bit i of word w: byte 64 w + i starts a cut ("; ", ',' or ';').
    std::uint64_t cut_word( std::size_t w ) const noexcept { return m_cut[ w ]; }
-
-   // Bit k: byte s + k is not a digit, for k < len (s < n, len <= 56: one
-   // unaligned load of the little-endian bit array).
-   std::uint64_t other_bits( std::size_t s, std::size_t len ) const noexcept
-   {
-      std::uint64_t bits;
-      std::memcpy( &bits, reinterpret_cast< const unsigned char* >( m_other.data() ) + ( s >> 3 ), 8 );
-      return ( bits >> ( s & 7 ) ) & ( ( std::uint64_t( 1 ) << len ) - 1 );
-   }
+   // Bit i of word w: byte 64 w + i is neither a digit nor part of a cut.
+   std::uint64_t odd_word( std::size_t w ) const noexcept { return m_odd[ w ]; }
 
    // The first cut at or after byte s (s <= n), or n.
    std::size_t next_cut( std::size_t s, std::size_t n ) const noexcept
@@ -68,6 +80,9 @@ public:
    }
 
 private:
+   // The bits below k.
+   static std::uint64_t below( std::size_t k ) noexcept { return k >= 64 ? ~std::uint64_t( 0 ) : ( std::uint64_t( 1 ) << k ) - 1; }
+
    // 64 bytes at q (and q[64] for a "; " at byte 63): the cut and the not-a-digit bits.
    template< cut_kind kind >
    static void block( const char* q, std::uint64_t& cut, std::uint64_t& other ) noexcept
@@ -106,9 +121,30 @@ private:
    }
 
    std::vector< std::uint64_t > m_cut;
-   std::vector< std::uint64_t > m_other;
-   std::vector< char > m_copy;   // the row and 64 zero bytes
+   std::vector< std::uint64_t > m_odd;
    std::size_t m_words = 0;
 };
+
+// The '\n' bytes among the 64 at p (all readable): a scan that skips many
+// lines counts them a block at a time instead of a memchr per line.
+inline unsigned line_ends_in_block( const char* p ) noexcept
+{
+#if defined( __SSE2__ )
+   const __m128i nl = _mm_set1_epi8( '\n' );
+   __m128i sum = _mm_setzero_si128();   // each byte lane counts up to 4 ends, as 0 - count
+#pragma GCC unroll 4
+   for( unsigned j = 0; j < 4; ++j ) {
+      sum = _mm_add_epi8( sum, _mm_cmpeq_epi8( _mm_loadu_si128( reinterpret_cast< const __m128i* >( p + 16 * j ) ), nl ) );
+   }
+   const __m128i counts = _mm_sad_epu8( _mm_sub_epi8( _mm_setzero_si128(), sum ), _mm_setzero_si128() );
+   return unsigned( _mm_cvtsi128_si32( counts ) ) + unsigned( _mm_cvtsi128_si32( _mm_unpackhi_epi64( counts, counts ) ) );
+#else
+   unsigned n = 0;
+   for( unsigned j = 0; j < 64; ++j ) {
+      n += p[ j ] == '\n' ? 1u : 0u;
+   }
+   return n;
+#endif
+}
 
 }  // namespace benchlog::detail

@@ -183,28 +183,49 @@ inline scanned_cell classify( std::string_view text ) noexcept
    return scanned( text.data(), end, scan_number( text.data(), end ) );
 }
 
-// A cell's class from the bits of its bytes that are not digits (bit k: byte
-// k, 0 < len <= 56): digits, or digits around one '.', after an optional '-',
-// are decided here; anything else (an exponent, a long fraction of "0.") by
-// scan_number, the same rules.
-BENCHLOG_ROW_SCAN_INLINE void classify_masked( scanned_cell& c, const char* s, std::size_t len, std::uint64_t other ) noexcept
+// The cells the masks leave open: out of line, so that the row loops keep
+// their registers.
+#if defined( __GNUC__ )
+__attribute__( ( noinline ) )
+#endif
+inline void classify_slowly( scanned_cell& c, const char* s, std::size_t len ) noexcept
+{
+   c = scanned( s, s + len, scan_number( s, s + len ) );
+}
+
+// The set bits of x (baseline x86-64 has no popcnt; libgcc's is a call).
+inline std::size_t bit_count( std::uint64_t x ) noexcept
+{
+   x = x - ( ( x >> 1 ) & 0x5555555555555555u );
+   x = ( x & 0x3333333333333333u ) + ( ( x >> 2 ) & 0x3333333333333333u );
+   x = ( x + ( x >> 4 ) ) & 0x0F0F0F0F0F0F0F0Fu;
+   return std::size_t( ( x * 0x0101010101010101u ) >> 56 );
+}
+
+// A cell's class from its odd bytes (neither digits nor cuts: `odd` of them,
+// the last at `last`): digits, or digits around one '.', after an optional
+// '-', are decided here; anything else (an exponent, a long fraction of "0.")
+// by scan_number, the same rules.
+BENCHLOG_ROW_SCAN_INLINE void classify_odd( scanned_cell& c, const char* s, std::size_t len, std::size_t odd, std::size_t last ) noexcept
 {
    c.data = s;
    c.size = std::uint32_t( len );
-   const std::size_t b = s[ 0 ] == '-' ? 1 : 0;   // the first digit
-   other &= ~std::uint64_t( b );
-   if( other == 0 ) {
-      const std::size_t digits = len - b;
-      const bool ok = digits != 0 && ( s[ b ] != '0' || ( digits == 1 && b == 0 ) );   // not "-", "007", "-0"
-      c.kind = ok ? number_class::integer : number_class::other;
-      c.long_digits = ok && digits > 15;
-      return;
+   std::size_t b = 0;   // the first digit
+   if( odd != 0 && s[ 0 ] == '-' ) {
+      b = 1;
+      --odd;
    }
-   if( ( other & ( other - 1 ) ) == 0 ) {
-      const std::size_t dot = std::size_t( __builtin_ctzll( other ) );
-      if( s[ dot ] == '.' ) {
-         const std::size_t int_size = dot - b;
-         const std::size_t fraction = len - dot - 1;
+   if( len < 64 ) {
+      if( odd == 0 ) {
+         const std::size_t digits = len - b;
+         const bool ok = digits != 0 && ( s[ b ] != '0' || ( digits == 1 && b == 0 ) );   // not "", "-", "007", "-0"
+         c.kind = ok ? number_class::integer : number_class::other;
+         c.long_digits = ok && digits > 15;
+         return;
+      }
+      if( odd == 1 && s[ last ] == '.' ) {
+         const std::size_t int_size = last - b;
+         const std::size_t fraction = len - last - 1;
          const bool zero = s[ b ] == '0';
          if( int_size == 0 || fraction == 0 || ( zero && int_size > 1 ) ) {
             c.kind = number_class::other;   // ".5", "1.", "01.5"
@@ -219,23 +240,14 @@ BENCHLOG_ROW_SCAN_INLINE void classify_masked( scanned_cell& c, const char* s, s
          }
       }
    }
-   c = scanned( s, s + len, scan_number( s, s + len ) );
-}
-
-// The cell [s, e) of a row whose masks are built.
-BENCHLOG_ROW_SCAN_INLINE void classify_cut( scanned_cell& c, const char* row, const row_masks& masks, std::size_t s, std::size_t e ) noexcept
-{
-   const std::size_t len = e - s;
-   if( len - 1 >= 56 ) {
-      c = len == 0 ? scanned_cell{ row + s, 0 } : classify( std::string_view( row + s, len ) );
-      return;
-   }
-   classify_masked( c, row + s, len, masks.other_bits( s, len ) );
+   classify_slowly( c, s, len );
 }
 
 // The cells of a run row (at most max_cells: the rest stays in the last, as the
 // parser cuts with its default limits). Returns true when the row ended with "; ".
-inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, row_masks& masks, std::size_t max_cells = limits{}.max_properties + 1 )
+// `readable`: where the memory that holds the row ends, if the caller knows
+// (see row_masks::build).
+inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, row_masks& masks, const char* readable = nullptr, std::size_t max_cells = limits{}.max_properties + 1 )
 {
    if( row.empty() ) {
       cells.clear();
@@ -247,21 +259,17 @@ inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cel
       end -= 2;
    }
    const char* const p = row.data();
-   masks.build< cut_kind::run >( p, end );
+   masks.build< cut_kind::run >( p, end, readable );
    std::size_t count = 1;
    for( std::size_t w = 0; w < masks.words(); ++w ) {
-      count += std::size_t( __builtin_popcountll( masks.cut_word( w ) ) );
+      count += bit_count( masks.cut_word( w ) );
    }
    if( count > max_cells ) {
       // More cells than a planner may have: the rest stays in the last.
       cells.clear();
       for( std::size_t s = 0;; ) {
-         if( cells.size() + 1 >= max_cells ) {
-            cells.push_back( classify( std::string_view( p + s, end - s ) ) );
-            break;
-         }
-         const std::size_t e = masks.next_cut( s, end );
-         classify_cut( cells.emplace_back(), p, masks, s, e );
+         const std::size_t e = cells.size() + 1 >= max_cells ? end : masks.next_cut( s, end );
+         cells.push_back( classify( std::string_view( p + s, e - s ) ) );
          if( e == end ) {
             break;
          }
@@ -271,32 +279,42 @@ inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cel
    }
    cells.resize( count );
    scanned_cell* out = cells.data();
-   std::size_t s = 0;
+   std::size_t s = 0;      // where the cell starts
+   std::size_t odd = 0;    // its odd bytes so far
+   std::size_t last = 0;   // the last of them
    for( std::size_t w = 0; w < masks.words(); ++w ) {
-      for( std::uint64_t bits = masks.cut_word( w ); bits != 0; bits &= bits - 1 ) {
-         const std::size_t e = w * 64 + std::size_t( __builtin_ctzll( bits ) );
-         classify_cut( *out++, p, masks, s, e );
-         s = e + 2;   // a cut is followed by its ' ' inside the row
+      const std::uint64_t cut = masks.cut_word( w );
+      for( std::uint64_t bits = cut | masks.odd_word( w ); bits != 0; bits &= bits - 1 ) {
+         const std::size_t at = w * 64 + std::size_t( __builtin_ctzll( bits ) );
+         if( cut & bits & ( 0 - bits ) ) {
+            classify_odd( *out++, p + s, at - s, odd, last - s );
+            s = at + 2;   // a cut is followed by its ' ' inside the row
+            odd = 0;
+         }
+         else {
+            ++odd;
+            last = at;
+         }
       }
    }
-   classify_cut( *out, p, masks, s, end );
+   classify_odd( *out, p + s, end - s, odd, last - s );
    return trailing;
 }
 
 inline bool scan_run_row( std::string_view row, std::vector< scanned_cell >& cells, std::size_t max_cells = limits{}.max_properties + 1 )
 {
    row_masks masks;
-   return scan_run_row( row, cells, masks, max_cells );
+   return scan_run_row( row, cells, masks, nullptr, max_cells );
 }
 
 // A run row's classified cells: those the parser split (a replay hands them in),
 // else a scan of its line. Returns whether the row ended with "; "; text_size
 // gets the cells' bytes at most (what a writer reserves for them).
-inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cells, row_masks& masks, std::size_t& text_size )
+inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cells, row_masks& masks, std::size_t& text_size, const char* readable = nullptr )
 {
    if( row.cells == nullptr ) {
       text_size = row.line.size();
-      return scan_run_row( row.line, cells, masks );
+      return scan_run_row( row.line, cells, masks, readable );
    }
    cells.clear();
    text_size = 0;
@@ -307,28 +325,14 @@ inline bool cells_of_run( const run_view& row, std::vector< scanned_cell >& cell
    return row.trailing_separator;
 }
 
-// How far from a cell's start a 16-byte copy may read: to the end of the input
-// that holds the row (as on_begin gave it), else to the row's end; nowhere for
-// the cells a replay hands in (each its own string).
-inline const char* readable_end( const run_view& row, std::string_view input ) noexcept
+// Where the memory that holds a row ends: the input's end when the row lies in
+// it (the input as on_begin gave it), else the row's own end. A scan's loads,
+// and a cell's 16-byte copy, may read up to there.
+inline const char* readable_end( std::string_view line, std::string_view input ) noexcept
 {
-   if( row.cells != nullptr ) {
-      return nullptr;
-   }
-   const char* const end = row.line.data() + row.line.size();
-   const bool inside = row.line.data() >= input.data() && end <= input.data() + input.size();
+   const char* const end = line.data() + line.size();
+   const bool inside = line.data() >= input.data() && end <= input.data() + input.size();
    return inside ? input.data() + input.size() : end;
-}
-
-// Copies a cell in one 16-byte move when it may (see readable_end; `to` has
-// 16 bytes to spare), else exactly.
-BENCHLOG_ROW_SCAN_INLINE char* copy_cell( char* to, const scanned_cell& cell, const char* readable ) noexcept
-{
-   if( cell.size <= 16 && readable != nullptr && readable - cell.data >= 16 ) {
-      std::memcpy( to, cell.data, 16 );
-      return to + cell.size;
-   }
-   return copy_piece( to, cell.data, cell.size );
 }
 
 // The samples of a progress row, each a list of values; `samples` keeps the
@@ -364,35 +368,51 @@ inline void scan_progress_row( std::string_view row, std::vector< std::vector< s
 }
 
 // The same samples with each value classified, from the masks of the row.
-inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples, row_masks& masks )
+inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples, row_masks& masks, const char* readable = nullptr )
 {
-   std::size_t count = 0;
    const char* const p = row.data();
    const std::size_t n = row.size();
-   masks.build< cut_kind::progress >( p, n );
-   for( std::size_t s = 0; s < n; ) {
-      if( count == samples.size() ) {
-         samples.emplace_back();
+   masks.build< cut_kind::progress >( p, n, readable );
+   std::size_t count = 0;
+   std::vector< scanned_cell >* values = nullptr;   // of the open sample
+   const auto value = [ & ]( std::size_t s, std::size_t e, std::size_t odd, std::size_t last ) {
+      if( values == nullptr ) {
+         if( count == samples.size() ) {
+            samples.emplace_back();
+         }
+         values = &samples[ count++ ];
+         values->clear();
       }
-      auto& values = samples[ count++ ];
-      values.clear();
-      while( true ) {
-         const std::size_t q = masks.next_cut( s, n );
-         classify_cut( values.emplace_back(), p, masks, s, q );
-         if( q == n ) {
-            s = n;
-            break;
+      classify_odd( values->emplace_back(), p + s, e - s, odd, last - s );
+   };
+   std::size_t s = 0;
+   std::size_t odd = 0;
+   std::size_t last = 0;
+   for( std::size_t w = 0; w < masks.words(); ++w ) {
+      const std::uint64_t cut = masks.cut_word( w );
+      for( std::uint64_t bits = cut | masks.odd_word( w ); bits != 0; bits &= bits - 1 ) {
+         const std::size_t at = w * 64 + std::size_t( __builtin_ctzll( bits ) );
+         if( ( cut & bits & ( 0 - bits ) ) == 0 ) {
+            ++odd;
+            last = at;
+            continue;
          }
-         if( p[ q ] == ';' ) {
-            s = q + 1;
-            break;
+         if( at < s ) {
+            continue;   // the ';' after a sample's last ','
          }
-         if( q + 1 == n || p[ q + 1 ] == ';' ) {
-            s = q + 1 == n ? n : q + 2;   // the sample's last ',' ends it
-            break;
+         value( s, at, odd, last );
+         odd = 0;
+         if( p[ at ] == ';' || at + 1 == n || p[ at + 1 ] == ';' ) {
+            values = nullptr;   // ";", or the sample's last ',' (before ';' or the row's end)
+            s = p[ at ] == ';' || at + 1 == n ? at + 1 : at + 2;
          }
-         s = q + 1;
+         else {
+            s = at + 1;
+         }
       }
+   }
+   if( values != nullptr || s < n ) {
+      value( s, n, odd, last );
    }
    samples.resize( count );
 }
