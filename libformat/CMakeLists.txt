@@ -1,6 +1,7 @@
 # benchlog::format: grammar, data model, streaming parser, validator, writer.
 add_library(benchlog_format
   src/cell_check.cpp
+  src/plain_rows.cpp
   src/columns.cpp
   src/diagnostic.cpp
   src/dialect.cpp

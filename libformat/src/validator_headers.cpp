@@ -341,10 +341,12 @@ void validator::impl::on_planner_begin( const planner_header& h )
          }
       }
    }
-   run_rules.clear();
+   std::vector< detail::column_rule > columns;
+   columns.reserve( kinds.size() );
    for( std::size_t k = 0; k < kinds.size(); ++k ) {
-      run_rules.push_back( detail::column_rule{ kinds[ k ], enum_size_of[ k ] } );
+      columns.push_back( detail::column_rule{ kinds[ k ], enum_size_of[ k ] } );
    }
+   run_rules = detail::make_run_row_rules( std::move( columns ) );
    declared_runs = count_of( h.run_count );
    if( declared_runs && *declared_runs == 0 ) {
       add( code::zero_runs, h.run_count.pos, fmt::format( "planner '{}' has no runs", h.name.value ) );

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cell_check.hpp"
+#include "plain_rows.hpp"
 
 namespace benchlog {
 
@@ -45,9 +46,9 @@ struct validator::impl {
    std::optional< std::size_t > time_column;
    std::set< std::string_view > times;
 
-   // The fast path (cell_check.hpp): the columns' rules, and scratch space for
-   // the exact path when the parser did not split the row.
-   std::vector< detail::column_rule > run_rules;
+   // The fast path (plain_rows.hpp, cell_check.hpp): the columns' rules, and
+   // scratch space for the exact path when the parser did not split the row.
+   detail::run_row_rules run_rules;
    std::vector< detail::column_rule > progress_rules;
    static constexpr std::size_t max_plain_samples = 64;
    std::array< std::string_view, max_plain_samples > plain_times;

@@ -81,7 +81,7 @@ void validator::impl::on_run( const run_view& row )
       }
       return;
    }
-   if( detail::plain_run_row( row.line, readable_end( row.line ), run_rules ) ) {
+   if( detail::plain_run_row_masked( row.line, readable_end( row.line ), run_rules ) ) {
       return;
    }
    bool trailing = row.trailing_separator;

@@ -10,6 +10,7 @@ set(format_test_sources
   roundtrip_test.cpp
   cli_test.cpp
   fast_path_test.cpp
+  plain_rows_test.cpp
   reference_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/spec_test.cpp)
   list(APPEND format_test_sources spec_test.cpp)

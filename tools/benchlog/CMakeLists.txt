@@ -18,8 +18,11 @@ add_executable(benchlog main.cpp)
 target_link_libraries(benchlog PRIVATE benchlog_cli benchlog_warnings)
 # The C++ runtime linked in: loading and relocating libstdc++.so took about 2 ms
 # of every run (50 page faults of a validation's 190), a tenth of validating a
-# 20 MB log. Not under the sanitizers, whose runtime replaces operator new.
+# 20 MB log. And a position-dependent executable: as a PIE, its 6,000 relative
+# relocations were applied and their pages copied at every start, another
+# 0.9 ms (the shared libraries keep their address randomisation). Neither
+# under the sanitizers, whose runtime replaces operator new.
 if(NOT BENCHLOG_SANITIZE)
-  target_link_options(benchlog PRIVATE -static-libstdc++ -static-libgcc)
+  target_link_options(benchlog PRIVATE -static-libstdc++ -static-libgcc -no-pie)
 endif()
 install(TARGETS benchlog EXPORT benchlog-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
