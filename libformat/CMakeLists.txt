@@ -2,6 +2,7 @@
 add_library(benchlog_format
   src/cell_check.cpp
   src/plain_rows.cpp
+  src/plain_progress_rows.cpp
   src/columns.cpp
   src/diagnostic.cpp
   src/dialect.cpp

@@ -2,12 +2,19 @@
 
 #include <cstring>
 
-#if defined( __x86_64__ ) && defined( __GNUC__ )
-#define BENCHLOG_MASKED_ROWS 1
-#include <immintrin.h>
-#endif
+#include "row_masks.hpp"
 
 namespace benchlog::detail {
+
+row_masks_with row_masks_of_this_cpu() noexcept
+{
+#if defined( BENCHLOG_MASKED_ROWS )
+   if( __builtin_cpu_supports( "bmi2" ) && __builtin_cpu_supports( "popcnt" ) ) {
+      return __builtin_cpu_supports( "avx512bw" ) ? row_masks_with::avx512 : row_masks_with::sse2;
+   }
+#endif
+   return row_masks_with::none;
+}
 
 run_row_rules make_run_row_rules( std::vector< column_rule > columns )
 {
@@ -36,13 +43,7 @@ run_row_rules make_run_row_rules( std::vector< column_rule > columns )
             break;
       }
    }
-#if defined( BENCHLOG_MASKED_ROWS )
-   if( masked && __builtin_cpu_supports( "bmi2" ) && __builtin_cpu_supports( "popcnt" ) ) {
-      r.masks = __builtin_cpu_supports( "avx512bw" ) ? run_row_rules::avx512 : run_row_rules::sse2;
-   }
-#else
-   ( void )masked;
-#endif
+   r.masks = masked ? row_masks_of_this_cpu() : row_masks_with::none;
    return r;
 }
 
@@ -50,7 +51,7 @@ run_row_rules make_run_row_rules( std::vector< column_rule > columns )
 
 namespace {
 
-constexpr std::size_t max_words = 8;   // rows up to 512 bytes
+using namespace row_mask;
 
 // Bits [offset, offset + n) of a 128-bit column set, n <= 64.
 inline std::uint64_t column_bits( const std::uint64_t ( &set )[ 2 ], std::size_t offset, std::size_t n ) noexcept
@@ -68,85 +69,6 @@ inline std::uint64_t column_bits( const std::uint64_t ( &set )[ 2 ], std::size_t
    return n >= 64 ? bits : bits & ( ( std::uint64_t( 1 ) << n ) - 1 );
 }
 
-inline std::uint64_t low_bits( unsigned n ) noexcept
-{
-   return n >= 64 ? ~std::uint64_t( 0 ) : ( std::uint64_t( 1 ) << n ) - 1;
-}
-
-// The row's bytes as masks, bit i of word w for byte 64 w + i; nothing past the
-// row, and a word of zeros after it.
-struct row_masks {
-   std::uint64_t digit[ max_words + 1 ];
-   std::uint64_t point[ max_words + 1 ];
-   std::uint64_t semicolon[ max_words + 1 ];
-   std::uint64_t space[ max_words + 1 ];
-   std::uint64_t bit[ max_words + 1 ];   // '0' or '1'
-   std::uint64_t one[ max_words + 1 ];   // '1'
-};
-
-#define BENCHLOG_MASK_TARGET "bmi,bmi2,popcnt"
-#define BENCHLOG_AVX512_TARGET "avx512f,avx512bw,bmi,bmi2,popcnt"
-
-inline void end_masks( row_masks& m, std::size_t words ) noexcept
-{
-   m.digit[ words ] = m.point[ words ] = m.semicolon[ words ] = m.space[ words ] = m.bit[ words ] = m.one[ words ] = 0;
-}
-
-// 64 bytes per word in one masked load each (bytes past the row read as 0, and
-// a masked load does not fault on them).
-__attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) inline void fill_avx512( row_masks& m, const char* row, std::size_t size, std::size_t words ) noexcept
-{
-   const __m512i zero = _mm512_set1_epi8( '0' );
-   for( std::size_t w = 0; w < words; ++w ) {
-      const std::size_t left = size - 64 * w;
-      const __mmask64 in_row = left >= 64 ? ~__mmask64( 0 ) : ( __mmask64( 1 ) << left ) - 1;
-      const __m512i v = _mm512_maskz_loadu_epi8( in_row, row + 64 * w );
-      const __m512i d = _mm512_sub_epi8( v, zero );
-      m.digit[ w ] = _mm512_cmplt_epu8_mask( d, _mm512_set1_epi8( 10 ) );
-      m.bit[ w ] = _mm512_cmplt_epu8_mask( d, _mm512_set1_epi8( 2 ) );
-      m.one[ w ] = _mm512_cmpeq_epi8_mask( v, _mm512_set1_epi8( '1' ) );
-      m.point[ w ] = _mm512_cmpeq_epi8_mask( v, _mm512_set1_epi8( '.' ) );
-      m.semicolon[ w ] = _mm512_cmpeq_epi8_mask( v, _mm512_set1_epi8( ';' ) );
-      m.space[ w ] = _mm512_cmpeq_epi8_mask( v, _mm512_set1_epi8( ' ' ) );
-   }
-   end_masks( m, words );
-}
-
-// 16 bytes per load; the caller checked that the last chunk is readable.
-__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline void fill_sse2( row_masks& m, const char* row, std::size_t size, std::size_t words ) noexcept
-{
-   const __m128i zero = _mm_set1_epi8( '0' );
-   const auto bits = []( __m128i x ) { return std::uint64_t( unsigned( _mm_movemask_epi8( x ) ) ); };
-   for( std::size_t w = 0; w < words; ++w ) {
-      std::uint64_t digit = 0, bit = 0, one = 0, point = 0, semicolon = 0, space = 0;
-      for( unsigned i = 0; i < 64 && 64 * w + i < size; i += 16 ) {
-         const __m128i v = _mm_loadu_si128( reinterpret_cast< const __m128i* >( row + 64 * w + i ) );
-         const __m128i d = _mm_sub_epi8( v, zero );
-         digit |= bits( _mm_cmpeq_epi8( _mm_min_epu8( d, _mm_set1_epi8( 9 ) ), d ) ) << i;
-         bit |= bits( _mm_cmpeq_epi8( _mm_min_epu8( d, _mm_set1_epi8( 1 ) ), d ) ) << i;
-         one |= bits( _mm_cmpeq_epi8( v, _mm_set1_epi8( '1' ) ) ) << i;
-         point |= bits( _mm_cmpeq_epi8( v, _mm_set1_epi8( '.' ) ) ) << i;
-         semicolon |= bits( _mm_cmpeq_epi8( v, _mm_set1_epi8( ';' ) ) ) << i;
-         space |= bits( _mm_cmpeq_epi8( v, _mm_set1_epi8( ' ' ) ) ) << i;
-      }
-      const std::uint64_t in_row = low_bits( unsigned( size - 64 * w ) );
-      m.digit[ w ] = digit & in_row;
-      m.bit[ w ] = bit & in_row;
-      m.one[ w ] = one & in_row;
-      m.point[ w ] = point & in_row;
-      m.semicolon[ w ] = semicolon & in_row;
-      m.space[ w ] = space & in_row;
-   }
-   end_masks( m, words );
-}
-
-// The cell [start, stop) that the masks did not settle, checked exactly.
-inline bool plain_cell( const char* row, std::size_t start, std::size_t stop, const column_rule& c ) noexcept
-{
-   const char* p = row + start;
-   return plain_number( p, row + stop, c ) && p == row + stop;
-}
-
 // The checks, on the masks of the row's `words` words.
 __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const row_masks& m, std::size_t words, const char* row, std::size_t size, const run_row_rules& r ) noexcept
 {
@@ -161,7 +83,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
    for( std::size_t w = 0; w < words; ++w ) {
       const std::size_t base = 64 * w;
       const std::uint64_t semicolon = m.semicolon[ w ];
-      const std::uint64_t space = m.space[ w ];
+      const std::uint64_t space = m.separator[ w ];
       const std::uint64_t point = m.point[ w ];
       // Every ';' followed by ' ', every ' ' after a ';': the cells are the spans between.
       if( space != ( ( semicolon << 1 ) | semicolon_carry ) ) {
@@ -251,14 +173,14 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
       one_byte_point = ( starts & point ) >> 63;
    }
    // Each ';' had its ' ', so a row that ends with ' ' ends with "; ".
-   return semicolon_carry == 0 && cells == columns && ( m.space[ words - 1 ] >> ( ( size - 1 ) % 64 ) & 1 ) != 0;
+   return semicolon_carry == 0 && cells == columns && ( m.separator[ words - 1 ] >> ( ( size - 1 ) % 64 ) & 1 ) != 0;
 }
 
 __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) bool masked_row_avx512( const char* row, std::size_t size, const run_row_rules& r ) noexcept
 {
    const std::size_t words = ( size + 63 ) / 64;
    row_masks m;
-   fill_avx512( m, row, size, words );
+   fill_avx512( m, row, size, words, ' ' );
    return check_row( m, words, row, size, r );
 }
 
@@ -266,7 +188,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) bool masked_row_sse2( const 
 {
    const std::size_t words = ( size + 63 ) / 64;
    row_masks m;
-   fill_sse2( m, row, size, words );
+   fill_sse2( m, row, size, words, ' ' );
    return check_row( m, words, row, size, r );
 }
 
@@ -275,10 +197,10 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) bool masked_row_sse2( const 
 bool plain_run_row_masked( std::string_view line, const char* readable_end, const run_row_rules& rules ) noexcept
 {
    const std::size_t size = line.size();
-   if( rules.masks != run_row_rules::no_masks && size >= 2 && size <= 64 * max_words ) {
+   if( rules.masks != row_masks_with::none && size >= 2 && size <= 64 * max_words ) {
       // A row the masks refuse may still be plain (a sign or an exponent in a
       // cell across two words): the cell-by-cell scanner has the last word.
-      if( rules.masks == run_row_rules::avx512 ) {
+      if( rules.masks == row_masks_with::avx512 ) {
          return masked_row_avx512( line.data(), size, rules ) || plain_run_row( line, readable_end, rules.columns );
       }
       if( std::size_t( readable_end - line.data() ) >= ( size + 15 ) / 16 * 16 ) {

@@ -49,7 +49,7 @@ struct validator::impl {
    // The fast path (plain_rows.hpp, cell_check.hpp): the columns' rules, and
    // scratch space for the exact path when the parser did not split the row.
    detail::run_row_rules run_rules;
-   std::vector< detail::column_rule > progress_rules;
+   detail::progress_row_rules progress_rules;
    static constexpr std::size_t max_plain_samples = 64;
    std::array< std::string_view, max_plain_samples > plain_times;
    std::vector< std::string_view > split_cells;

@@ -140,10 +140,11 @@ void validator::impl::on_progress_begin( const progress_header& h )
          time_column = k;
       }
    }
-   progress_rules.clear();
+   std::vector< detail::column_rule > columns;
    for( const value_kind kind : progress_kinds ) {
-      progress_rules.push_back( detail::column_rule{ kind == value_kind::unknown ? value_kind::text : kind, 0 } );
+      columns.push_back( detail::column_rule{ kind == value_kind::unknown ? value_kind::text : kind, 0 } );
    }
+   progress_rules = detail::make_progress_row_rules( std::move( columns ), time_column.value_or( progress_kinds.size() ) );
    if( !time_column ) {
       add( code::progress_without_time, h.property_count.pos, "the progress properties have no 'time REAL': the progress table's key needs it" );
    }
@@ -162,7 +163,7 @@ void validator::impl::on_progress_run( const progress_run_view& row )
    if( declared_progress_rows && progress_rows == *declared_progress_rows + 1 ) {
       add( code::progress_run_count_mismatch, row.pos, fmt::format( "more progress rows than the {} declared", *declared_progress_rows ) );
    }
-   if( detail::plain_progress_row( row.line, readable_end( row.line ), progress_rules, time_column.value_or( progress_rules.size() ), plain_times.data(), plain_times.size() ) ) {
+   if( detail::plain_progress_row_masked( row.line, readable_end( row.line ), progress_rules, plain_times.data(), plain_times.size() ) ) {
       return;
    }
    if( row.samples == nullptr ) {

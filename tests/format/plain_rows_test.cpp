@@ -1,7 +1,8 @@
-// The whole-row masks of libformat/src/plain_rows.cpp against the cell-by-cell
-// scanner of cell_check.hpp: the same verdict on every row, with SSE2 and with
-// AVX-512 masks (each where the CPU has it), on rows made at random from plain
-// values, near misses and damage, of every length up to past the masks' limit.
+// The whole-row masks of libformat/src/plain_rows.cpp and plain_progress_rows.cpp
+// against the cell-by-cell scanners of cell_check.hpp: the same verdict on every
+// run and progress row, with SSE2 and with AVX-512 masks (each where the CPU has
+// it), on rows made at random from plain values, near misses and damage, of
+// every length up to past the masks' limit.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -14,6 +15,8 @@ namespace benchlog::test {
 namespace {
 
 using detail::column_rule;
+using detail::progress_row_rules;
+using detail::row_masks_with;
 using detail::run_row_rules;
 
 const std::vector< std::string > values = { "0", "1", "7", "35", "10.3398", "0.000105363", "5.8779e-05", "8.307e-05", "1e5", "-3", "-0.5", "1.94679", "+4", "1.797", "1.79769313486232e+308", "1.7969", "378.791", ".5", "5.", ".", "..", "1.2.3", "", "x", "nan", "12345678901234567890.5", "999999999", "1234567890", "2", "11" };
@@ -88,12 +91,12 @@ void expect_same_verdicts( std::uint32_t seed, std::size_t max_columns, int rows
       const char* const end = input.data() + input.size();
       const bool expected = detail::plain_run_row( row, end, columns );
       const auto available = rules.masks;
-      for( const auto masks : { run_row_rules::sse2, run_row_rules::avx512 } ) {
-         if( available == run_row_rules::no_masks || ( masks == run_row_rules::avx512 && available != run_row_rules::avx512 ) ) {
+      for( const auto masks : { row_masks_with::sse2, row_masks_with::avx512 } ) {
+         if( available == row_masks_with::none || ( masks == row_masks_with::avx512 && available != row_masks_with::avx512 ) ) {
             continue;
          }
          rules.masks = masks;
-         EXPECT_EQ( detail::plain_run_row_masked( row, end, rules ), expected ) << ( masks == run_row_rules::sse2 ? "SSE2" : "AVX-512" ) << " masks, row '" << line << "'";
+         EXPECT_EQ( detail::plain_run_row_masked( row, end, rules ), expected ) << ( masks == row_masks_with::sse2 ? "SSE2" : "AVX-512" ) << " masks, row '" << line << "'";
       }
       ( expected ? accepted : refused ) += 1;
    }
@@ -120,11 +123,88 @@ TEST( plain_rows, beyond_the_masks_as_the_cell_scanner_says )
    expect_same_verdicts( 3, 150, 4000 );
 }
 
+// Progress rows: samples of P values, one of them the time, which must differ.
+void expect_same_progress_verdicts( std::uint32_t seed, std::size_t max_columns, std::size_t max_samples, int rows )
+{
+   std::mt19937 random( seed );
+   std::vector< std::string_view > expected_times( 64 ), masked_times( 64 );
+   std::size_t accepted = 0;
+   std::size_t refused = 0;
+   for( int i = 0; i < rows; ++i ) {
+      std::vector< column_rule > columns( 1 + random() % max_columns );
+      for( auto& c : columns ) {
+         c = random_column( random );
+         if( c.kind == value_kind::enum_index ) {
+            c = column_rule{ value_kind::integer, 0 };
+         }
+      }
+      const std::size_t time_column = random() % ( columns.size() + 1 );   // columns.size(): no time
+      progress_row_rules rules = detail::make_progress_row_rules( columns, time_column );
+      std::string line;
+      const std::size_t samples = 1 + random() % max_samples;
+      for( std::size_t n = 0; n < samples; ++n ) {
+         for( std::size_t k = 0; k < columns.size(); ++k ) {
+            if( k == time_column ) {
+               // Distinct times, but now and then one again.
+               line += std::to_string( random() % 16 == 0 ? 0 : n ) + ( columns[ k ].kind == value_kind::real ? ".05" : "" );
+            }
+            else if( random() % ( 3 * columns.size() + 2 ) != 0 ) {
+               line += columns[ k ].kind == value_kind::boolean ? std::string( 1, char( '0' + random() % 2 ) ) : columns[ k ].kind == value_kind::real ? values[ random() % 8 + 4 ] : std::to_string( random() % 5000 );
+            }
+            else {
+               line += values[ random() % values.size() ];
+            }
+            line += ",";
+         }
+         line += ";";
+      }
+      switch( random() % 8 ) {
+         case 0:
+            line[ random() % line.size() ] = "x;.,-e1"[ random() % 7 ];
+            break;
+         case 1:
+            line.pop_back();
+            break;
+         case 2:
+            line += "0,";
+            break;
+         default:
+            break;
+      }
+      const std::string input = line + ( random() % 2 == 0 ? "" : "\n" + padding( random ) );
+      const std::string_view row( input.data(), line.size() );
+      const char* const end = input.data() + input.size();
+      const std::size_t max_times = 1 + random() % 64;
+      const bool expected = detail::plain_progress_row( row, end, columns, time_column, expected_times.data(), max_times );
+      const auto available = rules.masks;
+      for( const auto masks : { row_masks_with::sse2, row_masks_with::avx512 } ) {
+         if( available == row_masks_with::none || ( masks == row_masks_with::avx512 && available != row_masks_with::avx512 ) ) {
+            continue;
+         }
+         rules.masks = masks;
+         EXPECT_EQ( detail::plain_progress_row_masked( row, end, rules, masked_times.data(), max_times ), expected ) << ( masks == row_masks_with::sse2 ? "SSE2" : "AVX-512" ) << " masks, time column " << time_column << ", at most " << max_times << " samples, row '" << line << "'";
+      }
+      ( expected ? accepted : refused ) += 1;
+   }
+   EXPECT_GT( accepted, std::size_t( rows / 20 ) );
+   EXPECT_GT( refused, std::size_t( rows / 20 ) );
+}
+
+TEST( plain_rows, short_progress_rows_as_the_value_scanner_says )
+{
+   expect_same_progress_verdicts( 4, 4, 6, 200000 );
+}
+
+TEST( plain_rows, long_progress_rows_as_the_value_scanner_says )
+{
+   expect_same_progress_verdicts( 5, 6, 40, 40000 );
+}
+
 TEST( plain_rows, masks_only_for_numbers )
 {
    const run_row_rules numbers = detail::make_run_row_rules( { { value_kind::real, 0 }, { value_kind::boolean, 0 }, { value_kind::enum_index, 3 } } );
    const run_row_rules text = detail::make_run_row_rules( { { value_kind::real, 0 }, { value_kind::text, 0 } } );
-   EXPECT_EQ( text.masks, run_row_rules::no_masks );
+   EXPECT_EQ( text.masks, row_masks_with::none );
    EXPECT_EQ( numbers.no_point[ 0 ], 6u );
    EXPECT_EQ( numbers.boolean[ 0 ], 2u );
    EXPECT_EQ( numbers.enums[ 0 ], 4u );
@@ -134,6 +214,21 @@ TEST( plain_rows, masks_only_for_numbers )
    EXPECT_FALSE( detail::plain_run_row_masked( bound, bound.data() + bound.size(), numbers ) );
    const std::string with_text = "5.8779e-05; a;b c; ";
    EXPECT_TRUE( detail::plain_run_row_masked( with_text, with_text.data() + with_text.size(), text ) );
+}
+
+TEST( plain_rows, progress_samples )
+{
+   const progress_row_rules rules = detail::make_progress_row_rules( { { value_kind::real, 0 }, { value_kind::integer, 0 } }, 0 );
+   std::vector< std::string_view > times( 8 );
+   const auto plain = [ & ]( const std::string& row ) { return detail::plain_progress_row_masked( row, row.data() + row.size(), rules, times.data(), times.size() ); };
+   EXPECT_TRUE( plain( "0.05,1302,;0.1,1802,;" ) );
+   EXPECT_FALSE( plain( "0.05,1302,;0.05,1802,;" ) );        // the same time twice
+   const progress_row_rules integers = detail::make_progress_row_rules( { { value_kind::integer, 0 }, { value_kind::integer, 0 } }, 0 );
+   const std::string uneven = "1,2,3,;4,;";   // three values, then one: six marks as two samples would have
+   EXPECT_FALSE( detail::plain_progress_row_masked( uneven, uneven.data() + uneven.size(), integers, times.data(), times.size() ) );
+   EXPECT_FALSE( plain( "0.05,13.02,;" ) );                  // a point in an INTEGER
+   EXPECT_TRUE( plain( "5.8779e-05,-3,;" ) );
+   EXPECT_EQ( detail::make_progress_row_rules( { { value_kind::text, 0 } }, 1 ).masks, row_masks_with::none );
 }
 
 }  // namespace
