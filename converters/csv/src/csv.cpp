@@ -629,15 +629,20 @@ void writer::on_run( const run_view& row )
    out.reserve( room );
    // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
    const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
+   // Plain pointers: the stores through w could alias a vector's own.
+   const auto* const cell_at = cells.data();
+   const auto* const plan_begin = m->plan.data();
+   const auto* const plan_end = plan_begin + m->plan.size();
    const auto loop = [ & ]( auto whole_moves ) {
       char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );
-      for( const auto& column : m->plan ) {
+      for( const auto* column_at = plan_begin; column_at != plan_end; ++column_at ) {
+         const auto& column = *column_at;
          *w++ = ',';
          const std::size_t k = column.property;
          if( k >= used ) {
             continue;   // no such property, or a short row: an empty field
          }
-         const auto& cell = cells[ k ];
+         const auto& cell = cell_at[ k ];
          // The numbers and booleans write_field copies as they are, without scanning them again.
          if( benchlog::detail::copied( column.copied, cell.kind ) || ( column.boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) ) {
             if( whole_moves && cell.size <= 16 ) {

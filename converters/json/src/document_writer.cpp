@@ -3,6 +3,7 @@
 #include <ostream>
 #include <sstream>
 #include <tuple>
+#include <type_traits>
 
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
@@ -102,7 +103,8 @@ struct document_writer::impl {
    std::vector< value_kind > run_kinds;
    std::vector< unsigned > run_copied;   // the number classes each property copies as they are
    std::vector< std::string > run_keys;
-   std::vector< std::string > encoded_keys;   // ,"<key>": of each run property
+   std::string_view input;                     // as on_begin gave it
+   benchlog::detail::padded_texts encoded_keys;   // ,"<key>": of each run property
    std::size_t keys_size = 0;                  // their bytes
    std::vector< benchlog::detail::scanned_cell > cells;
    benchlog::detail::row_masks masks;   // of the row being scanned
@@ -366,9 +368,10 @@ void document_writer::on_planner_begin( const planner_header& header )
          write_string( b, key );
          b.put( ':' );
       }
-      m->encoded_keys.push_back( text.str() );
-      m->keys_size += m->encoded_keys.back().size();
+      m->encoded_keys.add( text.str() );
+      m->keys_size += text.str().size();
    }
+   m->encoded_keys.seal();
    object_writer o( out );
    o.string( "name", header.name.value );
    o.key( "common_properties" );
@@ -389,6 +392,11 @@ void document_writer::on_planner_begin( const planner_header& header )
    out.put( '[' );
 }
 
+void document_writer::on_begin( std::string_view /*name*/, std::string_view input )
+{
+   m->input = input;
+}
+
 void document_writer::on_run( const run_view& row )
 {
    using benchlog::detail::number_class;
@@ -398,54 +406,83 @@ void document_writer::on_run( const run_view& row )
    }
    auto& cells = m->cells;
    std::size_t text_size = 0;
-   const bool trailing = benchlog::detail::cells_of_run( row, cells, m->masks, text_size );
+   // Cells the writer scanned lie in the input, which may be read past them.
+   const char* const readable = row.cells == nullptr ? benchlog::detail::readable_end( row.line, m->input ) : nullptr;
+   const bool trailing = benchlog::detail::cells_of_run( row, cells, m->masks, text_size, readable );
    const auto& keys = m->encoded_keys;
-   // Room for what the loop copies without checks: keys, cells, "false" for a 0.
-   const std::size_t room = 2 + m->keys_size + 8 * cells.size() + text_size;
+   // Room for what the loop copies without checks: keys, cells, "false" for a
+   // 0, and the 16 bytes a move may write past a piece.
+   const std::size_t room = 2 + m->keys_size + 8 * cells.size() + text_size + 16;
    out.reserve( room );
-   char* w = out.cursor();
-   *w++ = '{';
-   for( std::size_t k = 0; k < cells.size(); ++k ) {
-      const std::string_view text = cells[ k ].text();
-      if( k < keys.size() ) {
-         w = benchlog::detail::copy_piece( w, std::string_view( keys[ k ] ).substr( k == 0 ? 1 : 0 ) );
-      }
-      else {
-         // More cells than properties (an invalid log): numbered keys keep them.
-         out.advance( w );
-         if( k > 0 ) {
-            out.put( ',' );
+   // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
+   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
+   // Plain pointers: the stores through w could alias a vector's own.
+   const char* const key_bytes = keys.bytes();
+   const auto* const key_spans = keys.spans();
+   const std::size_t key_count = keys.size();
+   const auto* const cell_at = cells.data();
+   const std::size_t cell_count = cells.size();
+   const value_kind* const kinds = m->run_kinds.data();
+   const unsigned* const copied = m->run_copied.data();
+   const auto loop = [ & ]( auto whole_moves ) {
+      char* w = out.cursor();
+      *w++ = '{';
+      for( std::size_t k = 0; k < cell_count; ++k ) {
+         const auto& cell = cell_at[ k ];
+         if( k < key_count ) {
+            const std::size_t first = k == 0 ? 1 : 0;   // the first key has no ','
+            w = benchlog::detail::copy_over( w, key_bytes + key_spans[ k ].first + first, key_spans[ k ].second - first );
          }
-         write_string( out, "#" + std::to_string( k ) );
-         out.put( ':' );
-         write_cell( out, text, value_kind::unknown );
+         else {
+            // More cells than properties (an invalid log): numbered keys keep them.
+            out.advance( w );
+            if( k > 0 ) {
+               out.put( ',' );
+            }
+            write_string( out, "#" + std::to_string( k ) );
+            out.put( ':' );
+            write_cell( out, cell.text(), value_kind::unknown );
+            out.reserve( room );
+            w = out.cursor();
+            continue;
+         }
+         const value_kind kind = kinds[ k ];
+         // The numbers and booleans write_cell writes without scanning them again.
+         if( benchlog::detail::copied( copied[ k ], cell.kind ) ) {
+            if( whole_moves && cell.size <= 16 ) {
+               std::memcpy( w, cell.data, 16 );
+               w += cell.size;
+            }
+            else {
+               w = benchlog::detail::copy_piece( w, cell.data, cell.size );
+            }
+            if( kind == value_kind::real && cell.long_digits ) {
+               m->run_text.emplace_back( m->runs, k, std::string( cell.text() ) );
+            }
+            continue;
+         }
+         if( kind == value_kind::boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) {
+            const bool one = cell.data[ 0 ] == '1';
+            std::memcpy( w, one ? "true\0\0\0\0" : "false\0\0\0", 8 );
+            w += one ? 4 : 5;
+            continue;
+         }
+         out.advance( w );
+         if( write_cell( out, cell.text(), kind ) ) {
+            m->run_text.emplace_back( m->runs, k, std::string( cell.text() ) );
+         }
          out.reserve( room );
          w = out.cursor();
-         continue;
       }
-      const value_kind kind = m->run_kinds[ k ];
-      // The numbers and booleans write_cell writes without scanning them again.
-      const number_class shape = cells[ k ].kind;
-      if( benchlog::detail::copied( m->run_copied[ k ], shape ) ) {
-         w = benchlog::detail::copy_piece( w, text );
-         if( kind == value_kind::real && cells[ k ].long_digits ) {
-            m->run_text.emplace_back( m->runs, k, std::string( text ) );
-         }
-         continue;
-      }
-      if( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) {
-         w = benchlog::detail::copy_piece( w, text[ 0 ] == '1' ? std::string_view( "true" ) : std::string_view( "false" ) );
-         continue;
-      }
+      *w++ = '}';
       out.advance( w );
-      if( write_cell( out, text, kind ) ) {
-         m->run_text.emplace_back( m->runs, k, std::string( text ) );
-      }
-      out.reserve( room );
-      w = out.cursor();
+   };
+   if( moves ) {
+      loop( std::true_type() );
    }
-   out.advance( w );
-   out.put( '}' );
+   else {
+      loop( std::false_type() );
+   }
    if( !trailing ) {
       m->rows_without_separator.push_back( m->runs );
    }
@@ -473,10 +510,14 @@ void document_writer::on_progress_run( const progress_run_view& row )
    if( m->progress_runs > 0 ) {
       out.put( ',' );
    }
-   out.put( '[' );
    auto& samples = m->samples;
+   const char* readable = nullptr;
+   std::size_t text_size = 0;
    if( row.samples == nullptr ) {
-      benchlog::detail::scan_progress_cells( row.line, samples, m->masks );
+      // Cells the writer scanned lie in the input, which may be read past them.
+      readable = benchlog::detail::readable_end( row.line, m->input );
+      benchlog::detail::scan_progress_cells( row.line, samples, m->masks, readable );
+      text_size = row.line.size();
    }
    else {
       samples.resize( row.samples->size() );
@@ -484,35 +525,70 @@ void document_writer::on_progress_run( const progress_run_view& row )
          samples[ s ].clear();
          for( const std::string_view v : ( *row.samples )[ s ] ) {
             samples[ s ].push_back( benchlog::detail::classify( v ) );
+            text_size += v.size();
          }
       }
    }
-   for( std::size_t s = 0; s < samples.size(); ++s ) {
-      if( s > 0 ) {
-         out.put( ',' );
-      }
-      out.put( '[' );
-      for( std::size_t v = 0; v < samples[ s ].size(); ++v ) {
-         if( v > 0 ) {
-            out.put( ',' );
+   std::size_t values = 0;
+   for( const auto& sample : samples ) {
+      values += sample.size();
+   }
+   // Room for what the loop copies without checks: the values with their
+   // commas, the brackets, and the 16 bytes a move may write past a value.
+   const std::size_t room = text_size + values + 3 * samples.size() + 2 + 16;
+   out.reserve( room );
+   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
+   // Plain pointers: the stores through w could alias a vector's own.
+   const value_kind* const kinds = m->progress_kinds.data();
+   const std::size_t kind_count = m->progress_kinds.size();
+   const auto loop = [ & ]( auto whole_moves ) {
+      char* w = out.cursor();
+      *w++ = '[';
+      for( std::size_t s = 0; s < samples.size(); ++s ) {
+         if( s > 0 ) {
+            *w++ = ',';
          }
-         const value_kind kind = v < m->progress_kinds.size() ? m->progress_kinds[ v ] : value_kind::unknown;
-         // A number write_cell would copy as it is, without its second scan.
-         const auto& cell = samples[ s ][ v ];
-         if( benchlog::detail::copied( benchlog::detail::copied_classes( kind ), cell.kind ) ) {
-            out.put( cell.text() );
-            if( kind == value_kind::real && cell.long_digits ) {
+         *w++ = '[';
+         const auto* const cell_at = samples[ s ].data();
+         const std::size_t cell_count = samples[ s ].size();
+         for( std::size_t v = 0; v < cell_count; ++v ) {
+            if( v > 0 ) {
+               *w++ = ',';
+            }
+            const value_kind kind = v < kind_count ? kinds[ v ] : value_kind::unknown;
+            // A number write_cell would copy as it is, without its second scan.
+            const auto& cell = cell_at[ v ];
+            if( benchlog::detail::copied( benchlog::detail::copied_classes( kind ), cell.kind ) ) {
+               if( whole_moves && cell.size <= 16 ) {
+                  std::memcpy( w, cell.data, 16 );
+                  w += cell.size;
+               }
+               else {
+                  w = benchlog::detail::copy_piece( w, cell.data, cell.size );
+               }
+               if( kind == value_kind::real && cell.long_digits ) {
+                  m->progress_text.emplace_back( m->progress_runs, s, v, std::string( cell.text() ) );
+               }
+               continue;
+            }
+            out.advance( w );
+            if( write_cell( out, cell.text(), kind ) ) {
                m->progress_text.emplace_back( m->progress_runs, s, v, std::string( cell.text() ) );
             }
-            continue;
+            out.reserve( room );
+            w = out.cursor();
          }
-         if( write_cell( out, cell.text(), kind ) ) {
-            m->progress_text.emplace_back( m->progress_runs, s, v, std::string( cell.text() ) );
-         }
+         *w++ = ']';
       }
-      out.put( ']' );
+      *w++ = ']';
+      out.advance( w );
+   };
+   if( moves ) {
+      loop( std::true_type() );
    }
-   out.put( ']' );
+   else {
+      loop( std::false_type() );
+   }
    ++m->progress_runs;
 }
 

@@ -3,6 +3,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
@@ -18,8 +19,9 @@ struct lines_writer::impl {
    output_buffer out;
    nonfinite_form form;
    std::string experiment;
+   std::string_view input;              // as on_begin gave it
    std::string prefix;                  // {"experiment":"..","planner":".."
-   std::vector< std::string > keys;     // ,"column":
+   benchlog::detail::padded_texts keys; // ,"column":
    std::size_t keys_size = 0;           // their bytes
    std::vector< value_kind > kinds;
    std::vector< unsigned > copied;      // the number classes each column copies as they are
@@ -29,6 +31,11 @@ struct lines_writer::impl {
 
 lines_writer::lines_writer( std::ostream& out, nonfinite_form form ) : m( std::make_unique< impl >( out, form ) ) {}
 lines_writer::~lines_writer() = default;
+
+void lines_writer::on_begin( std::string_view /*name*/, std::string_view input )
+{
+   m->input = input;
+}
 
 void lines_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 {
@@ -65,11 +72,12 @@ void lines_writer::on_planner_begin( const planner_header& header )
          detail::write_string( b, names[ k ] );
          b.put( ':' );
       }
-      m->keys.push_back( key.str() );
-      m->keys_size += m->keys.back().size();
+      m->keys.add( key.str() );
+      m->keys_size += key.str().size();
       m->kinds.push_back( kind_of_type( columns[ k ].type ) );
       m->copied.push_back( benchlog::detail::copied_classes( m->kinds.back() ) );
    }
+   m->keys.seal();
 }
 
 void lines_writer::on_run( const run_view& row )
@@ -78,39 +86,65 @@ void lines_writer::on_run( const run_view& row )
    auto& out = m->out;
    auto& cells = m->cells;
    std::size_t text_size = 0;
-   benchlog::detail::cells_of_run( row, cells, m->masks, text_size );
+   // Cells the writer scanned lie in the input, which may be read past them.
+   const char* const readable = row.cells == nullptr ? benchlog::detail::readable_end( row.line, m->input ) : nullptr;
+   benchlog::detail::cells_of_run( row, cells, m->masks, text_size, readable );
    const std::size_t n = std::min( cells.size(), m->keys.size() );
-   // Room for what the loop copies without checks: prefix, keys, cells and ".0".
-   const std::size_t room = m->prefix.size() + m->keys_size + 3 * n + 2 + text_size;
+   // Room for what the loop copies without checks: prefix, keys, cells, ".0"
+   // or "false", and the 16 bytes a move may write past a piece.
+   const std::size_t room = m->prefix.size() + m->keys_size + 5 * n + 2 + text_size + 16;
    out.reserve( room );
-   char* w = benchlog::detail::copy_piece( out.cursor(), m->prefix );
-   for( std::size_t k = 0; k < n; ++k ) {
-      w = benchlog::detail::copy_piece( w, m->keys[ k ] );
-      const std::string_view text = cells[ k ].text();
-      const value_kind kind = m->kinds[ k ];
-      const number_class shape = cells[ k ].kind;
-      if( benchlog::detail::copied( m->copied[ k ], shape ) ) {
-         w = benchlog::detail::copy_piece( w, text );
-         if( kind == value_kind::real && shape == number_class::integer ) {
-            // Digits only would make readers type the column as integers.
-            w[ 0 ] = '.';
-            w[ 1 ] = '0';
-            w += 2;
+   // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
+   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
+   // Plain pointers: the stores through w could alias a vector's own.
+   const char* const key_bytes = m->keys.bytes();
+   const auto* const key_spans = m->keys.spans();
+   const auto* const cell_at = cells.data();
+   const value_kind* const kinds = m->kinds.data();
+   const unsigned* const copied = m->copied.data();
+   const auto loop = [ & ]( auto whole_moves ) {
+      char* w = benchlog::detail::copy_piece( out.cursor(), m->prefix );
+      for( std::size_t k = 0; k < n; ++k ) {
+         w = benchlog::detail::copy_over( w, key_bytes + key_spans[ k ].first, key_spans[ k ].second );
+         const auto& cell = cell_at[ k ];
+         const value_kind kind = kinds[ k ];
+         if( benchlog::detail::copied( copied[ k ], cell.kind ) ) {
+            if( whole_moves && cell.size <= 16 ) {
+               std::memcpy( w, cell.data, 16 );
+               w += cell.size;
+            }
+            else {
+               w = benchlog::detail::copy_piece( w, cell.data, cell.size );
+            }
+            if( kind == value_kind::real && cell.kind == number_class::integer ) {
+               // Digits only would make readers type the column as integers.
+               w[ 0 ] = '.';
+               w[ 1 ] = '0';
+               w += 2;
+            }
+            continue;
          }
-         continue;
+         if( kind == value_kind::boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) {
+            const bool one = cell.data[ 0 ] == '1';
+            std::memcpy( w, one ? "true\0\0\0\0" : "false\0\0\0", 8 );
+            w += one ? 4 : 5;
+            continue;
+         }
+         out.advance( w );
+         detail::write_cell( out, cell.text(), kind, m->form );
+         out.reserve( room );
+         w = out.cursor();
       }
-      if( kind == value_kind::boolean && text.size() == 1 && ( text[ 0 ] == '0' || text[ 0 ] == '1' ) ) {
-         w = benchlog::detail::copy_piece( w, text[ 0 ] == '1' ? std::string_view( "true" ) : std::string_view( "false" ) );
-         continue;
-      }
-      out.advance( w );
-      detail::write_cell( out, text, kind, m->form );
-      out.reserve( room );
-      w = out.cursor();
+      w[ 0 ] = '}';
+      w[ 1 ] = '\n';
+      out.advance( w + 2 );
+   };
+   if( moves ) {
+      loop( std::true_type() );
    }
-   w[ 0 ] = '}';
-   w[ 1 ] = '\n';
-   out.advance( w + 2 );
+   else {
+      loop( std::false_type() );
+   }
 }
 
 void lines_writer::on_end( const layout& /*lines*/ )

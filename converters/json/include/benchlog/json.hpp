@@ -32,6 +32,7 @@ public:
 
    // The writer splits the rows itself (benchlog/detail/row_scan.hpp).
    bool wants_cells() const override { return false; }
+   void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;
    void on_run( const run_view& row ) override;
@@ -56,6 +57,7 @@ public:
    lines_writer& operator=( const lines_writer& ) = delete;
 
    bool wants_cells() const override { return false; }
+   void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;
    void on_planner_begin( const planner_header& header ) override;
    void on_run( const run_view& row ) override;

@@ -81,6 +81,10 @@ public:
    void seal() { m_bytes.resize( m_bytes.size() + 16 ); }
    std::size_t size() const noexcept { return m_spans.size(); }
    std::string_view operator[]( std::size_t k ) const noexcept { return std::string_view( m_bytes.data() + m_spans[ k ].first, m_spans[ k ].second ); }
+   // For loops that store through a char* (which may alias any vector's
+   // pointers, so the compiler reloads them): the bytes and (offset, size)s.
+   const char* bytes() const noexcept { return m_bytes.data(); }
+   const std::pair< std::size_t, std::size_t >* spans() const noexcept { return m_spans.data(); }
 
 private:
    std::vector< char > m_bytes;
