@@ -143,7 +143,7 @@ TEST( RowScan, ProgressSamplesAsTheParser )
    std::mt19937 rng( 7 );
    std::vector< std::vector< std::string_view > > expected;
    std::vector< std::vector< std::string_view > > scanned;
-   std::vector< std::vector< benchlog::detail::scanned_cell > > cells;
+   benchlog::detail::progress_cells cells;
    benchlog::detail::row_masks masks;
    for( int k = 0; k < 40000; ++k ) {
       const std::string text = k % 4 == 0 ? random_text( rng, 40 ) : k % 4 == 1 ? random_text( rng, 200 ) : random_row( rng, k % 4 == 2 ? 8 : 40 );
@@ -153,16 +153,19 @@ TEST( RowScan, ProgressSamplesAsTheParser )
       benchlog::detail::scan_progress_row( row, scanned );
       ASSERT_EQ( scanned, expected ) << '"' << row << '"';
       benchlog::detail::scan_progress_cells( row, cells, masks, placed.end );
-      ASSERT_EQ( cells.size(), expected.size() ) << '"' << row << '"';
-      for( std::size_t s = 0; s < cells.size(); ++s ) {
-         ASSERT_EQ( cells[ s ].size(), expected[ s ].size() ) << '"' << row << "\" sample " << s;
-         for( std::size_t v = 0; v < cells[ s ].size(); ++v ) {
-            EXPECT_EQ( cells[ s ][ v ].text(), expected[ s ][ v ] ) << '"' << row << '"';
-            EXPECT_EQ( int( cells[ s ][ v ].kind ), int( expected_class( expected[ s ][ v ] ) ) ) << '"' << expected[ s ][ v ] << '"';
-            if( cells[ s ][ v ].kind != number_class::other ) {
-               EXPECT_EQ( cells[ s ][ v ].long_digits, benchlog::detail::shape_of( expected[ s ][ v ] ).significant > 15 ) << '"' << expected[ s ][ v ] << '"';
+      ASSERT_EQ( cells.ends.size(), expected.size() ) << '"' << row << '"';
+      std::size_t at = 0;
+      for( std::size_t s = 0; s < expected.size(); ++s ) {
+         ASSERT_EQ( cells.ends[ s ] - at, expected[ s ].size() ) << '"' << row << "\" sample " << s;
+         for( const std::string_view value : expected[ s ] ) {
+            const auto& cell = cells.values[ at++ ];
+            EXPECT_EQ( cell.text(), value ) << '"' << row << '"';
+            EXPECT_EQ( int( cell.kind ), int( expected_class( value ) ) ) << '"' << value << '"';
+            if( cell.kind != number_class::other ) {
+               EXPECT_EQ( cell.long_digits, benchlog::detail::shape_of( value ).significant > 15 ) << '"' << value << '"';
             }
          }
       }
+      EXPECT_EQ( at, cells.values.size() ) << '"' << row << '"';
    }
 }

@@ -652,11 +652,10 @@ void writer::on_run( const run_view& row )
             else {
                w = benchlog::detail::copy_piece( w, cell.data, cell.size );
             }
-            if( column.real && cell.kind == number_class::integer ) {
-               w[ 0 ] = '.';
-               w[ 1 ] = '0';
-               w += 2;
-            }
+            // ".0" after an integer in a REAL column, without a branch: both kinds alternate there.
+            w[ 0 ] = '.';
+            w[ 1 ] = '0';
+            w += 2 * std::size_t( column.real & ( cell.kind == number_class::integer ) );
             continue;
          }
          out.advance( w );

@@ -108,7 +108,7 @@ struct document_writer::impl {
    std::size_t keys_size = 0;                  // their bytes
    std::vector< benchlog::detail::scanned_cell > cells;
    benchlog::detail::row_masks masks;   // of the row being scanned
-   std::vector< std::vector< benchlog::detail::scanned_cell > > samples;
+   benchlog::detail::progress_cells samples;
    planner_header header_copy;
    std::vector< std::tuple< std::size_t, std::size_t, std::string > > run_text;   // run, property, text
    std::vector< std::size_t > rows_without_separator;
@@ -520,37 +520,37 @@ void document_writer::on_progress_run( const progress_run_view& row )
       text_size = row.line.size();
    }
    else {
-      samples.resize( row.samples->size() );
-      for( std::size_t s = 0; s < samples.size(); ++s ) {
-         samples[ s ].clear();
-         for( const std::string_view v : ( *row.samples )[ s ] ) {
-            samples[ s ].push_back( benchlog::detail::classify( v ) );
+      samples.values.clear();
+      samples.ends.clear();
+      for( const auto& sample : *row.samples ) {
+         for( const std::string_view v : sample ) {
+            samples.values.push_back( benchlog::detail::classify( v ) );
             text_size += v.size();
          }
+         samples.ends.push_back( samples.values.size() );
       }
-   }
-   std::size_t values = 0;
-   for( const auto& sample : samples ) {
-      values += sample.size();
    }
    // Room for what the loop copies without checks: the values with their
    // commas, the brackets, and the 16 bytes a move may write past a value.
-   const std::size_t room = text_size + values + 3 * samples.size() + 2 + 16;
+   const std::size_t room = text_size + samples.values.size() + 3 * samples.ends.size() + 2 + 16;
    out.reserve( room );
    const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
    // Plain pointers: the stores through w could alias a vector's own.
    const value_kind* const kinds = m->progress_kinds.data();
    const std::size_t kind_count = m->progress_kinds.size();
+   const auto* const values = samples.values.data();
+   const std::size_t* const ends = samples.ends.data();
+   const std::size_t sample_count = samples.ends.size();
    const auto loop = [ & ]( auto whole_moves ) {
       char* w = out.cursor();
       *w++ = '[';
-      for( std::size_t s = 0; s < samples.size(); ++s ) {
+      for( std::size_t s = 0; s < sample_count; ++s ) {
          if( s > 0 ) {
             *w++ = ',';
          }
          *w++ = '[';
-         const auto* const cell_at = samples[ s ].data();
-         const std::size_t cell_count = samples[ s ].size();
+         const auto* const cell_at = values + ( s == 0 ? 0 : ends[ s - 1 ] );
+         const std::size_t cell_count = ends[ s ] - ( s == 0 ? 0 : ends[ s - 1 ] );
          for( std::size_t v = 0; v < cell_count; ++v ) {
             if( v > 0 ) {
                *w++ = ',';

@@ -116,12 +116,11 @@ void lines_writer::on_run( const run_view& row )
             else {
                w = benchlog::detail::copy_piece( w, cell.data, cell.size );
             }
-            if( kind == value_kind::real && cell.kind == number_class::integer ) {
-               // Digits only would make readers type the column as integers.
-               w[ 0 ] = '.';
-               w[ 1 ] = '0';
-               w += 2;
-            }
+            // Digits only would make readers type the column as integers: ".0"
+            // after an integer in a REAL column, without a branch (both kinds alternate there).
+            w[ 0 ] = '.';
+            w[ 1 ] = '0';
+            w += 2 * std::size_t( ( kind == value_kind::real ) & ( cell.kind == number_class::integer ) );
             continue;
          }
          if( kind == value_kind::boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) {

@@ -367,24 +367,29 @@ inline void scan_progress_row( std::string_view row, std::vector< std::vector< s
    samples.resize( count );
 }
 
-// The same samples with each value classified, from the masks of the row.
-inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples, row_masks& masks, const char* readable = nullptr )
+// A progress row's values, classified, sample after sample: sample k is
+// values[ ends[ k - 1 ] ] .. values[ ends[ k ] - 1 ] (ends[ -1 ] = 0).
+struct progress_cells {
+   std::vector< scanned_cell > values;
+   std::vector< std::size_t > ends;
+};
+
+// The samples of a progress row from the masks of the row; `readable` as for
+// scan_run_row.
+inline void scan_progress_cells( std::string_view row, progress_cells& cells, row_masks& masks, const char* readable = nullptr )
 {
    const char* const p = row.data();
    const std::size_t n = row.size();
    masks.build< cut_kind::progress >( p, n, readable );
-   std::size_t count = 0;
-   std::vector< scanned_cell >* values = nullptr;   // of the open sample
-   const auto value = [ & ]( std::size_t s, std::size_t e, std::size_t odd, std::size_t last ) {
-      if( values == nullptr ) {
-         if( count == samples.size() ) {
-            samples.emplace_back();
-         }
-         values = &samples[ count++ ];
-         values->clear();
-      }
-      classify_odd( values->emplace_back(), p + s, e - s, odd, last - s );
-   };
+   std::size_t count = 1;   // values: at most one per cut, and the last
+   for( std::size_t w = 0; w < masks.words(); ++w ) {
+      count += bit_count( masks.cut_word( w ) );
+   }
+   cells.values.resize( count );
+   cells.ends.clear();
+   scanned_cell* const first = cells.values.data();
+   scanned_cell* out = first;
+   bool open = false;   // a sample has values and no end yet
    std::size_t s = 0;
    std::size_t odd = 0;
    std::size_t last = 0;
@@ -400,27 +405,25 @@ inline void scan_progress_cells( std::string_view row, std::vector< std::vector<
          if( at < s ) {
             continue;   // the ';' after a sample's last ','
          }
-         value( s, at, odd, last );
+         classify_odd( *out++, p + s, at - s, odd, last - s );
          odd = 0;
          if( p[ at ] == ';' || at + 1 == n || p[ at + 1 ] == ';' ) {
-            values = nullptr;   // ";", or the sample's last ',' (before ';' or the row's end)
+            // ";", or the sample's last ',' (before ';' or the row's end)
+            cells.ends.push_back( std::size_t( out - first ) );
+            open = false;
             s = p[ at ] == ';' || at + 1 == n ? at + 1 : at + 2;
          }
          else {
+            open = true;
             s = at + 1;
          }
       }
    }
-   if( values != nullptr || s < n ) {
-      value( s, n, odd, last );
+   if( open || s < n ) {
+      classify_odd( *out++, p + s, n - s, odd, last - s );
+      cells.ends.push_back( std::size_t( out - first ) );
    }
-   samples.resize( count );
-}
-
-inline void scan_progress_cells( std::string_view row, std::vector< std::vector< scanned_cell > >& samples )
-{
-   row_masks masks;
-   scan_progress_cells( row, samples, masks );
+   cells.values.resize( std::size_t( out - first ) );
 }
 
 }  // namespace benchlog::detail
