@@ -2,7 +2,9 @@
 // (and so which diagnostic it gets); the plain_* scanners below accept, in one
 // pass over a whole row's bytes, only rows on which check_cell would say "ok"
 // for every cell, so that the validator runs the exact per-cell path only for
-// rows where something is unusual.
+// rows where something is unusual. plain_rows.hpp reaches the same verdicts from
+// bit masks of the whole row, faster; these scanners remain its reference (its
+// tests) and its fallback (CPUs without BMI2, columns of text, cells it leaves).
 #pragma once
 
 #include <cstddef>

@@ -1,7 +1,7 @@
 #include <cstring>
 
 #include "plain_rows.hpp"
-#include "row_masks.hpp"
+#include "byte_masks.hpp"
 
 namespace benchlog::detail {
 
@@ -44,11 +44,11 @@ progress_row_rules make_progress_row_rules( std::vector< column_rule > columns, 
 
 namespace {
 
-using namespace row_mask;
+using namespace byte_mask;
 
 // A progress row "v,...,v,;v,...,v,;": commas end the values, a ';' follows
 // every P-th comma, and the checks of plain_rows.cpp's run rows apply to the values.
-__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_row( const row_masks& m, std::size_t words, const char* row, std::size_t size, const progress_row_rules& r, std::string_view* times, std::size_t max_times ) noexcept
+__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_row( const byte_masks& m, std::size_t words, const char* row, std::size_t size, const progress_row_rules& r, std::string_view* times, std::size_t max_times ) noexcept
 {
    const std::size_t p = r.columns.size();
    std::size_t commas_in_sample = 0;   // at the start of the word, 0 to P
@@ -124,7 +124,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
          const std::size_t stop = base + std::size_t( __builtin_ctzll( ends_after ) );
          const std::size_t start = marks_before == 0 ? 0 : base + std::size_t( 64 - __builtin_clzll( marks_before ) );
          const std::size_t k = ( first + std::size_t( _mm_popcnt_u64( comma & low_bits( at ) ) ) ) % p;
-         if( !row_mask::plain_cell( row, start, stop, r.columns[ k ] ) ) {
+         if( !byte_mask::plain_cell( row, start, stop, r.columns[ k ] ) ) {
             return false;
          }
          other &= ~low_bits( unsigned( stop - base ) );
@@ -166,7 +166,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
 __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) bool masked_progress_row_avx512( const char* row, std::size_t size, const progress_row_rules& r, std::string_view* times, std::size_t max_times ) noexcept
 {
    const std::size_t words = ( size + 63 ) / 64;
-   row_masks m;
+   byte_masks m;
    fill_avx512( m, row, size, words, ',' );
    return check_progress_row( m, words, row, size, r, times, max_times );
 }
@@ -174,7 +174,7 @@ __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) bool masked_progress_row_a
 __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) bool masked_progress_row_sse2( const char* row, std::size_t size, const progress_row_rules& r, std::string_view* times, std::size_t max_times ) noexcept
 {
    const std::size_t words = ( size + 63 ) / 64;
-   row_masks m;
+   byte_masks m;
    fill_sse2( m, row, size, words, ',' );
    return check_progress_row( m, words, row, size, r, times, max_times );
 }

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "row_masks.hpp"
+#include "byte_masks.hpp"
 
 namespace benchlog::detail {
 
@@ -51,7 +51,7 @@ run_row_rules make_run_row_rules( std::vector< column_rule > columns )
 
 namespace {
 
-using namespace row_mask;
+using namespace byte_mask;
 
 // Bits [offset, offset + n) of a 128-bit column set, n <= 64.
 inline std::uint64_t column_bits( const std::uint64_t ( &set )[ 2 ], std::size_t offset, std::size_t n ) noexcept
@@ -70,7 +70,7 @@ inline std::uint64_t column_bits( const std::uint64_t ( &set )[ 2 ], std::size_t
 }
 
 // The checks, on the masks of the row's `words` words.
-__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const row_masks& m, std::size_t words, const char* row, std::size_t size, const run_row_rules& r ) noexcept
+__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const byte_masks& m, std::size_t words, const char* row, std::size_t size, const run_row_rules& r ) noexcept
 {
    const std::size_t columns = r.columns.size();
    std::size_t cells = 0;              // cells ended in the words before
@@ -179,7 +179,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
 __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) bool masked_row_avx512( const char* row, std::size_t size, const run_row_rules& r ) noexcept
 {
    const std::size_t words = ( size + 63 ) / 64;
-   row_masks m;
+   byte_masks m;
    fill_avx512( m, row, size, words, ' ' );
    return check_row( m, words, row, size, r );
 }
@@ -187,7 +187,7 @@ __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) bool masked_row_avx512( co
 __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) bool masked_row_sse2( const char* row, std::size_t size, const run_row_rules& r ) noexcept
 {
    const std::size_t words = ( size + 63 ) / 64;
-   row_masks m;
+   byte_masks m;
    fill_sse2( m, row, size, words, ' ' );
    return check_row( m, words, row, size, r );
 }

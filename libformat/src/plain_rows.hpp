@@ -1,5 +1,5 @@
 // The validator's fast path for a whole run or progress row at once: the row's
-// bytes as bit masks (row_masks.hpp), and each check (separators, points,
+// bytes as bit masks (byte_masks.hpp), and each check (separators, points,
 // BOOLEAN cells, DBL_MAX, samples) done for every cell of 64 bytes by a few bit
 // operations instead of a loop per cell. The verdicts are those of cell_check.hpp's
 // plain_run_row and plain_progress_row on every row. Needs BMI2 (pext, pdep), and

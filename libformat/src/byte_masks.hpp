@@ -16,7 +16,7 @@
 #define BENCHLOG_MASK_TARGET "bmi,bmi2,popcnt"
 #define BENCHLOG_AVX512_TARGET "avx512f,avx512bw,bmi,bmi2,popcnt"
 
-namespace benchlog::detail::row_mask {
+namespace benchlog::detail::byte_mask {
 
 constexpr std::size_t max_words = 8;   // rows up to 512 bytes
 
@@ -27,7 +27,7 @@ inline std::uint64_t low_bits( unsigned n ) noexcept
 
 // The row's bytes as masks, bit i of word w for byte 64 w + i; nothing past the
 // row, and a word of zeros after it.
-struct row_masks {
+struct byte_masks {
    std::uint64_t digit[ max_words + 1 ];
    std::uint64_t point[ max_words + 1 ];
    std::uint64_t semicolon[ max_words + 1 ];
@@ -36,14 +36,14 @@ struct row_masks {
    std::uint64_t one[ max_words + 1 ];   // '1'
 };
 
-inline void end_masks( row_masks& m, std::size_t words ) noexcept
+inline void end_masks( byte_masks& m, std::size_t words ) noexcept
 {
    m.digit[ words ] = m.point[ words ] = m.semicolon[ words ] = m.separator[ words ] = m.bit[ words ] = m.one[ words ] = 0;
 }
 
 // 64 bytes per word in one masked load each (bytes past the row read as 0, and
 // a masked load does not fault on them).
-__attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) inline void fill_avx512( row_masks& m, const char* row, std::size_t size, std::size_t words, char separator ) noexcept
+__attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) inline void fill_avx512( byte_masks& m, const char* row, std::size_t size, std::size_t words, char separator ) noexcept
 {
    const __m512i zero = _mm512_set1_epi8( '0' );
    for( std::size_t w = 0; w < words; ++w ) {
@@ -62,7 +62,7 @@ __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) inline void fill_avx512( r
 }
 
 // 16 bytes per load; the caller checked that the last chunk is readable.
-__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline void fill_sse2( row_masks& m, const char* row, std::size_t size, std::size_t words, char separator ) noexcept
+__attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline void fill_sse2( byte_masks& m, const char* row, std::size_t size, std::size_t words, char separator ) noexcept
 {
    const __m128i zero = _mm_set1_epi8( '0' );
    const auto bits = []( __m128i x ) { return std::uint64_t( unsigned( _mm_movemask_epi8( x ) ) ); };
@@ -96,6 +96,6 @@ inline bool plain_cell( const char* row, std::size_t start, std::size_t stop, co
    return plain_number( p, row + stop, c ) && p == row + stop;
 }
 
-}  // namespace benchlog::detail::row_mask
+}  // namespace benchlog::detail::byte_mask
 
 #endif
