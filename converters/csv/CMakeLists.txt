@@ -1,6 +1,7 @@
 # benchlog::csv: the runs, progress, experiments and planners tables of logs as CSV (spec/csv.md).
 add_library(benchlog_csv
   src/csv.cpp
+  src/scan_planners.cpp
 )
 add_library(benchlog::csv ALIAS benchlog_csv)
 set_target_properties(benchlog_csv PROPERTIES OUTPUT_NAME benchlog_csv EXPORT_NAME csv)

@@ -6,12 +6,10 @@
 #include <cstring>
 #include <ostream>
 #include <sstream>
-#include <type_traits>
 #include <unordered_map>
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
-#include "benchlog/detail/row_masks.hpp"
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
 #include "benchlog/value.hpp"
@@ -46,59 +44,6 @@ std::optional< table > table_from_string( std::string_view name ) noexcept
 }
 
 namespace {
-
-// The line at `at` without its line end; `at` moves past it.
-bool next_line( std::string_view input, std::size_t& at, std::string_view& line )
-{
-   if( at >= input.size() ) {
-      return false;
-   }
-   const void* nl = std::memchr( input.data() + at, '\n', input.size() - at );
-   const std::size_t end = nl == nullptr ? input.size() : std::size_t( static_cast< const char* >( nl ) - input.data() );
-   line = input.substr( at, end - at );
-   if( !line.empty() && line.back() == '\r' ) {
-      line.remove_suffix( 1 );
-   }
-   at = nl == nullptr ? input.size() : end + 1;
-   return true;
-}
-
-bool skip_lines( std::string_view input, std::size_t& at, std::uint64_t n )
-{
-   // Whole blocks while the n-th line end lies past them, then a memchr per line.
-   while( n > 64 && input.size() - std::min( at, input.size() ) >= 64 ) {
-      const unsigned ends = benchlog::detail::line_ends_in_block( input.data() + at );
-      if( ends >= n ) {
-         break;
-      }
-      n -= ends;
-      at += 64;
-   }
-   for( std::uint64_t k = 0; k < n; ++k ) {
-      if( at >= input.size() ) {
-         return false;
-      }
-      const void* nl = std::memchr( input.data() + at, '\n', input.size() - at );
-      at = nl == nullptr ? input.size() : std::size_t( static_cast< const char* >( nl ) - input.data() ) + 1;
-   }
-   return true;
-}
-
-// "<count> <words>" with exactly these words.
-std::optional< std::uint64_t > count_with( std::string_view line, std::string_view words )
-{
-   const std::size_t space = line.find( ' ' );
-   if( space == std::string_view::npos || line.substr( space + 1 ) != words ) {
-      return std::nullopt;
-   }
-   return parse_uint64( line.substr( 0, space ) );
-}
-
-std::string property_name( std::string_view line )
-{
-   const std::size_t space = line.rfind( ' ' );
-   return std::string( space == std::string_view::npos ? line : line.substr( 0, space ) );
-}
 
 bool needs_quotes( std::string_view s ) noexcept
 {
@@ -248,67 +193,6 @@ public:
 };
 
 }  // namespace
-
-std::optional< std::vector< planner_columns > > scan_planners( std::string_view input, std::size_t start )
-{
-   std::vector< planner_columns > out;
-   std::size_t at = start;
-   std::string_view line;
-   while( next_line( input, at, line ) ) {
-      if( line.find_first_not_of( " \t" ) == std::string_view::npos ) {
-         // Only blank lines may follow the last planner.
-         while( next_line( input, at, line ) ) {
-            if( line.find_first_not_of( " \t" ) != std::string_view::npos ) {
-               return std::nullopt;
-            }
-         }
-         break;
-      }
-      planner_columns c;
-      std::optional< std::uint64_t > n;
-      if( !next_line( input, at, line ) || !( n = count_with( line, "common properties" ) ) ) {
-         return std::nullopt;
-      }
-      for( std::uint64_t k = 0; k < *n; ++k ) {
-         if( !next_line( input, at, line ) ) {
-            return std::nullopt;
-         }
-         const std::size_t eq = line.find( " = " );
-         if( eq == std::string_view::npos ) {
-            return std::nullopt;
-         }
-         c.common_properties.emplace_back( line.substr( 0, eq ) );
-      }
-      if( !next_line( input, at, line ) || !( n = count_with( line, "properties for each run" ) ) ) {
-         return std::nullopt;
-      }
-      for( std::uint64_t k = 0; k < *n; ++k ) {
-         if( !next_line( input, at, line ) || line.find_first_of( ";," ) != std::string_view::npos ) {
-            return std::nullopt;
-         }
-         c.run_properties.push_back( property_name( line ) );
-      }
-      if( !next_line( input, at, line ) || !( n = count_with( line, "runs" ) ) || !skip_lines( input, at, *n ) || !next_line( input, at, line ) ) {
-         return std::nullopt;
-      }
-      if( line != "." ) {
-         if( !( n = count_with( line, "progress properties for each run" ) ) ) {
-            return std::nullopt;
-         }
-         for( std::uint64_t k = 0; k < *n; ++k ) {
-            if( !next_line( input, at, line ) || line.find_first_of( ";," ) != std::string_view::npos ) {
-               return std::nullopt;
-            }
-            c.progress_properties.push_back( property_name( line ) );
-         }
-         if( !next_line( input, at, line ) || !( n = count_with( line, "runs" ) ) || !skip_lines( input, at, *n ) || !next_line( input, at, line ) || line != "." ) {
-            return std::nullopt;
-         }
-      }
-      out.push_back( std::move( c ) );
-   }
-   return out;
-}
 
 std::string reference_version( const preamble& pre )
 {
@@ -627,8 +511,6 @@ void writer::on_run( const run_view& row )
    // ",", ".0", the line end, and the 16 bytes a move may write past a cell.
    const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1 + 16;
    out.reserve( room );
-   // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
-   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
    // Plain pointers: the stores through w could alias a vector's own.
    const auto* const cell_at = cells.data();
    const auto* const plan_begin = m->plan.data();
@@ -645,13 +527,7 @@ void writer::on_run( const run_view& row )
          const auto& cell = cell_at[ k ];
          // The numbers and booleans write_field copies as they are, without scanning them again.
          if( benchlog::detail::copied( column.copied, cell.kind ) || ( column.boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) ) {
-            if( whole_moves && cell.size <= 16 ) {
-               std::memcpy( w, cell.data, 16 );
-               w += cell.size;
-            }
-            else {
-               w = benchlog::detail::copy_piece( w, cell.data, cell.size );
-            }
+            w = benchlog::detail::put_cell( w, cell, whole_moves );
             // ".0" after an integer in a REAL column, without a branch: both kinds alternate there.
             w[ 0 ] = '.';
             w[ 1 ] = '0';
@@ -666,12 +542,7 @@ void writer::on_run( const run_view& row )
       *w++ = '\n';
       out.advance( w );
    };
-   if( moves ) {
-      loop( std::true_type() );
-   }
-   else {
-      loop( std::false_type() );
-   }
+   benchlog::detail::with_moves( row.line, readable, loop );
 }
 
 void writer::on_progress_begin( const progress_header& header )

@@ -3,7 +3,6 @@
 #include <ostream>
 #include <sstream>
 #include <tuple>
-#include <type_traits>
 
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
@@ -399,7 +398,6 @@ void document_writer::on_begin( std::string_view /*name*/, std::string_view inpu
 
 void document_writer::on_run( const run_view& row )
 {
-   using benchlog::detail::number_class;
    auto& out = m->out;
    if( m->runs > 0 ) {
       out.put( ',' );
@@ -414,8 +412,6 @@ void document_writer::on_run( const run_view& row )
    // 0, and the 16 bytes a move may write past a piece.
    const std::size_t room = 2 + m->keys_size + 8 * cells.size() + text_size + 16;
    out.reserve( room );
-   // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
-   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
    // Plain pointers: the stores through w could alias a vector's own.
    const char* const key_bytes = keys.bytes();
    const auto* const key_spans = keys.spans();
@@ -449,22 +445,14 @@ void document_writer::on_run( const run_view& row )
          const value_kind kind = kinds[ k ];
          // The numbers and booleans write_cell writes without scanning them again.
          if( benchlog::detail::copied( copied[ k ], cell.kind ) ) {
-            if( whole_moves && cell.size <= 16 ) {
-               std::memcpy( w, cell.data, 16 );
-               w += cell.size;
-            }
-            else {
-               w = benchlog::detail::copy_piece( w, cell.data, cell.size );
-            }
+            w = benchlog::detail::put_cell( w, cell, whole_moves );
             if( kind == value_kind::real && cell.long_digits ) {
                m->run_text.emplace_back( m->runs, k, std::string( cell.text() ) );
             }
             continue;
          }
-         if( kind == value_kind::boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) {
-            const bool one = cell.data[ 0 ] == '1';
-            std::memcpy( w, one ? "true\0\0\0\0" : "false\0\0\0", 8 );
-            w += one ? 4 : 5;
+         if( char* const next = detail::put_boolean( w, cell, kind ) ) {
+            w = next;
             continue;
          }
          out.advance( w );
@@ -477,12 +465,7 @@ void document_writer::on_run( const run_view& row )
       *w++ = '}';
       out.advance( w );
    };
-   if( moves ) {
-      loop( std::true_type() );
-   }
-   else {
-      loop( std::false_type() );
-   }
+   benchlog::detail::with_moves( row.line, readable, loop );
    if( !trailing ) {
       m->rows_without_separator.push_back( m->runs );
    }
@@ -534,7 +517,6 @@ void document_writer::on_progress_run( const progress_run_view& row )
    // commas, the brackets, and the 16 bytes a move may write past a value.
    const std::size_t room = text_size + samples.values.size() + 3 * samples.ends.size() + 2 + 16;
    out.reserve( room );
-   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
    // Plain pointers: the stores through w could alias a vector's own.
    const value_kind* const kinds = m->progress_kinds.data();
    const std::size_t kind_count = m->progress_kinds.size();
@@ -559,13 +541,7 @@ void document_writer::on_progress_run( const progress_run_view& row )
             // A number write_cell would copy as it is, without its second scan.
             const auto& cell = cell_at[ v ];
             if( benchlog::detail::copied( benchlog::detail::copied_classes( kind ), cell.kind ) ) {
-               if( whole_moves && cell.size <= 16 ) {
-                  std::memcpy( w, cell.data, 16 );
-                  w += cell.size;
-               }
-               else {
-                  w = benchlog::detail::copy_piece( w, cell.data, cell.size );
-               }
+               w = benchlog::detail::put_cell( w, cell, whole_moves );
                if( kind == value_kind::real && cell.long_digits ) {
                   m->progress_text.emplace_back( m->progress_runs, s, v, std::string( cell.text() ) );
                }
@@ -583,12 +559,7 @@ void document_writer::on_progress_run( const progress_run_view& row )
       *w++ = ']';
       out.advance( w );
    };
-   if( moves ) {
-      loop( std::true_type() );
-   }
-   else {
-      loop( std::false_type() );
-   }
+   benchlog::detail::with_moves( row.line, readable, loop );
    ++m->progress_runs;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
+#include "benchlog/detail/row_scan.hpp"
 #include "benchlog/value.hpp"
 
 namespace benchlog::json::detail {
@@ -171,6 +173,18 @@ inline void put_integer( output_buffer& out, std::int64_t v )
 {
    const std::string text = std::to_string( v );
    out.put( text );
+}
+
+// A BOOLEAN cell "0" or "1" as false or true, in one 8-byte move (`to` has 8
+// bytes to spare); nullptr, and nothing written, for any other cell.
+inline char* put_boolean( char* to, const benchlog::detail::scanned_cell& cell, value_kind kind ) noexcept
+{
+   if( kind != value_kind::boolean || cell.kind != benchlog::detail::number_class::integer || cell.size != 1 || cell.data[ 0 ] > '1' ) {
+      return nullptr;
+   }
+   const bool one = cell.data[ 0 ] == '1';
+   std::memcpy( to, one ? "true\0\0\0\0" : "false\0\0\0", 8 );
+   return to + ( one ? 4 : 5 );
 }
 
 // Writes the JSON value of a cell of the given kind. Returns true when the value

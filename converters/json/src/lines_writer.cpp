@@ -3,7 +3,6 @@
 #include <ostream>
 #include <sstream>
 #include <string>
-#include <type_traits>
 
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
@@ -94,8 +93,6 @@ void lines_writer::on_run( const run_view& row )
    // or "false", and the 16 bytes a move may write past a piece.
    const std::size_t room = m->prefix.size() + m->keys_size + 5 * n + 2 + text_size + 16;
    out.reserve( room );
-   // A cell of up to 16 bytes is copied in one move when 16 bytes from its start are in the input.
-   const bool moves = readable != nullptr && readable - ( row.line.data() + row.line.size() ) >= 16;
    // Plain pointers: the stores through w could alias a vector's own.
    const char* const key_bytes = m->keys.bytes();
    const auto* const key_spans = m->keys.spans();
@@ -109,13 +106,7 @@ void lines_writer::on_run( const run_view& row )
          const auto& cell = cell_at[ k ];
          const value_kind kind = kinds[ k ];
          if( benchlog::detail::copied( copied[ k ], cell.kind ) ) {
-            if( whole_moves && cell.size <= 16 ) {
-               std::memcpy( w, cell.data, 16 );
-               w += cell.size;
-            }
-            else {
-               w = benchlog::detail::copy_piece( w, cell.data, cell.size );
-            }
+            w = benchlog::detail::put_cell( w, cell, whole_moves );
             // Digits only would make readers type the column as integers: ".0"
             // after an integer in a REAL column, without a branch (both kinds alternate there).
             w[ 0 ] = '.';
@@ -123,10 +114,8 @@ void lines_writer::on_run( const run_view& row )
             w += 2 * std::size_t( ( kind == value_kind::real ) & ( cell.kind == number_class::integer ) );
             continue;
          }
-         if( kind == value_kind::boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) {
-            const bool one = cell.data[ 0 ] == '1';
-            std::memcpy( w, one ? "true\0\0\0\0" : "false\0\0\0", 8 );
-            w += one ? 4 : 5;
+         if( char* const next = detail::put_boolean( w, cell, kind ) ) {
+            w = next;
             continue;
          }
          out.advance( w );
@@ -138,12 +127,7 @@ void lines_writer::on_run( const run_view& row )
       w[ 1 ] = '\n';
       out.advance( w + 2 );
    };
-   if( moves ) {
-      loop( std::true_type() );
-   }
-   else {
-      loop( std::false_type() );
-   }
+   benchlog::detail::with_moves( row.line, readable, loop );
 }
 
 void lines_writer::on_end( const layout& /*lines*/ )

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "benchlog/limits.hpp"
@@ -333,6 +334,32 @@ inline const char* readable_end( std::string_view line, std::string_view input )
    const char* const end = line.data() + line.size();
    const bool inside = line.data() >= input.data() && end <= input.data() + input.size();
    return inside ? input.data() + input.size() : end;
+}
+
+// Runs a writer's row loop with whole moves (std::true_type) when 16 bytes
+// from the start of any of the row's cells may be read (`readable`, see
+// readable_end: at least 16 bytes past the row), else with exact copies.
+template< typename Loop >
+void with_moves( std::string_view line, const char* readable, Loop&& loop )
+{
+   if( readable != nullptr && readable - ( line.data() + line.size() ) >= 16 ) {
+      loop( std::true_type() );
+   }
+   else {
+      loop( std::false_type() );
+   }
+}
+
+// Copies a cell that is written as it is: in one 16-byte move under
+// with_moves' std::true_type (`to` has 16 bytes to spare), else exactly.
+template< typename Whole >
+BENCHLOG_ROW_SCAN_INLINE char* put_cell( char* to, const scanned_cell& cell, Whole whole ) noexcept
+{
+   if( whole && cell.size <= 16 ) {
+      std::memcpy( to, cell.data, 16 );
+      return to + cell.size;
+   }
+   return copy_piece( to, cell.data, cell.size );
 }
 
 // The samples of a progress row, each a list of values; `samples` keeps the
