@@ -5,7 +5,9 @@
 #   pass), best of 3 each. The previous output is removed before each run: renaming
 #   over a 76 MB file costs ~5 ms of system time to free its pages, which is the
 #   old file's cost, not the conversion's. Prints MB/s of input by wall-clock and by CPU time
-#   (user + system; the target of issue 16 is 500 MB/s of CPU time) and ends with
+#   (user + system; the target of issue 16 is 500 MB/s of CPU time), after the
+#   CPU time of `benchlog validate -q` of the same log (the parse and check each
+#   conversion includes), and ends with
 #   TABLE|job|benchlog|-|- lines for bench/run_all.sh (no other tool converts
 #   these logs).
 set -euo pipefail
@@ -34,6 +36,15 @@ run() {
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.3f", u + s }')
 }
 rate() { awk -v b="$bytes" -v t="$1" 'BEGIN { if( t <= 0 ) t = 0.001; printf "%.0f", b / 1e6 / t }'; }
+
+# The parse and check that every conversion includes, alone: what is left of
+# a conversion's CPU time after it is the writer's (and its output's).
+best_cpu=""
+for _ in 1 2 3; do
+  run "$benchlog" validate -q "$log"
+  if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
+done
+printf '%-30s %8s   %6s        %8s s CPU %6s MB/s   (parse and check alone, best of 3)\n' "benchlog validate -q" "" "" "$best_cpu" "$(rate "$best_cpu")"
 
 table=()
 for to in csv jsonl json; do
