@@ -125,28 +125,33 @@ TEST( compare_command, usage_and_input_errors )
 #ifdef BENCHLOG_PRODUCE_EXE
 TEST( compare_command, real_logs_of_benchlog_produce )
 {
-   // RRT with range 0.02 and 0.3 on the maze: the long range solves several times
-   // faster. The two produce runs run at once, so a busy machine slows both alike.
+   // RRT with range 0.01 and 0.3 on the maze: the long range solves about ten
+   // times faster (2 against 20 ms here). They run one after the other, as a
+   // planner sharing the cores with the other and with ctest's other tests was
+   // slowed enough to hide a smaller change (range 0.02: 12.3 against 11.7 ms in
+   // a CI run). The two seeds run at once, so that a busy machine slows both alike.
    temp_dir dir;
    const std::string produce = quote( BENCHLOG_PRODUCE_EXE );
    const auto log = [ & ]( const std::string& name ) { return quote( dir / name ); };
-   ASSERT_EQ( run_shell( "(" + produce + " -p RRT --param RRT.range=0.02 -t 0.5 -n 30 -s 3 -q -o " + log( "short.log" ) + " & " + produce + " -p RRT --param RRT.range=0.3 -t 0.5 -n 30 -s 3 -q -o " +
-                         log( "long.log" ) + " & " + produce + " -p RRTConnect -t 0.5 -n 40 -s 5 -q -o " + log( "seed5.log" ) + " & " + produce + " -p RRTConnect -t 0.5 -n 40 -s 6 -q -o " +
-                         log( "seed6.log" ) + " & wait) 2>/dev/null" ),
+   ASSERT_EQ( run_shell( "(" + produce + " -p RRT --param RRT.range=0.01 -t 0.5 -n 30 -s 3 -q -o " + log( "short.log" ) + " && " + produce + " -p RRT --param RRT.range=0.3 -t 0.5 -n 30 -s 3 -q -o " +
+                         log( "long.log" ) + " && (" + produce + " -p RRTConnect -t 0.5 -n 40 -s 5 -q -o " + log( "seed5.log" ) + " & " + produce + " -p RRTConnect -t 0.5 -n 40 -s 6 -q -o " +
+                         log( "seed6.log" ) + " & wait)) 2>/dev/null" ),
               0 );
    // Long range as the baseline, short as the candidate: slower, a regression.
    const auto slower = compare( dir, log( "long.log" ) + " " + log( "short.log" ) + " --attribute time --attribute solved" );
    EXPECT_EQ( slower.code, 1 ) << slower.out << slower.err;
-   EXPECT_NE( slower.out.find( "planner settings differ: range 0.3 -> 0.02" ), std::string::npos ) << slower.out;
+   EXPECT_NE( slower.out.find( "planner settings differ: range 0.3 -> 0.01" ), std::string::npos ) << slower.out;
    EXPECT_NE( slower.out.find( "regression: maze / RRT: time" ), std::string::npos ) << slower.out;
    const auto faster = compare( dir, log( "short.log" ) + " " + log( "long.log" ) + " --format json --attribute time" );
    EXPECT_EQ( faster.code, 0 ) << faster.out;
    EXPECT_NE( faster.out.find( "\"verdict\": \"improvement\"" ), std::string::npos ) << faster.out;
-   // Same planner, two seeds: no regression (every attribute compared). At a
-   // stricter alpha: the wall-clock attributes (time, simplification time) of
-   // four planners sharing two busy cores differ a little between processes
-   // even at the same settings (a CI run found simplification time p = 0.007).
-   const auto same = compare( dir, log( "seed5.log" ) + " " + log( "seed6.log" ) + " --format json --alpha 0.001" );
+   // Same planner, two seeds: no regression (every attribute compared), at a
+   // strict alpha and with a practical threshold of 100 % for the wall-clock
+   // attributes: two planners running at once on this VM's two cores differ in
+   // speed by a quarter and more, each on its core (simplification time 0.20
+   // against 0.15 ms, p = 1e-12, in two runs of the same seeds, either way round
+   // in CI runs).
+   const auto same = compare( dir, log( "seed5.log" ) + " " + log( "seed6.log" ) + " --format json --alpha 0.001 --threshold time=100%,simplification_time=100%" );
    EXPECT_EQ( same.code, 0 ) << same.out << same.err;
    std::ofstream( dir / "same.json" ) << same.out;
    EXPECT_TRUE( validate( dir / "same.json" ) );
