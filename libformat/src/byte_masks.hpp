@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <immintrin.h>
 
 #include "cell_check.hpp"
@@ -87,6 +88,20 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline void fill_sse2( byte_
       m.separator[ w ] = separated & in_row;
    }
    end_masks( m, words );
+}
+
+// Whether a cell of word w (its first bytes: `starts`) starts like DBL_MAX,
+// 1.797..., which check_cell calls a sentinel; only cells that start "1." are compared.
+inline bool starts_like_dbl_max( const byte_masks& m, std::size_t w, std::uint64_t starts, const char* row, std::size_t size ) noexcept
+{
+   const std::uint64_t point_next = ( m.point[ w ] >> 1 ) | ( m.point[ w + 1 ] << 63 );
+   for( std::uint64_t ones = starts & m.one[ w ] & point_next; ones != 0; ones &= ones - 1 ) {
+      const std::size_t at = 64 * w + std::size_t( __builtin_ctzll( ones ) );
+      if( at + 5 <= size && std::memcmp( row + at, "1.797", 5 ) == 0 ) {
+         return true;
+      }
+   }
+   return false;
 }
 
 // The cell [start, stop) that the masks did not settle, checked exactly.

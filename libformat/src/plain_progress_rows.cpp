@@ -105,12 +105,8 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
       if( ( comma & ( ( ( starts & point ) << 1 ) | one_byte_point ) ) != 0 ) {
          return false;
       }
-      const std::uint64_t point_next = ( point >> 1 ) | ( m.point[ w + 1 ] << 63 );
-      for( std::uint64_t ones = starts & m.one[ w ] & point_next; ones != 0; ones &= ones - 1 ) {
-         const std::size_t at = base + std::size_t( __builtin_ctzll( ones ) );
-         if( at + 5 <= size && std::memcmp( row + at, "1.797", 5 ) == 0 ) {
-            return false;
-         }
+      if( starts_like_dbl_max( m, w, starts, row, size ) ) {
+         return false;
       }
       // Signs, exponents and anything else: those values exactly.
       std::uint64_t other = in_row & ~( m.digit[ w ] | point | marks );

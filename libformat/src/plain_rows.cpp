@@ -119,13 +119,8 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
       if( ( semicolon & ( ( ( starts & point ) << 1 ) | one_byte_point ) ) != 0 ) {
          return false;
       }
-      // Cells that start like DBL_MAX (1.797...).
-      const std::uint64_t point_next = ( point >> 1 ) | ( m.point[ w + 1 ] << 63 );
-      for( std::uint64_t ones = starts & m.one[ w ] & point_next; ones != 0; ones &= ones - 1 ) {
-         const std::size_t at = base + std::size_t( __builtin_ctzll( ones ) );
-         if( at + 5 <= size && std::memcmp( row + at, "1.797", 5 ) == 0 ) {
-            return false;
-         }
+      if( starts_like_dbl_max( m, w, starts, row, size ) ) {
+         return false;
       }
       // Bytes that are no digit, point or separator (signs, exponents): their cells
       // exactly, as cell_check.hpp's scanner does.
