@@ -13,6 +13,13 @@ function(benchlog_add_test name)
     BENCHLOG_SHARED_DIR="${BENCHLOG_SHARED_DIR}"
     BENCHLOG_EXE="$<TARGET_FILE:benchlog>")
   add_dependencies(${name} benchlog)
+  # Under the sanitizers the suites' own code is compiled at -O0, still with both
+  # sanitizers: the code under test keeps the tree's -O1, and gtest's assertions,
+  # std::regex and nlohmann-json cost about half as much to instrument unoptimised
+  # (tests/format/cli_test.cpp: 14 s instead of 25 s).
+  if(BENCHLOG_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   if(NOT arg_TIMEOUT)
     set(arg_TIMEOUT 300)
   endif()

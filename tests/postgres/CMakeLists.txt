@@ -23,5 +23,8 @@ target_compile_definitions(postgres_test PRIVATE
   BENCHLOG_SHARED_DIR="${BENCHLOG_SHARED_DIR}"
   BENCHLOG_EXE="$<TARGET_FILE:benchlog>")
 add_dependencies(postgres_test benchlog)
+if(BENCHLOG_SANITIZE)
+  target_compile_options(postgres_test PRIVATE -O0)
+endif()
 gtest_discover_tests(postgres_test DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 180 LABELS postgres FIXTURES_REQUIRED postgres_cluster ENVIRONMENT "BENCHLOG_TEST_PG_STATE=${state}")

@@ -191,9 +191,13 @@ inline const fault_kind fault_kinds[] = {
 };
 
 // The fault points: every k up to n + 1 (one past the last call: no fault), or
-// `limit` points spread evenly over them.
+// `limit` points spread evenly over them. Under the sanitizers, where each point
+// costs several times as long, half as many: the normal pass sweeps the full set.
 inline std::vector< std::uint64_t > fault_points( std::uint64_t n, std::uint64_t limit )
 {
+   if( under_address_sanitizer ) {
+      limit = std::max< std::uint64_t >( 2, limit / 2 );
+   }
    std::vector< std::uint64_t > out;
    const std::uint64_t step = n + 1 <= limit ? 1 : ( n + limit ) / limit;
    for( std::uint64_t k = 1; k <= n + 1; k += step ) {

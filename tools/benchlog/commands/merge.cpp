@@ -29,17 +29,18 @@ int merge_database_inputs( const std::string& target, const std::vector< std::st
 
 namespace {
 
-// A progress bar on stderr, redrawn at most ten times a second.
-class progress_bar {
+// A progress bar on stderr weighted by the logs' sizes, redrawn at most ten times a second
+// (progress_bar.hpp counts whole files).
+class merge_progress_bar {
 public:
-   progress_bar( std::ostream& err, const std::vector< std::uint64_t >& sizes ) : m_err( err ), m_sizes( sizes )
+   merge_progress_bar( std::ostream& err, const std::vector< std::uint64_t >& sizes ) : m_err( err ), m_sizes( sizes )
    {
       for( const auto s : sizes ) {
          m_total += s;
       }
       m_start = std::chrono::steady_clock::now();
    }
-   ~progress_bar()
+   ~merge_progress_bar()
    {
       if( m_drawn ) {
          m_err << "\r\033[K" << std::flush;
@@ -217,9 +218,9 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       options.allow_duplicates = allow_duplicates;
       options.jobs = jobs;
       options.commit_every = commit_every;
-      std::unique_ptr< progress_bar > bar;
+      std::unique_ptr< merge_progress_bar > bar;
       if( !quiet && is_terminal( err ) ) {
-         bar = std::make_unique< progress_bar >( err, sizes );
+         bar = std::make_unique< merge_progress_bar >( err, sizes );
       }
       storage::progress_callback progress;
       if( bar ) {
