@@ -229,6 +229,10 @@ case "$mode" in
     begin_phase "build (all targets)"
     configure_and_build "$build" -- "${optimised[@]}" "${werror[@]}"
     begin_phase "tests (ctest -j $jobs)"
+    # The reference script's results, kept by their inputs for the sanitizer pass and for
+    # suites that build the same reference databases (tests/support/reference_cache.hpp).
+    export BENCHLOG_REFERENCE_CACHE="$build/reference-cache"
+    rm -rf "$BENCHLOG_REFERENCE_CACHE"
     (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
     if [[ "${FUZZ:-${CI:-false}}" == "true" ]]; then fuzz; fi
     if [[ "${SANITIZE:-${CI:-false}}" == "true" ]]; then sanitize; fi

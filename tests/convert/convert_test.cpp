@@ -21,6 +21,7 @@
 #include "benchlog/document.hpp"
 #include "benchlog/json.hpp"
 #include "benchlog/writer.hpp"
+#include "reference_cache.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -212,13 +213,27 @@ const std::vector< reference_db >& reference_dbs()
             candidates.push_back( reference_db{ log, dir / ( std::to_string( candidates.size() ) + ".db" ) } );
          }
       }
-      // Four at a time.
-      for( std::size_t k = 0; k < candidates.size(); k += 4 ) {
+      // Those the cache does not have, four at a time; only the database is kept.
+      std::vector< std::size_t > missing;
+      for( std::size_t j = 0; j < candidates.size(); ++j ) {
+         if( !benchlog::test::reference_cache( reference, { "database only" }, { candidates[ j ].log } ).find( candidates[ j ].db ) ) {
+            missing.push_back( j );
+         }
+      }
+      for( std::size_t k = 0; k < missing.size(); k += 4 ) {
          std::string command;
-         for( std::size_t j = k; j < std::min( k + 4, candidates.size() ); ++j ) {
-            command += "( timeout 30 " + std::string( reference ) + " -d " + quote( candidates[ j ].db ) + ' ' + quote( candidates[ j ].log ) + " >/dev/null 2>&1 || rm -f " + quote( candidates[ j ].db ) + " ) & ";
+         for( std::size_t m = k; m < std::min( k + 4, missing.size() ); ++m ) {
+            const reference_db& c = candidates[ missing[ m ] ];
+            command += "( timeout 30 " + std::string( reference ) + " -d " + quote( c.db ) + ' ' + quote( c.log ) + " >/dev/null 2>&1 || rm -f " + quote( c.db ) + " ) & ";
          }
          shell( command + "wait" );
+         for( std::size_t m = k; m < std::min( k + 4, missing.size() ); ++m ) {
+            const reference_db& c = candidates[ missing[ m ] ];
+            // A timeout cannot be told from a log the script rejects here: only successes are kept.
+            if( fs::exists( c.db ) ) {
+               benchlog::test::reference_cache( reference, { "database only" }, { c.log } ).keep( 0, "", "", c.db );
+            }
+         }
       }
       for( const auto& c : candidates ) {
          if( fs::exists( c.db ) ) {

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "benchlog/storage.hpp"
+#include "reference_cache.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
 
@@ -129,7 +131,8 @@ inline bool reference_would_hang( const fs::path& log )
 
 // ompl_benchmark_statistics -d DB [--moveit] LOG...; the status of the script
 // (124 without running it when it would hang). Python without site packages (-S):
-// the script needs none, and it starts several times faster.
+// the script needs none, and it starts several times faster. A new database's
+// result comes from the reference_cache when it has it.
 inline process_result reference( const fs::path& db, const std::vector< fs::path >& logs, bool moveit = false, bool append = false, bool mysql = false )
 {
    if( !moveit ) {
@@ -155,7 +158,16 @@ inline process_result reference( const fs::path& db, const std::vector< fs::path
    for( const auto& l : logs ) {
       argv.push_back( l.string() );
    }
-   return run( argv );
+   if( append || mysql || fs::exists( db ) ) {
+      return run( argv );   // depends on more than the logs: never kept
+   }
+   const reference_cache cache( reference_script(), { moveit ? "--moveit" : "" }, logs );
+   if( const auto kept = cache.find( db ) ) {
+      return process_result{ kept->status, kept->out, kept->err };
+   }
+   const process_result r = run( argv );
+   cache.keep( r.status, r.out, r.err, db );
+   return r;
 }
 
 // A value as SQLite stores it.

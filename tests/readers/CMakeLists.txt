@@ -31,3 +31,10 @@ set_tests_properties(readers_planner_arena PROPERTIES FIXTURES_REQUIRED readers_
 
 add_test(NAME readers_storage_classes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/storage_classes.py ${readers_db}/list.txt)
 set_tests_properties(readers_storage_classes PROPERTIES FIXTURES_REQUIRED readers_db LABELS readers TIMEOUT 120)
+
+# The longest tests of the suite (readers_planner_arena about 110 s, readers_exports about
+# 80 s): without costs ctest runs them last, in declaration order, and one core idles while
+# they finish. High costs start them (and the fixtures they need) first, beside the rest.
+set_tests_properties(readers_npm_ci readers_databases PROPERTIES COST 10000)
+set_tests_properties(readers_planner_arena PROPERTIES COST 9000)
+set_tests_properties(readers_exports PROPERTIES COST 8000)
