@@ -7,7 +7,8 @@
 #   old file's cost, not the conversion's. Prints MB/s of input by wall-clock and by CPU time
 #   (user + system; the target of issue 16 is 500 MB/s of CPU time), after the
 #   CPU time of `benchlog validate -q` of the same log (the parse and check each
-#   conversion includes), and ends with
+#   conversion includes), after each conversion the CPU time dd takes to write and
+#   sync as many bytes (what the file system costs for the output), and ends with
 #   TABLE|job|benchlog|-|- lines for bench/run_all.sh (no other tool converts
 #   these logs).
 set -euo pipefail
@@ -55,8 +56,19 @@ for to in csv jsonl json; do
     if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
     if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
   done
-  out_mb=$(awk -v b="$(stat -c %s "$work/converted.$to")" 'BEGIN { printf "%.0f", b / 1e6 }')
+  out_bytes=$(stat -c %s "$work/converted.$to")
+  out_mb=$(awk -v b="$out_bytes" 'BEGIN { printf "%.0f", b / 1e6 }')
   printf '%-30s %8s s wall %6s MB/s   %8s s CPU %6s MB/s   (%s MB out, best of 3)\n' "benchlog convert --to $to" "$best_wall" "$(rate "$best_wall")" "$best_cpu" "$(rate "$best_cpu")" "$out_mb"
+  # What the file system alone costs for that output: as many bytes written by dd in
+  # 256 KiB blocks (as benchlog writes) and synced, as benchlog syncs before its rename.
+  best_dd=""
+  for _ in 1 2 3; do
+    rm -f "$work/zeros"
+    run dd if=/dev/zero of="$work/zeros" bs=262144 count=$(( (out_bytes + 262143) / 262144 )) conv=fsync status=none
+    if [[ -z $best_dd ]] || awk -v t="$cpu" -v b="$best_dd" 'BEGIN { exit !(t < b) }'; then best_dd=$cpu; fi
+  done
+  rm -f "$work/zeros"
+  printf '%-30s %8s   %6s        %8s s CPU            (writing %s MB of zeros and fsync alone, best of 3)\n' "  dd of the output's size" "" "" "$best_dd" "$out_mb"
   table+=("TABLE|convert one $mb MB log --to $to, CPU|$(rate "$best_cpu") MB/s|-|-")
   rm -f "$work/converted.$to"
 done
