@@ -2,9 +2,10 @@
 # Usage: bench/convert_speed.sh [BUILD_DIR]     (default: build)
 #   `benchlog convert LOG --to csv|jsonl|json -o FILE` of the 20 MB, 100,000-run
 #   log of validate_benchmark --write-log (parse, validate and convert in one
-#   pass), best of 3 each. The previous output is removed before each run: renaming
-#   over a 76 MB file costs ~5 ms of system time to free its pages, which is the
-#   old file's cost, not the conversion's. Prints MB/s of input by wall-clock and by CPU time
+#   pass), best of 5 each (on this VM one run can take half as long again as the
+#   next, by the vCPU it lands on and the host's load). The previous output is
+#   removed before each run: renaming over a 76 MB file costs ~5 ms of system time
+#   to free its pages, which is the old file's cost, not the conversion's. Prints MB/s of input by wall-clock and by CPU time
 #   (user + system; the target of issue 16 is 500 MB/s of CPU time), after the
 #   CPU time of `benchlog validate -q` of the same log (the parse and check each
 #   conversion includes), after each conversion the CPU time dd takes to write and
@@ -41,16 +42,16 @@ rate() { awk -v b="$bytes" -v t="$1" 'BEGIN { if( t <= 0 ) t = 0.001; printf "%.
 # The parse and check that every conversion includes, alone: what is left of
 # a conversion's CPU time after it is the writer's (and its output's).
 best_cpu=""
-for _ in 1 2 3; do
+for _ in 1 2 3 4 5; do
   run "$benchlog" validate -q "$log"
   if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
 done
-printf '%-30s %8s   %6s        %8s s CPU %6s MB/s   (parse and check alone, best of 3)\n' "benchlog validate -q" "" "" "$best_cpu" "$(rate "$best_cpu")"
+printf '%-30s %8s   %6s        %8s s CPU %6s MB/s   (parse and check alone, best of 5)\n' "benchlog validate -q" "" "" "$best_cpu" "$(rate "$best_cpu")"
 
 table=()
 for to in csv jsonl json; do
   best_wall="" best_cpu=""
-  for _ in 1 2 3; do
+  for _ in 1 2 3 4 5; do
     rm -f "$work/converted.$to"
     run "$benchlog" convert "$log" --to "$to" -o "$work/converted.$to"
     if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
@@ -58,17 +59,17 @@ for to in csv jsonl json; do
   done
   out_bytes=$(stat -c %s "$work/converted.$to")
   out_mb=$(awk -v b="$out_bytes" 'BEGIN { printf "%.0f", b / 1e6 }')
-  printf '%-30s %8s s wall %6s MB/s   %8s s CPU %6s MB/s   (%s MB out, best of 3)\n' "benchlog convert --to $to" "$best_wall" "$(rate "$best_wall")" "$best_cpu" "$(rate "$best_cpu")" "$out_mb"
+  printf '%-30s %8s s wall %6s MB/s   %8s s CPU %6s MB/s   (%s MB out, best of 5)\n' "benchlog convert --to $to" "$best_wall" "$(rate "$best_wall")" "$best_cpu" "$(rate "$best_cpu")" "$out_mb"
   # What the file system alone costs for that output: as many bytes written by dd in
   # 256 KiB blocks (as benchlog writes) and synced, as benchlog syncs before its rename.
   best_dd=""
-  for _ in 1 2 3; do
+  for _ in 1 2 3 4 5; do
     rm -f "$work/zeros"
     run dd if=/dev/zero of="$work/zeros" bs=262144 count=$(( (out_bytes + 262143) / 262144 )) conv=fsync status=none
     if [[ -z $best_dd ]] || awk -v t="$cpu" -v b="$best_dd" 'BEGIN { exit !(t < b) }'; then best_dd=$cpu; fi
   done
   rm -f "$work/zeros"
-  printf '%-30s %8s   %6s        %8s s CPU            (writing %s MB of zeros and fsync alone, best of 3)\n' "  dd of the output's size" "" "" "$best_dd" "$out_mb"
+  printf '%-30s %8s   %6s        %8s s CPU            (writing %s MB of zeros and fsync alone, best of 5)\n' "  dd of the output's size" "" "" "$best_dd" "$out_mb"
   table+=("TABLE|convert one $mb MB log --to $to, CPU|$(rate "$best_cpu") MB/s|-|-")
   rm -f "$work/converted.$to"
 done
