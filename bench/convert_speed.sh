@@ -37,6 +37,8 @@ run() {
   read -r wall user sys < "$work/time"
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.3f", u + s }')
 }
+# better TIME BEST: TIME is the first or below BEST.
+better() { [[ -z $2 ]] || awk -v t="$1" -v b="$2" 'BEGIN { exit !(t < b) }'; }
 rate() { awk -v b="$bytes" -v t="$1" 'BEGIN { if( t <= 0 ) t = 0.001; printf "%.0f", b / 1e6 / t }'; }
 
 # The parse and check that every conversion includes, alone: what is left of
@@ -44,7 +46,7 @@ rate() { awk -v b="$bytes" -v t="$1" 'BEGIN { if( t <= 0 ) t = 0.001; printf "%.
 best_cpu=""
 for _ in 1 2 3 4 5; do
   run "$benchlog" validate -q "$log"
-  if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
+  if better "$cpu" "$best_cpu"; then best_cpu=$cpu; fi
 done
 printf '%-30s %8s   %6s        %8s s CPU %6s MB/s   (parse and check alone, best of 5)\n' "benchlog validate -q" "" "" "$best_cpu" "$(rate "$best_cpu")"
 
@@ -54,8 +56,8 @@ for to in csv jsonl json; do
   for _ in 1 2 3 4 5; do
     rm -f "$work/converted.$to"
     run "$benchlog" convert "$log" --to "$to" -o "$work/converted.$to"
-    if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
-    if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
+    if better "$wall" "$best_wall"; then best_wall=$wall; fi
+    if better "$cpu" "$best_cpu"; then best_cpu=$cpu; fi
   done
   out_bytes=$(stat -c %s "$work/converted.$to")
   out_mb=$(awk -v b="$out_bytes" 'BEGIN { printf "%.0f", b / 1e6 }')
@@ -66,7 +68,7 @@ for to in csv jsonl json; do
   for _ in 1 2 3 4 5; do
     rm -f "$work/zeros"
     run dd if=/dev/zero of="$work/zeros" bs=262144 count=$(( (out_bytes + 262143) / 262144 )) conv=fsync status=none
-    if [[ -z $best_dd ]] || awk -v t="$cpu" -v b="$best_dd" 'BEGIN { exit !(t < b) }'; then best_dd=$cpu; fi
+    if better "$cpu" "$best_dd"; then best_dd=$cpu; fi
   done
   rm -f "$work/zeros"
   printf '%-30s %8s   %6s        %8s s CPU            (writing %s MB of zeros and fsync alone, best of 5)\n' "  dd of the output's size" "" "" "$best_dd" "$out_mb"

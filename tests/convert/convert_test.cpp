@@ -214,9 +214,11 @@ const std::vector< reference_db >& reference_dbs()
          }
       }
       // Those the cache does not have, four at a time; only the database is kept.
+      std::vector< benchlog::test::reference_cache > caches;
       std::vector< std::size_t > missing;
       for( std::size_t j = 0; j < candidates.size(); ++j ) {
-         if( !benchlog::test::reference_cache( reference, { "database only" }, { candidates[ j ].log } ).find( candidates[ j ].db ) ) {
+         caches.emplace_back( reference, std::vector< std::string >{ "database only" }, std::vector< fs::path >{ candidates[ j ].log } );
+         if( !caches.back().find( candidates[ j ].db ) ) {
             missing.push_back( j );
          }
       }
@@ -231,7 +233,7 @@ const std::vector< reference_db >& reference_dbs()
             const reference_db& c = candidates[ missing[ m ] ];
             // A timeout cannot be told from a log the script rejects here: only successes are kept.
             if( fs::exists( c.db ) ) {
-               benchlog::test::reference_cache( reference, { "database only" }, { c.log } ).keep( 0, "", "", c.db );
+               caches[ missing[ m ] ].keep( 0, "", "", c.db );
             }
          }
       }

@@ -528,10 +528,7 @@ void writer::on_run( const run_view& row )
          // The numbers and booleans write_field copies as they are, without scanning them again.
          if( benchlog::detail::copied( column.copied, cell.kind ) || ( column.boolean && cell.kind == number_class::integer && cell.size == 1 && cell.data[ 0 ] < '2' ) ) {
             w = benchlog::detail::put_cell( w, cell, whole_moves );
-            // ".0" after an integer in a REAL column, without a branch: both kinds alternate there.
-            w[ 0 ] = '.';
-            w[ 1 ] = '0';
-            w += 2 * std::size_t( column.real & ( cell.kind == number_class::integer ) );
+            w = benchlog::detail::put_point_zero_if( w, column.real & ( cell.kind == number_class::integer ) );
             continue;
          }
          out.advance( w );

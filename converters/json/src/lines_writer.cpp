@@ -107,11 +107,7 @@ void lines_writer::on_run( const run_view& row )
          const value_kind kind = kinds[ k ];
          if( benchlog::detail::copied( copied[ k ], cell.kind ) ) {
             w = benchlog::detail::put_cell( w, cell, whole_moves );
-            // Digits only would make readers type the column as integers: ".0"
-            // after an integer in a REAL column, without a branch (both kinds alternate there).
-            w[ 0 ] = '.';
-            w[ 1 ] = '0';
-            w += 2 * std::size_t( ( kind == value_kind::real ) & ( cell.kind == number_class::integer ) );
+            w = benchlog::detail::put_point_zero_if( w, ( kind == value_kind::real ) & ( cell.kind == number_class::integer ) );
             continue;
          }
          if( char* const next = detail::put_boolean( w, cell, kind ) ) {

@@ -362,6 +362,16 @@ BENCHLOG_ROW_SCAN_INLINE char* put_cell( char* to, const scanned_cell& cell, Who
    return copy_piece( to, cell.data, cell.size );
 }
 
+// ".0" after a REAL column's integer (digits only would make readers type the
+// column as integers), without a branch: both kinds alternate there. `to` has
+// two bytes to spare either way.
+BENCHLOG_ROW_SCAN_INLINE char* put_point_zero_if( char* to, bool integer_in_real ) noexcept
+{
+   to[ 0 ] = '.';
+   to[ 1 ] = '0';
+   return to + 2 * std::size_t( integer_in_real );
+}
+
 // The samples of a progress row, each a list of values; `samples` keeps the
 // capacity of earlier rows and is resized to this row's samples.
 inline void scan_progress_row( std::string_view row, std::vector< std::vector< std::string_view > >& samples )
