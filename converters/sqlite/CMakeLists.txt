@@ -2,6 +2,7 @@
 # (create_schema, current_layout_version), the reference's views and MySQL dump.
 add_library(benchlog_sqlite
   src/backend.cpp
+  src/connection.cpp
   src/mysql_dump.cpp
   src/schema.cpp
 )
@@ -17,4 +18,4 @@ target_link_libraries(benchlog_sqlite PUBLIC benchlog::storage SQLite::SQLite3
 
 install(TARGETS benchlog_sqlite EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/benchlog/sqlite.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
+install(FILES include/benchlog/sqlite.hpp include/benchlog/sqlite_connection.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)

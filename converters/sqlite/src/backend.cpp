@@ -16,7 +16,7 @@ public:
    {
       const int rc = sqlite3_prepare_v3( db, sql.data(), int( sql.size() ), SQLITE_PREPARE_PERSISTENT, &m_stmt, nullptr );
       if( rc != SQLITE_OK ) {
-         detail::fail( db, rc, "while preparing: " + sql.substr( 0, 200 ) );
+         fail( db, rc, "while preparing: " + sql.substr( 0, 200 ) );
       }
    }
    ~statement_impl() override { sqlite3_finalize( m_stmt ); }
@@ -63,7 +63,7 @@ public:
       }
       const std::string doing = std::string( "while running: " ) + sqlite3_sql( m_stmt );
       sqlite3_reset( m_stmt );
-      detail::fail( m_db, rc, doing.substr( 0, 300 ) );
+      fail( m_db, rc, doing.substr( 0, 300 ) );
    }
    std::int64_t affected_rows() override { return sqlite3_changes64( m_db ); }
    void reset() override { sqlite3_reset( m_stmt ); }
@@ -79,7 +79,7 @@ private:
    void check( int rc )
    {
       if( rc != SQLITE_OK ) {
-         detail::fail( m_db, rc, "while binding a value" );
+         fail( m_db, rc, "while binding a value" );
       }
    }
    sqlite3* m_db;
@@ -98,10 +98,6 @@ bool plain_type( const std::string& type )
 }
 
 }  // namespace
-
-error::error( const std::string& message, int sqlite_code )
-   : storage::database_error( message, !( sqlite_code == SQLITE_CONSTRAINT || sqlite_code == SQLITE_TOOBIG || sqlite_code == SQLITE_MISMATCH || sqlite_code == SQLITE_RANGE || sqlite_code == SQLITE_ERROR ) ), m_code( sqlite_code )
-{}
 
 backend::backend( connection& c ) : m_db( c.get() ) {}
 
@@ -126,11 +122,11 @@ void backend::begin()
    // transaction, and deletes nothing: checking the foreign keys would repeat
    // those lookups (a sixth of the writer's time). Off for the transaction only
    // (the pragma is a no-op inside one), on again after it.
-   detail::exec( m_db, "PRAGMA foreign_keys = OFF" );
+   exec( m_db, "PRAGMA foreign_keys = OFF" );
    // IMMEDIATE takes the write lock now, waiting up to the busy timeout; a
    // deferred transaction would fail with SQLITE_BUSY at its first write.
    try {
-      detail::exec( m_db, "BEGIN IMMEDIATE" );
+      exec( m_db, "BEGIN IMMEDIATE" );
    }
    catch( ... ) {
       sqlite3_exec( m_db, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr );
@@ -142,10 +138,10 @@ void backend::begin()
 
 void backend::commit()
 {
-   detail::exec( m_db, "COMMIT" );
+   exec( m_db, "COMMIT" );
    m_in_transaction = false;
    m_next.clear();
-   detail::exec( m_db, "PRAGMA foreign_keys = ON" );
+   exec( m_db, "PRAGMA foreign_keys = ON" );
 }
 
 void backend::rollback() noexcept
@@ -161,20 +157,20 @@ void backend::rollback() noexcept
 // One savepoint at a time: the writer nests none.
 void backend::savepoint()
 {
-   detail::exec( m_db, "SAVEPOINT benchlog_log" );
+   exec( m_db, "SAVEPOINT benchlog_log" );
    m_next_at_savepoint = m_next;
 }
 
 void backend::release_savepoint()
 {
-   detail::exec( m_db, "RELEASE benchlog_log" );
+   exec( m_db, "RELEASE benchlog_log" );
 }
 
 void backend::rollback_to_savepoint()
 {
    // ROLLBACK TO keeps the savepoint open; RELEASE then ends it (nothing left to undo).
-   detail::exec( m_db, "ROLLBACK TO benchlog_log" );
-   detail::exec( m_db, "RELEASE benchlog_log" );
+   exec( m_db, "ROLLBACK TO benchlog_log" );
+   exec( m_db, "RELEASE benchlog_log" );
    m_next = m_next_at_savepoint;
 }
 
@@ -185,7 +181,7 @@ std::unique_ptr< storage::statement > backend::prepare( const std::string& sql )
 
 void backend::execute( const std::string& sql )
 {
-   detail::exec( m_db, sql );
+   exec( m_db, sql );
 }
 
 void backend::ensure_schema()
@@ -196,10 +192,10 @@ void backend::ensure_schema()
 std::vector< storage::column_info > backend::table_columns( storage::table t )
 {
    std::vector< storage::column_info > out;
-   detail::stmt s( m_db, "SELECT name, type FROM pragma_table_info(?1)" );
-   s.bind_text( 1, storage::table_name( t ) );
+   statement s( m_db, "SELECT name, type FROM pragma_table_info(?1)" );
+   s.bind( 1, storage::table_name( t ) );
    while( s.step() ) {
-      out.push_back( storage::column_info{ s.column_text( 0 ), s.column_text( 1 ) } );
+      out.push_back( storage::column_info{ s.text( 0 ), s.text( 1 ) } );
    }
    return out;
 }
@@ -214,7 +210,7 @@ void backend::add_column( storage::table t, const std::string& column, const std
       sql += ' ';
       sql += declared_type;
    }
-   detail::exec( m_db, sql );
+   exec( m_db, sql );
 }
 
 std::int64_t backend::next_id( storage::table t )
@@ -224,10 +220,10 @@ std::int64_t backend::next_id( storage::table t )
       // What AUTOINCREMENT would choose: above the largest id ever used and the
       // largest present. Inserting ids explicitly keeps sqlite_sequence current.
       const std::string name = storage::table_name( t );
-      detail::stmt s( m_db, "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = ?1), 0), coalesce((SELECT max(id) FROM " + storage::quote_identifier( name ) + "), 0))" );
-      s.bind_text( 1, name );
+      statement s( m_db, "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = ?1), 0), coalesce((SELECT max(id) FROM " + storage::quote_identifier( name ) + "), 0))" );
+      s.bind( 1, name );
       s.step();
-      it = m_next.emplace( t, s.column_int( 0 ) + 1 ).first;
+      it = m_next.emplace( t, s.int64( 0 ) + 1 ).first;
    }
    return it->second++;
 }

@@ -48,9 +48,9 @@ std::vector< std::string > iterdump( sqlite3* db )
    lines.push_back( "BEGIN TRANSACTION;" );
    std::vector< std::pair< std::string, std::string > > tables;
    {
-      detail::stmt s( db, "SELECT \"name\", \"sql\" FROM \"sqlite_master\" WHERE \"sql\" NOT NULL AND \"type\" == 'table' ORDER BY \"name\"" );
+      statement s( db, "SELECT \"name\", \"sql\" FROM \"sqlite_master\" WHERE \"sql\" NOT NULL AND \"type\" == 'table' ORDER BY \"name\"" );
       while( s.step() ) {
-         tables.emplace_back( s.column_text( 0 ), s.column_text( 1 ) );
+         tables.emplace_back( s.text( 0 ), s.text( 1 ) );
       }
    }
    for( const auto& [ name, sql ] : tables ) {
@@ -69,9 +69,9 @@ std::vector< std::string > iterdump( sqlite3* db )
       const std::string ident = double_quote_doubled( name );
       std::vector< std::string > columns;
       {
-         detail::stmt s( db, "PRAGMA table_info(\"" + ident + "\")" );
+         statement s( db, "PRAGMA table_info(\"" + ident + "\")" );
          while( s.step() ) {
-            columns.push_back( s.column_text( 1 ) );
+            columns.push_back( s.text( 1 ) );
          }
       }
       // What iterdump asks SQLite for, with the quotes of the literal escaped.
@@ -82,15 +82,15 @@ std::vector< std::string > iterdump( sqlite3* db )
       if( columns.empty() ) {
          select += "||')'";
       }
-      detail::stmt rows( db, "SELECT " + select + " FROM \"" + ident + "\"" );
+      statement rows( db, "SELECT " + select + " FROM \"" + ident + "\"" );
       while( rows.step() ) {
-         lines.push_back( rows.column_text( 0 ) + ";" );
+         lines.push_back( rows.text( 0 ) + ";" );
       }
    }
    {
-      detail::stmt s( db, "SELECT \"name\", \"sql\" FROM \"sqlite_master\" WHERE \"sql\" NOT NULL AND \"type\" IN ('index', 'trigger', 'view')" );
+      statement s( db, "SELECT \"name\", \"sql\" FROM \"sqlite_master\" WHERE \"sql\" NOT NULL AND \"type\" IN ('index', 'trigger', 'view')" );
       while( s.step() ) {
-         lines.push_back( s.column_text( 1 ) + ";" );
+         lines.push_back( s.text( 1 ) + ";" );
       }
    }
    lines.push_back( "COMMIT;" );
@@ -196,9 +196,9 @@ void write_mysql_dump( sqlite3* db, std::ostream& out )
 {
    std::vector< std::string > tables;
    {
-      detail::stmt s( db, "SELECT name FROM sqlite_master WHERE type = 'table'" );
+      statement s( db, "SELECT name FROM sqlite_master WHERE type = 'table'" );
       while( s.step() ) {
-         tables.push_back( s.column_text( 0 ) );
+         tables.push_back( s.text( 0 ) );
       }
    }
    // The reference drops these last (the second is the pre-2014 name of plannerConfigs).

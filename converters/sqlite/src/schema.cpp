@@ -75,57 +75,12 @@ std::string overall_view( const std::string& s0 )
           "        FROM (" + s1 + ") GROUP BY plannerName ORDER BY avg_solved DESC, avg_total_time ASC";
 }
 
-bool has_table( sqlite3* db, const char* name )
-{
-   detail::stmt s( db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1 COLLATE NOCASE" );
-   s.bind_text( 1, name );
-   return s.step();
-}
-
 }  // namespace
-
-connection::connection( const std::string& path, const open_options& options )
-{
-   // Allocation statistics cost a global mutex per malloc; benchlog never reads
-   // them. Only possible before SQLite initializes (later calls are refused).
-   static const int no_statistics = sqlite3_config( SQLITE_CONFIG_MEMSTATUS, 0 );
-   static_cast< void >( no_statistics );
-   int flags = options.read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
-   if( options.create && !options.read_only ) {
-      flags |= SQLITE_OPEN_CREATE;
-   }
-   const int rc = sqlite3_open_v2( path.c_str(), &m_db, flags | SQLITE_OPEN_NOMUTEX, nullptr );
-   if( rc != SQLITE_OK ) {
-      const std::string message = m_db != nullptr ? sqlite3_errmsg( m_db ) : sqlite3_errstr( rc );
-      sqlite3_close_v2( m_db );
-      m_db = nullptr;
-      throw error( "cannot open database " + path + ": " + message, rc );
-   }
-   sqlite3_extended_result_codes( m_db, 1 );
-   // Misspelt identifiers must fail, not turn into strings; hostile databases
-   // must not reach functions through their views or triggers.
-   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DQS_DML, 0, nullptr );
-   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DQS_DDL, 0, nullptr );
-   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
-   sqlite3_db_config( m_db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
-   sqlite3_busy_timeout( m_db, options.busy_timeout_ms );
-   execute( "PRAGMA foreign_keys = ON" );
-}
-
-connection::~connection()
-{
-   sqlite3_close_v2( m_db );
-}
-
-void connection::execute( const std::string& sql )
-{
-   detail::exec( m_db, sql );
-}
 
 int layout_version( sqlite3* db )
 {
-   detail::stmt s( db, "PRAGMA user_version" );
-   return s.step() ? int( s.column_int( 0 ) ) : 0;
+   statement s( db, "PRAGMA user_version" );
+   return s.step() ? int( s.int64( 0 ) ) : 0;
 }
 
 bool has_reference_tables( sqlite3* db )
@@ -144,10 +99,10 @@ void create_schema( sqlite3* db )
    if( version > current_layout_version ) {
       throw error( "the database has layout " + std::to_string( version ) + ", newer than the layout " + std::to_string( current_layout_version ) + " this benchlog writes: use a newer benchlog", SQLITE_MISUSE );
    }
-   detail::exec( db, reference_tables );
-   detail::exec( db, logs_table );
+   exec( db, reference_tables );
+   exec( db, logs_table );
    if( version < current_layout_version ) {
-      detail::exec( db, "PRAGMA user_version = " + std::to_string( current_layout_version ) );
+      exec( db, "PRAGMA user_version = " + std::to_string( current_layout_version ) );
    }
 }
 
@@ -157,9 +112,9 @@ void create_views( sqlite3* db )
    bool simplification_time = false;
    bool total_time = false;
    {
-      detail::stmt s( db, "SELECT name FROM pragma_table_info('runs')" );
+      statement s( db, "SELECT name FROM pragma_table_info('runs')" );
       while( s.step() ) {
-         const std::string column = s.column_text( 0 );
+         const std::string column = s.text( 0 );
          time = time || detail::iequals( column, "time" );
          simplification_time = simplification_time || detail::iequals( column, "simplification_time" );
          total_time = total_time || detail::iequals( column, "total_time" );
@@ -172,20 +127,20 @@ void create_views( sqlite3* db )
    // of every connection prepare itself again.
    {
       int current = 0;
-      detail::stmt s( db, "SELECT name, sql FROM sqlite_master WHERE type = 'view' AND name IN ('bestPlannerConfigsPerExperiment', 'bestPlannerConfigs')" );
+      statement s( db, "SELECT name, sql FROM sqlite_master WHERE type = 'view' AND name IN ('bestPlannerConfigsPerExperiment', 'bestPlannerConfigs')" );
       while( s.step() ) {
-         const std::string name = s.column_text( 0 );
+         const std::string name = s.text( 0 );
          const std::string& body = name == "bestPlannerConfigs" ? overall : per_experiment;
-         current += s.column_text( 1 ) == "CREATE VIEW " + name + " AS " + body ? 1 : 0;
+         current += s.text( 1 ) == "CREATE VIEW " + name + " AS " + body ? 1 : 0;
       }
       if( current == 2 ) {
          return;
       }
    }
-   detail::exec( db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment" );
-   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " + per_experiment );
-   detail::exec( db, "DROP VIEW IF EXISTS bestPlannerConfigs" );
-   detail::exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overall );
+   exec( db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment" );
+   exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " + per_experiment );
+   exec( db, "DROP VIEW IF EXISTS bestPlannerConfigs" );
+   exec( db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overall );
 }
 
 }  // namespace benchlog::sqlite

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "benchlog/sqlite_connection.hpp"
 #include "benchlog/storage.hpp"
 
 struct sqlite3;
@@ -22,41 +23,6 @@ namespace benchlog::sqlite {
 //      experimentid INTEGER): one row per merged log, keyed by its SHA-256.
 // A database with a larger number is refused (written by a newer benchlog).
 inline constexpr int current_layout_version = 1;
-
-// Every SQLite failure: the message is SQLite's, with what benchlog was doing.
-class error : public storage::database_error {
-public:
-   // Fatal unless the code says the log's data was refused (constraint, too big, SQL error).
-   error( const std::string& message, int sqlite_code );
-   int code() const noexcept { return m_code; }   // the primary result code (SQLITE_BUSY, ...)
-
-private:
-   int m_code;
-};
-
-struct open_options {
-   bool create = true;              // create the file when it does not exist
-   bool read_only = false;
-   int busy_timeout_ms = 120000;    // how long to wait for another writer's lock
-};
-
-// A connection with benchlog's settings: double-quoted strings off (a misspelt
-// identifier is an error, never a string), defensive mode, trusted_schema off,
-// foreign keys on, the busy timeout.
-class connection {
-public:
-   explicit connection( const std::string& path, const open_options& options = {} );
-   ~connection();
-   connection( const connection& ) = delete;
-   connection& operator=( const connection& ) = delete;
-
-   sqlite3* get() const noexcept { return m_db; }
-   // Runs SQL without results; throws error.
-   void execute( const std::string& sql );
-
-private:
-   sqlite3* m_db = nullptr;
-};
 
 // The user_version (0 for an empty or reference database).
 int layout_version( sqlite3* db );
