@@ -112,9 +112,7 @@ bool contains_column( const std::vector< column_info >& columns, std::string_vie
 const current_columns& current()
 {
    static const current_columns columns = [] {
-      sqlite3* raw = nullptr;
-      sqlite3_open( ":memory:", &raw );
-      connection db( raw );
+      const connection db( ":memory:" );
       benchlog::sqlite::create_schema( db.get() );
       current_columns c;
       c.experiments = table_info( db.get(), "experiments" );

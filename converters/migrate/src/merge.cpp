@@ -263,7 +263,7 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
          options none;
          migrate( source.get(), none );   // throws the detailed error
       }
-      const connection scratch = open_database( copy.path(), open_mode::read_write );
+      const connection scratch = open_database( copy.path(), open_mode::read_write, true );
       copy_database( source.get(), scratch.get(), source_path );
       options o;
       o.keep_all_experiments = opts.keep_all_experiments;

@@ -229,29 +229,6 @@ std::vector< schema_object > triggers_and_indexes_of( sqlite3* db, const std::st
    return out;
 }
 
-connection::~connection()
-{
-   sqlite3_close_v2( m_db );
-}
-
-connection& connection::operator=( connection&& other ) noexcept
-{
-   if( this != &other ) {
-      sqlite3_close_v2( m_db );
-      m_db = other.m_db;
-      other.m_db = nullptr;
-   }
-   return *this;
-}
-
-void harden( sqlite3* db )
-{
-   sqlite3_busy_timeout( db, 120000 );   // as benchlog merge: wait for another writer
-   sqlite3_db_config( db, SQLITE_DBCONFIG_DQS_DML, 0, nullptr );
-   sqlite3_db_config( db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
-   sqlite3_db_config( db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
-}
-
 namespace {
 
 // Checks the file before SQLite sees it, so that the errors are clear and a
@@ -285,64 +262,47 @@ void check_file( const std::string& path, open_mode mode )
 
 }  // namespace
 
-connection open_database( const std::string& path, open_mode mode )
+connection open_database( const std::string& path, open_mode mode, bool untrusted )
 {
    check_file( path, mode );
-   int flags = SQLITE_OPEN_READONLY;
-   if( mode == open_mode::read_write ) {
-      flags = SQLITE_OPEN_READWRITE;
-   }
-   else if( mode == open_mode::create ) {
-      flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-   }
-   sqlite3* raw = nullptr;
-   const int rc = sqlite3_open_v2( path.c_str(), &raw, flags, nullptr );
-   connection db( raw );
-   if( rc != SQLITE_OK ) {
-      fail( raw, rc, path );
-   }
-   harden( db.get() );
-   // Reading the schema is what detects a damaged header.
-   {
-      sqlite3_stmt* s = nullptr;
-      int r = sqlite3_prepare_v2( db.get(), "SELECT count(*) FROM main.sqlite_master", -1, &s, nullptr );
-      if( r == SQLITE_OK ) {
-         r = sqlite3_step( s );
-         r = ( r == SQLITE_ROW ) ? SQLITE_OK : r;
+   benchlog::sqlite::open_options o;
+   o.read_only = mode == open_mode::read_only;
+   o.create = mode == open_mode::create;
+   o.untrusted = untrusted || o.read_only;
+   o.foreign_keys = false;   // a table rebuilt by DROP and RENAME must not cascade
+   try {
+      connection db( path, o );
+      // Reading the schema is what detects a damaged header.
+      query_int( db.get(), "SELECT count(*) FROM main.sqlite_master" );
+      if( mode != open_mode::read_only && sqlite3_db_readonly( db.get(), "main" ) == 1 ) {
+         throw error( error::kind::io, path + ": the file is read-only" );
       }
-      sqlite3_finalize( s );
-      if( r != SQLITE_OK ) {
-         fail( db.get(), r, path );
-      }
+      return db;
    }
-   if( mode != open_mode::read_only && sqlite3_db_readonly( db.get(), "main" ) == 1 ) {
-      throw error( error::kind::io, path + ": the file is read-only" );
+   catch( const benchlog::sqlite::error& e ) {
+      throw error( e.code() == SQLITE_NOTADB ? error::kind::not_a_database : error::kind::io, path + ": " + e.what() );
    }
-   return db;
 }
 
 connection open_temporary()
 {
-   sqlite3* raw = nullptr;
-   const int rc = sqlite3_open_v2( "", &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr );
-   connection db( raw );
-   if( rc != SQLITE_OK ) {
-      fail( raw, rc, "temporary database" );
+   try {
+      benchlog::sqlite::open_options o;
+      o.foreign_keys = false;
+      return benchlog::sqlite::open_temporary( o );
    }
-   harden( db.get() );
-   return db;
+   catch( const benchlog::sqlite::error& e ) {
+      throw error( error::kind::io, std::string( "temporary database: " ) + e.what() );
+   }
 }
 
 void copy_database( sqlite3* from, sqlite3* to, const std::string& context )
 {
-   sqlite3_backup* backup = sqlite3_backup_init( to, "main", from, "main" );
-   if( backup == nullptr ) {
-      fail( to, sqlite3_errcode( to ), context );
+   try {
+      benchlog::sqlite::copy_database( from, to, context );
    }
-   const int rc = sqlite3_backup_step( backup, -1 );
-   sqlite3_backup_finish( backup );
-   if( rc != SQLITE_DONE ) {
-      fail( to, rc, context );
+   catch( const benchlog::sqlite::error& e ) {
+      throw error( e.code() == SQLITE_NOTADB ? error::kind::not_a_database : error::kind::io, context + ": " + e.what() );
    }
 }
 

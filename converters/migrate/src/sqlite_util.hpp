@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "benchlog/migrate.hpp"
+#include "benchlog/sqlite_connection.hpp"
 
 namespace benchlog::migrate::detail {
 
@@ -78,38 +79,15 @@ struct schema_object {
 std::vector< schema_object > views( sqlite3* db );
 std::vector< schema_object > triggers_and_indexes_of( sqlite3* db, const std::string& table );
 
-// Owns a connection.
-class connection {
-public:
-   connection() = default;
-   explicit connection( sqlite3* db ) : m_db( db ) {}
-   ~connection();
-   connection( connection&& other ) noexcept : m_db( other.m_db ) { other.m_db = nullptr; }
-   connection& operator=( connection&& other ) noexcept;
-   connection( const connection& ) = delete;
-   connection& operator=( const connection& ) = delete;
-   sqlite3* get() const noexcept { return m_db; }
-   sqlite3* release() noexcept
-   {
-      sqlite3* db = m_db;
-      m_db = nullptr;
-      return db;
-   }
-
-private:
-   sqlite3* m_db = nullptr;
-};
-
-// The defensive settings every connection of this library gets: busy timeout,
-// no double-quoted string literals in DML, no schema-defined functions run
-// from views of an untrusted file.
-void harden( sqlite3* db );
+// The connection of the one SQLite layer (benchlog/sqlite_connection.hpp).
+using connection = benchlog::sqlite::connection;
 
 enum class open_mode { read_only, read_write, create };
 
 // Opens a file after checking that it is an SQLite database (or empty) and, for
-// read_write, that it is writable. Throws error.
-connection open_database( const std::string& path, open_mode mode );
+// read_write, that it is writable. Throws error. read_only and `untrusted` (a
+// scratch copy of a source) open with the untrusted settings: no trigger fires.
+connection open_database( const std::string& path, open_mode mode, bool untrusted = false );
 
 // A new private database in a temporary file that SQLite deletes on close.
 connection open_temporary();

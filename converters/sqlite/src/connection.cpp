@@ -38,7 +38,9 @@ void configure( sqlite3* db, const open_options& options )
       statement s( db, "SELECT count(*) FROM main.sqlite_master" );
       s.step();
    }
-   exec( db, "PRAGMA foreign_keys = ON" );
+   if( options.foreign_keys ) {
+      exec( db, "PRAGMA foreign_keys = ON" );
+   }
 }
 
 }  // namespace
@@ -100,9 +102,8 @@ void connection::execute( const std::string& sql )
    exec( m_db, sql );
 }
 
-connection open_temporary()
+connection open_temporary( const open_options& options )
 {
-   open_options options;
    return connection( "", options );
 }
 

@@ -46,6 +46,7 @@ struct open_options {
    // limited to untrusted_max_length, cells are checked (cell_size_check) and,
    // read-only, query_only is set.
    bool untrusted = false;
+   bool foreign_keys = true;        // PRAGMA foreign_keys (migrate rebuilds tables without)
    int busy_timeout_ms = default_busy_timeout_ms;
 };
 
@@ -63,7 +64,7 @@ inline open_options untrusted_read_only()
 // strings off in DML and DDL (a misspelt identifier is an error, never a string),
 // SQLITE_DBCONFIG_DEFENSIVE (no writes to the schema or to shadow tables),
 // trusted_schema off (functions and virtual tables of a view or trigger must be
-// innocuous), no extension loading, foreign keys on, extended result codes, the busy timeout.
+// innocuous), no extension loading, foreign keys on (unless not asked for), extended result codes, the busy timeout.
 // Throws error when the file cannot be opened or (untrusted) its schema cannot be read.
 class connection {
 public:
@@ -82,15 +83,15 @@ private:
    sqlite3* m_db = nullptr;
 };
 
-// A private database in a temporary file that SQLite deletes on close (trusted settings).
-connection open_temporary();
+// A private database in a temporary file that SQLite deletes on close.
+connection open_temporary( const open_options& options = {} );
 
 // Throws error with the connection's message (or the code's) and what was being done.
 [[noreturn]] void fail( sqlite3* db, int rc, std::string_view doing );
 // Runs SQL without results; throws error naming its first line.
 void exec( sqlite3* db, const std::string& sql );
 
-// A prepared statement; text binds are not copied (the caller keeps them alive until step).
+// A prepared statement (text binds are copied).
 class statement {
 public:
    statement( sqlite3* db, std::string_view sql );
