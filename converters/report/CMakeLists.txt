@@ -13,7 +13,7 @@ target_include_directories(benchlog_report_data PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(benchlog_report_data PUBLIC cxx_std_17)
-target_link_libraries(benchlog_report_data PRIVATE SQLite::SQLite3 $<BUILD_INTERFACE:benchlog_warnings>)
+target_link_libraries(benchlog_report_data PRIVATE benchlog::sqlite SQLite::SQLite3 $<BUILD_INTERFACE:benchlog_warnings>)
 
 add_library(benchlog_report
   src/comparison_sections.cpp

@@ -2,7 +2,6 @@
 // in the order of their experiment ids, numbered from 1 as that merge numbers
 // (spec/database.md, "PostgreSQL", "Export").
 #include <fcntl.h>
-#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -79,20 +78,13 @@ kind kind_of( const column& c ) noexcept
    return kind::text;
 }
 
-class sqlite_statement {
+// A statement of the SQLite layer with the binding of PostgreSQL values.
+class sqlite_statement : public sqlite::statement {
 public:
-   sqlite_statement( sqlite3* db, const std::string& sql ) : m_db( db )
-   {
-      if( sqlite3_prepare_v2( db, sql.c_str(), int( sql.size() ), &m_stmt, nullptr ) != SQLITE_OK ) {
-         throw sqlite::error( std::string( sqlite3_errmsg( db ) ) + " (while preparing: " + sql.substr( 0, 200 ) + ")", sqlite3_errcode( db ) );
-      }
-   }
-   ~sqlite_statement() { sqlite3_finalize( m_stmt ); }
-   sqlite_statement( const sqlite_statement& ) = delete;
-   sqlite_statement& operator=( const sqlite_statement& ) = delete;
+   using sqlite::statement::statement;
 
-   void bind_int( int i, std::int64_t v ) { sqlite3_bind_int64( m_stmt, i, v ); }
-   void bind_text( int i, std::string_view v ) { sqlite3_bind_text( m_stmt, i, v.empty() ? "" : v.data(), int( v.size() ), SQLITE_TRANSIENT ); }
+   void bind_int( int i, std::int64_t v ) { bind( i, v ); }
+   void bind_text( int i, std::string_view v ) { bind( i, v ); }
    // A PostgreSQL value as the merge bound it: numbers of numeric columns as
    // numbers, text as text (SQLite's column affinity then does what it did).
    void bind_value( int i, const result& r, int column, kind k )
@@ -105,7 +97,7 @@ public:
          std::int64_t v = 0;
          const auto [ p, ec ] = std::from_chars( t.data(), t.data() + t.size(), v );
          if( ec == std::errc() && p == t.data() + t.size() ) {
-            bind_int( i, v );
+            bind( i, v );
             return;
          }
       }
@@ -114,25 +106,18 @@ public:
          char* end = nullptr;
          const double v = std::strtod( s.c_str(), &end );   // also Infinity, -Infinity
          if( end == s.c_str() + s.size() && !s.empty() ) {
-            sqlite3_bind_double( m_stmt, i, v );
+            bind( i, v );
             return;
          }
       }
-      bind_text( i, t );
+      bind( i, t );
    }
+   // Runs the insert, then clears it for the next row.
    void run()
    {
-      const int rc = sqlite3_step( m_stmt );
-      sqlite3_reset( m_stmt );
-      sqlite3_clear_bindings( m_stmt );
-      if( rc != SQLITE_DONE && rc != SQLITE_ROW ) {
-         throw sqlite::error( std::string( sqlite3_errmsg( m_db ) ) + " (while writing the SQLite database)", rc );
-      }
+      step();
+      reset();
    }
-
-private:
-   sqlite3* m_db;
-   sqlite3_stmt* m_stmt = nullptr;
 };
 
 std::string select_list( const std::vector< column >& columns, std::size_t from, const std::string& qualifier = {} )

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "benchlog/report.hpp"
+#include "benchlog/sqlite_connection.hpp"
 #include "statistics.hpp"
 #include "text.hpp"
 
@@ -187,16 +188,13 @@ database::database( const std::string& db_path )
    if( std::filesystem::is_directory( status ) ) {
       throw report_error( report_error::kind::io, db_path + ": is a directory" );
    }
-   if( sqlite3_open_v2( db_path.c_str(), &m_db, SQLITE_OPEN_READONLY, nullptr ) != SQLITE_OK ) {
-      const std::string message = m_db != nullptr ? sqlite3_errmsg( m_db ) : "out of memory";
-      sqlite3_close( m_db );
-      m_db = nullptr;
-      throw report_error( report_error::kind::io, db_path + ": cannot open: " + message );
+   // A database is hostile input: the untrusted settings of the SQLite layer.
+   try {
+      m_db = sqlite::connection( db_path, sqlite::untrusted_read_only() ).release();
    }
-   // A database is hostile input: no functions from its schema, no writes.
-   sqlite3_db_config( m_db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
-   sqlite3_db_config( m_db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
-   sqlite3_busy_timeout( m_db, 5000 );
+   catch( const sqlite::error& e ) {
+      throw report_error( report_error::kind::io, e.what() );
+   }
    try {
       read_tables();
       read_experiments();

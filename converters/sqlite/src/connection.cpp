@@ -20,11 +20,13 @@ void configure( sqlite3* db, const open_options& options )
    sqlite3_db_config( db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
    sqlite3_db_config( db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
    sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 0, nullptr );
+   // The layout has no triggers: one in a file is not ours and never fires
+   // (foreign key actions still do).
+   sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_TRIGGER, 0, nullptr );
    sqlite3_busy_timeout( db, options.busy_timeout_ms );
    if( options.untrusted ) {
-      // Nothing of the file's schema runs: its triggers do not fire, its views
-      // cannot be read (a reader names tables only).
-      sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_TRIGGER, 0, nullptr );
+      // Nothing of the file's schema runs: its views cannot be read either (a
+      // reader names tables only).
       sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_VIEW, 0, nullptr );
       sqlite3_limit( db, SQLITE_LIMIT_LENGTH, untrusted_max_length );
       sqlite3_limit( db, SQLITE_LIMIT_SQL_LENGTH, untrusted_max_sql_length );
@@ -69,10 +71,10 @@ connection::connection( const std::string& path, const open_options& options )
    try {
       configure( m_db, options );
    }
-   catch( ... ) {
+   catch( const error& e ) {
       sqlite3_close_v2( m_db );
       m_db = nullptr;
-      throw;
+      throw error( "cannot open database " + path + ": " + e.what(), e.code() );
    }
 }
 

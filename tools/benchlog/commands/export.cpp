@@ -14,6 +14,7 @@
 
 #include "benchlog/csv.hpp"
 #include "benchlog/json.hpp"
+#include "benchlog/sqlite_connection.hpp"
 #include "benchlog/value.hpp"
 #include "benchlog/writer.hpp"
 #include "command.hpp"
@@ -30,30 +31,24 @@ struct database_error {
 
 class database {
 public:
-   explicit database( const std::string& path )
+   explicit database( const std::string& path ) : m_connection( open( path ) ) {}
+   sqlite3* handle() const noexcept { return m_connection.get(); }
+
+private:
+   static sqlite::connection open( const std::string& path )
    {
       std::error_code ec;
       if( !std::filesystem::is_regular_file( path, ec ) ) {
          throw database_error{ "cannot open " + path + ": no such file" };
       }
-      if( sqlite3_open_v2( path.c_str(), &m_db, SQLITE_OPEN_READONLY, nullptr ) != SQLITE_OK ) {
-         const std::string why = m_db != nullptr ? sqlite3_errmsg( m_db ) : "out of memory";
-         sqlite3_close( m_db );
-         m_db = nullptr;
-         throw database_error{ "cannot open " + path + ": " + why };
+      try {
+         return sqlite::connection( path, sqlite::untrusted_read_only() );
       }
-      // Third-party files: nothing in the schema may run code of ours.
-      sqlite3_db_config( m_db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
-      sqlite3_db_config( m_db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
+      catch( const sqlite::error& e ) {
+         throw database_error{ e.what() };
+      }
    }
-   ~database() { sqlite3_close( m_db ); }
-   database( const database& ) = delete;
-   database& operator=( const database& ) = delete;
-
-   sqlite3* handle() const noexcept { return m_db; }
-
-private:
-   sqlite3* m_db = nullptr;
+   sqlite::connection m_connection;
 };
 
 class statement {

@@ -41,8 +41,8 @@ struct open_options {
    bool create = true;              // create the file when it does not exist (not with read_only)
    bool read_only = false;
    // A file from elsewhere (export, report, compare, migrate's sources, an upload):
-   // besides the settings of every connection, its triggers and views never run
-   // (SQLITE_DBCONFIG_ENABLE_TRIGGER/VIEW off), ATTACH is refused, values are
+   // besides the settings of every connection, its views never run
+   // (SQLITE_DBCONFIG_ENABLE_VIEW off: a query naming one fails), ATTACH is refused, values are
    // limited to untrusted_max_length, cells are checked (cell_size_check) and,
    // read-only, query_only is set.
    bool untrusted = false;
@@ -64,7 +64,8 @@ inline open_options untrusted_read_only()
 // strings off in DML and DDL (a misspelt identifier is an error, never a string),
 // SQLITE_DBCONFIG_DEFENSIVE (no writes to the schema or to shadow tables),
 // trusted_schema off (functions and virtual tables of a view or trigger must be
-// innocuous), no extension loading, foreign keys on (unless not asked for), extended result codes, the busy timeout.
+// innocuous), no trigger fires (SQLITE_DBCONFIG_ENABLE_TRIGGER off: the layout
+// has none; foreign key actions still run), no extension loading, foreign keys on (unless not asked for), extended result codes, the busy timeout.
 // Throws error when the file cannot be opened or (untrusted) its schema cannot be read.
 class connection {
 public:
@@ -76,6 +77,13 @@ public:
    connection& operator=( const connection& ) = delete;
 
    sqlite3* get() const noexcept { return m_db; }
+   // Hands the handle over (the caller closes it with sqlite3_close_v2).
+   sqlite3* release() noexcept
+   {
+      sqlite3* db = m_db;
+      m_db = nullptr;
+      return db;
+   }
    // Runs SQL without results; throws error.
    void execute( const std::string& sql );
 
