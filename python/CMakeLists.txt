@@ -13,13 +13,10 @@ set(package_dir ${PROJECT_BINARY_DIR}/python/benchlog)
 set_target_properties(benchlog_python PROPERTIES OUTPUT_NAME _benchlog LIBRARY_OUTPUT_DIRECTORY ${package_dir}
   CXX_VISIBILITY_PRESET hidden)
 target_compile_definitions(benchlog_python PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
-# tools/benchlog: postgres_cli.hpp, how the CLI tells a PostgreSQL target and opens it.
-target_include_directories(benchlog_python PRIVATE src ${PROJECT_SOURCE_DIR}/tools/benchlog)
+target_include_directories(benchlog_python PRIVATE src)
+# benchlog::backends opens SQLite or PostgreSQL targets (whichever this build has).
 target_link_libraries(benchlog_python PRIVATE benchlog::format benchlog::json benchlog::csv benchlog::storage benchlog::sqlite
-  benchlog::migrate nlohmann_json::nlohmann_json benchlog_warnings)
-if(TARGET benchlog::postgres)
-  target_link_libraries(benchlog_python PRIVATE benchlog::postgres)
-endif()
+  benchlog::backends benchlog::migrate nlohmann_json::nlohmann_json benchlog_warnings)
 
 set(package_files __init__.py __init__.pyi py.typed _frames.py)
 set(copied "")

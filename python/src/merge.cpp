@@ -10,11 +10,11 @@
 #include <memory>
 #include <unistd.h>
 
+#include "benchlog/backends.hpp"
 #include "benchlog/migrate.hpp"
 #include "benchlog/sqlite.hpp"
 #include "benchlog/storage.hpp"
 #include "bindings.hpp"
-#include "postgres_cli.hpp"
 
 namespace benchlog::python {
 
@@ -98,7 +98,7 @@ struct merge_run {
 merge_run run_merge( const std::string& database, const std::vector< std::string >& files, bool replace, const storage::merge_options& options )
 {
    merge_run out;
-   const bool postgres = cli::postgres_target( database );
+   const bool postgres = storage::is_postgres_target( database );
    if( !postgres ) {
       out.refused = target_problem( database );
       if( !out.refused.empty() ) {
@@ -127,17 +127,7 @@ merge_run run_merge( const std::string& database, const std::vector< std::string
    } temporary{ replace ? work : std::string() };
 
    try {
-      std::unique_ptr< sqlite::connection > connection;
-      std::unique_ptr< storage::backend > backend;
-#ifdef BENCHLOG_HAVE_POSTGRESQL
-      if( postgres ) {
-         backend = cli::open_postgres_backend( database );
-      }
-#endif
-      if( !backend ) {
-         connection = std::make_unique< sqlite::connection >( work );
-         backend = std::make_unique< sqlite::backend >( *connection );
-      }
+      const std::unique_ptr< storage::backend > backend = storage::open_backend( postgres ? database : work );
       backend->begin();
       backend->ensure_schema();
       backend->commit();
@@ -211,12 +201,10 @@ path, in the order given). replaced: replace=True and the new database is in pla
          for( const auto& p : paths ) {
             files.push_back( path_argument( p ) );
          }
-         const bool postgres = cli::postgres_target( target );
-#ifndef BENCHLOG_HAVE_POSTGRESQL
-         if( postgres ) {
-            throw py::value_error( cli::postgres_shown( target ) + ": this benchlog was built without PostgreSQL" );
+         const bool postgres = storage::is_postgres_target( target );
+         if( postgres && !storage::postgres_available() ) {
+            throw py::value_error( storage::postgres_unavailable( target ).what() );
          }
-#endif
          if( postgres && replace ) {
             throw py::value_error( "replace=True is for SQLite files" );
          }
@@ -238,7 +226,7 @@ path, in the order given). replaced: replace=True and the new database is in pla
             r = run_merge( target, files, replace, options );
          }
          py_merge_summary s;
-         s.database = postgres ? cli::postgres_shown( target ) : target;
+         s.database = postgres ? storage::shown_target( target ) : target;
          for( const auto& l : r.summary.logs ) {
             py_log_result p;
             p.file = l.file;

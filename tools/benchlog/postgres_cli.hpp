@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "benchlog/backends.hpp"
 #include "benchlog/storage.hpp"
 #include "command.hpp"
 
@@ -24,31 +25,12 @@ namespace benchlog::cli {
 
 inline bool postgres_target( std::string_view database ) noexcept
 {
-   for( std::string_view prefix : { "postgresql://", "postgres://", "pg:" } ) {
-      if( database.substr( 0, prefix.size() ) == prefix ) {
-         return true;
-      }
-   }
-   return false;
+   return storage::is_postgres_target( database );
 }
 
-// The argument for messages: a password in it replaced by "***".
 inline std::string postgres_shown( const std::string& database )
 {
-   std::string out = database;
-   const std::size_t scheme = out.find( "://" );
-   if( scheme != std::string::npos ) {
-      const std::size_t at = out.find( '@', scheme + 3 );
-      const std::size_t colon = out.find( ':', scheme + 3 );
-      if( at != std::string::npos && colon != std::string::npos && colon < at ) {
-         out.replace( colon + 1, at - colon - 1, "***" );
-      }
-   }
-   for( std::size_t p = out.find( "password=" ); p != std::string::npos; p = out.find( "password=", p + 1 ) ) {
-      const std::size_t end = out.find_first_of( " &", p );
-      out.replace( p + 9, ( end == std::string::npos ? out.size() : end ) - p - 9, "***" );
-   }
-   return out;
+   return storage::shown_target( database );
 }
 
 inline int postgres_unavailable( std::string_view command, const std::string& database, std::ostream& err )
@@ -58,24 +40,6 @@ inline int postgres_unavailable( std::string_view command, const std::string& da
 }
 
 #ifdef BENCHLOG_HAVE_POSTGRESQL
-
-namespace detail {
-struct postgres_connection_holder {
-   explicit postgres_connection_holder( const std::string& database ) : connection( database ) {}
-   postgres::connection connection;
-};
-// A back end that owns its connection (bases are built in order: the connection first).
-class owning_postgres_backend : private postgres_connection_holder, public postgres::backend {
-public:
-   explicit owning_postgres_backend( const std::string& database ) : postgres_connection_holder( database ), postgres::backend( connection ) {}
-};
-}  // namespace detail
-
-// merge: the back end for `-d postgresql://...`. Throws storage::database_error.
-inline std::unique_ptr< storage::backend > open_postgres_backend( const std::string& database )
-{
-   return std::make_unique< detail::owning_postgres_backend >( database );
-}
 
 // export DB --to sqlite -o FILE [--experiment NAME]
 inline int export_postgres( const std::string& database, const std::string& to, const std::string& output, const std::string& experiment, std::ostream& out, std::ostream& err )
@@ -203,10 +167,6 @@ inline int migrate_postgres( const std::string& database, bool check, bool quiet
 
 #else
 
-inline std::unique_ptr< storage::backend > open_postgres_backend( const std::string& database )
-{
-   throw storage::database_error( postgres_shown( database ) + ": this benchlog was built without PostgreSQL" );
-}
 inline int export_postgres( const std::string& database, const std::string&, const std::string&, const std::string&, std::ostream&, std::ostream& err )
 {
    return postgres_unavailable( "export", database, err );

@@ -18,6 +18,7 @@
 #include "benchlog/storage.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "benchlog/backends.hpp"
 #include "postgres_cli.hpp"
 
 namespace benchlog::cli {
@@ -153,18 +154,16 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       return status;
    }
 
-   // PostgreSQL (postgres_cli.hpp): the same writer over the other back end.
-   const bool postgres = postgres_target( database );
+   // PostgreSQL (benchlog/backends.hpp): the same writer over the other back end.
+   const bool postgres = storage::is_postgres_target( database );
    if( postgres && ( replace || !mysql.empty() ) ) {
       err << "benchlog merge: error: --replace and --mysql are for SQLite files; export a PostgreSQL database with benchlog export --to sqlite\n";
       return exit_usage;
    }
-#ifndef BENCHLOG_HAVE_POSTGRESQL
-   if( postgres ) {
+   if( postgres && !storage::postgres_available() ) {
       return postgres_unavailable( "merge", database, err );
    }
-#endif
-   const std::string shown = postgres ? postgres_shown( database ) : database;
+   const std::string shown = postgres ? storage::shown_target( database ) : database;
 
    std::string work = database;
    if( replace ) {
@@ -199,15 +198,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    storage::merge_summary summary;
    int database_status = exit_ok;   // benchlog::migrate
    try {
-      std::unique_ptr< sqlite::connection > connection;
-      std::unique_ptr< storage::backend > backend;
-      if( postgres ) {
-         backend = open_postgres_backend( database );
-      }
-      else {
-         connection = std::make_unique< sqlite::connection >( work );
-         backend = std::make_unique< sqlite::backend >( *connection );
-      }
+      const std::unique_ptr< storage::backend > backend = storage::open_backend( postgres ? database : work );
       storage::backend& db = *backend;
       // The file is a database from the start, even if no log merges.
       db.begin();
@@ -273,7 +264,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
             err << "benchlog merge: error: " << dump.error() << '\n';
             return exit_io;
          }
-         sqlite::write_mysql_dump( connection->get(), dump.stream() );
+         sqlite::write_mysql_dump( dynamic_cast< sqlite::backend& >( db ).handle(), dump.stream() );
          if( !dump.commit() ) {
             err << "benchlog merge: error: " << dump.error() << '\n';
             return exit_io;

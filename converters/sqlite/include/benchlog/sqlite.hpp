@@ -52,6 +52,7 @@ public:
    ~backend() override;
 
    const char* name() const noexcept override { return "sqlite"; }
+   sqlite3* handle() const noexcept { return m_db; }
    std::string placeholder( int index ) const override;
    void begin() override;
    void commit() override;
