@@ -193,6 +193,9 @@ database::database( const std::string& db_path )
       m_db = sqlite::connection( db_path, sqlite::untrusted_read_only() ).release();
    }
    catch( const sqlite::error& e ) {
+      if( e.code() == SQLITE_NOTADB ) {
+         throw report_error( report_error::kind::invalid, db_path + ": not an SQLite database" );
+      }
       throw report_error( report_error::kind::io, e.what() );
    }
    try {
