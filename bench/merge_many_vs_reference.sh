@@ -3,7 +3,11 @@
 # bench/make_many_logs.sh (the 18 logs of ../shared/corpus/public that the
 # reference reads, each 38 times with its host line made unique) merged into a new
 # database by `benchlog merge` (best of 3) and by Debian's ompl_benchmark_statistics
-# (once: it is the slow one), in the same run, from the page cache. Prints wall and
+# (once: it is the slow one), in the same run, from the page cache, in two orders of
+# the same files: interleaved (c01__a, c01__b, ..., c02__a: the order the copies were
+# made in) and grouped (the copies of each log one after another, as a glob of one
+# campaign's folder gives). The reference's speed depends on the order (a log like the
+# one before it adds no columns), benchlog's does not; both are printed. Prints wall and
 # CPU time (user + system), CPU/wall for benchlog (how many cores it kept busy),
 # the fdatasync/fsync calls of each (strace -f -c, a run of its own), checks that
 # the two databases hold the same rows, and ends with the lines
@@ -12,7 +16,8 @@
 #
 #   bench/merge_many_vs_reference.sh [BUILD_DIR]     (default: build)
 # Environment: BENCHLOG_MERGE_ARGS="--commit-every 1" (more options for benchlog).
-# Exit 1 when the databases differ or benchlog is under 5x the reference's wall time.
+# Exit 1 when the databases differ or benchlog is under 5x the reference's wall time in the
+# interleaved order (in the grouped order the reference is several times faster: no target).
 set -euo pipefail
 
 build=${1:-build}
@@ -53,17 +58,30 @@ syncs() {
   fi
 }
 
-best_wall="" best_cpu="" ours_rss=""
-for _ in 1 2 3; do
-  fresh "$work/benchlog.db"
-  run "$benchlog" merge -q "${extra[@]}" -d "$work/benchlog.db" "${logs[@]}"
-  ours_rss=$rss
-  if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
-  if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
-done
-fresh "$work/reference.db"
-run "$reference" -d "$work/reference.db" "${logs[@]}"
-ref_wall=$wall ref_cpu=$cpu ref_rss=$rss
+# The grouped order: sorted by the log's name, then by the copy.
+mapfile -t grouped < <(printf '%s\n' "${logs[@]}" | awk -F'__' '{ print $2 "\t" $0 }' | sort | cut -f2-)
+
+# merge_both ORDER_NAME FILES...: benchlog best of 3 and the reference once, into fresh
+# databases; sets best_wall best_cpu ours_rss ref_wall ref_cpu ref_rss.
+merge_both() {
+  local name=$1; shift
+  best_wall="" best_cpu="" ours_rss=""
+  for _ in 1 2 3; do
+    fresh "$work/benchlog-$name.db"
+    run "$benchlog" merge -q "${extra[@]}" -d "$work/benchlog-$name.db" "$@"
+    ours_rss=$rss
+    if [[ -z $best_wall ]] || awk -v t="$wall" -v b="$best_wall" 'BEGIN { exit !(t < b) }'; then best_wall=$wall; fi
+    if [[ -z $best_cpu ]] || awk -v t="$cpu" -v b="$best_cpu" 'BEGIN { exit !(t < b) }'; then best_cpu=$cpu; fi
+  done
+  fresh "$work/reference-$name.db"
+  run "$reference" -d "$work/reference-$name.db" "$@"
+  ref_wall=$wall ref_cpu=$cpu ref_rss=$rss
+}
+merge_both grouped "${grouped[@]}"
+g_wall=$best_wall g_cpu=$best_cpu g_ref_wall=$ref_wall g_ref_cpu=$ref_cpu
+merge_both interleaved "${logs[@]}"
+cp "$work/benchlog-interleaved.db" "$work/benchlog.db"
+cp "$work/reference-interleaved.db" "$work/reference.db"
 
 fresh "$work/sync.db"
 ours_syncs=$(syncs "$benchlog" merge -q "${extra[@]}" -d "$work/sync.db" "${logs[@]}")
@@ -102,11 +120,14 @@ cores=$(ratio "$best_cpu" "$best_wall")
 echo "${#logs[@]} logs, $mb MB ($rows); load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) CPUs"
 printf '%-28s %8s s wall %8s s CPU  CPU/wall %s  %6s syncs  %5s MiB  (best of 3)\n' "benchlog merge" "$best_wall" "$best_cpu" "$cores" "$ours_syncs" "$ours_rss"
 printf '%-28s %8s s wall %8s s CPU  %16s %6s syncs  %5s MiB\n' "ompl_benchmark_statistics" "$ref_wall" "$ref_cpu" "" "$ref_syncs" "$ref_rss"
+echo "grouped order (the copies of each log together): benchlog $g_wall s wall ($g_cpu s CPU), ompl_benchmark_statistics $g_ref_wall s wall ($g_ref_cpu s CPU)"
 if (( differences == 0 )); then
   echo "the two databases hold the same rows (but for benchlog's documented fixes)"
 fi
-echo "TABLE|merge ${#logs[@]} small logs ($mb MB), wall|$best_wall s|$ref_wall s|$(ratio "$ref_wall" "$best_wall")x"
-echo "TABLE|merge ${#logs[@]} small logs ($mb MB), CPU|$best_cpu s|$ref_cpu s|$(ratio "$ref_cpu" "$best_cpu")x"
+echo "TABLE|merge ${#logs[@]} small logs ($mb MB), interleaved, wall|$best_wall s|$ref_wall s|$(ratio "$ref_wall" "$best_wall")x"
+echo "TABLE|merge ${#logs[@]} small logs ($mb MB), grouped by log, wall|$g_wall s|$g_ref_wall s|$(ratio "$g_ref_wall" "$g_wall")x"
+echo "TABLE|merge ${#logs[@]} small logs ($mb MB), interleaved, CPU|$best_cpu s|$ref_cpu s|$(ratio "$ref_cpu" "$best_cpu")x"
+echo "TABLE|merge ${#logs[@]} small logs ($mb MB), grouped by log, CPU|$g_cpu s|$g_ref_cpu s|$(ratio "$g_ref_cpu" "$g_cpu")x"
 echo "TABLE|merge ${#logs[@]} small logs, cores busy (CPU/wall)|$cores|$(ratio "$ref_cpu" "$ref_wall")|-"
 echo "TABLE|merge ${#logs[@]} small logs, fdatasync + fsync calls|$ours_syncs|$ref_syncs|-"
 echo "TABLE|merge ${#logs[@]} small logs, peak memory (RSS)|$ours_rss MiB|$ref_rss MiB|-"
