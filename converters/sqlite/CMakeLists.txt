@@ -1,9 +1,11 @@
 # benchlog::sqlite: the SQLite back end of benchlog::storage, the database layout
-# (create_schema, current_layout_version), the reference's views and MySQL dump.
+# (create_schema, current_layout_version), the reference's views and MySQL dump, and the
+# database read back as logs (sqlite_reader.hpp).
 add_library(benchlog_sqlite
   src/backend.cpp
   src/connection.cpp
   src/mysql_dump.cpp
+  src/reader.cpp
   src/schema.cpp
 )
 add_library(benchlog::sqlite ALIAS benchlog_sqlite)
@@ -18,4 +20,4 @@ target_link_libraries(benchlog_sqlite PUBLIC benchlog::storage SQLite::SQLite3
 
 install(TARGETS benchlog_sqlite EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/benchlog/sqlite.hpp include/benchlog/sqlite_connection.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
+install(FILES include/benchlog/sqlite.hpp include/benchlog/sqlite_connection.hpp include/benchlog/sqlite_reader.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)

@@ -11,3 +11,8 @@ if(TARGET benchlog_python)
   add_dependencies(database_hostile_test benchlog_python)
   target_compile_definitions(database_hostile_test PRIVATE BENCHLOG_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
 endif()
+# export's outputs against the SHA-256 sums of main's export before it streamed, and
+# --to jsonl against convert (a shell script: it runs the CLI and sqlite3 only).
+add_test(NAME database_export_identical
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_identical.sh $<TARGET_FILE:benchlog> ${PROJECT_SOURCE_DIR} ${BENCHLOG_SHARED_DIR})
+set_tests_properties(database_export_identical PROPERTIES LABELS "database" TIMEOUT 300)
