@@ -10,8 +10,8 @@ namespace {
 
 class line_writer {
 public:
-   line_writer( std::ostream& out, const document& doc, const write_options& options )
-      : m_out( out ), m_eol( !options.keep_layout ? "\n" : doc.lines.cr ? "\r" : doc.lines.crlf ? "\r\n" : "\n" ) {}
+   line_writer( std::ostream& out, const layout& lines, const write_options& options )
+      : m_out( out ), m_eol( !options.keep_layout ? "\n" : lines.cr ? "\r" : lines.crlf ? "\r\n" : "\n" ) {}
 
    std::ostream& out() { return m_out; }
    void end() { m_out << m_eol; }
@@ -115,54 +115,77 @@ void write_preamble( line_writer& w, const preamble& pre )
    w.count( pre.planner_count );
 }
 
-void write_planner( line_writer& w, const planner& p, const write_options& options )
+void write_planner_header( line_writer& w, const planner_header& h )
 {
    auto& out = w.out();
-   w.line( p.header.name.value );
-   w.count( p.header.common_count );
-   for( const auto& c : p.header.common ) {
+   w.line( h.name.value );
+   w.count( h.common_count );
+   for( const auto& c : h.common ) {
       out << c.name << " = " << c.value;
       w.end();
    }
-   w.count( p.header.property_count );
-   for( const auto& prop : p.header.properties ) {
+   w.count( h.property_count );
+   for( const auto& prop : h.properties ) {
       w.property( prop );
    }
-   w.count( p.header.run_count );
-   for( const auto& r : p.runs ) {
-      const bool trailing = r.trailing_separator || !options.keep_layout;
-      for( std::size_t k = 0; k < r.values.size(); ++k ) {
-         out << r.values[ k ];
-         if( trailing || k + 1 < r.values.size() ) {
-            out << "; ";
-         }
+   w.count( h.run_count );
+}
+
+template< typename Values >
+void write_run( line_writer& w, const Values& values, bool trailing )
+{
+   auto& out = w.out();
+   for( std::size_t k = 0; k < values.size(); ++k ) {
+      out << values[ k ];
+      if( trailing || k + 1 < values.size() ) {
+         out << "; ";
       }
-      w.end();
+   }
+   w.end();
+}
+
+void write_progress_header( line_writer& w, const progress_header& h )
+{
+   w.count( h.property_count );
+   for( const auto& prop : h.properties ) {
+      w.property( prop );
+   }
+   w.count( h.run_count );
+}
+
+template< typename Samples >
+void write_progress_run( line_writer& w, const Samples& samples )
+{
+   auto& out = w.out();
+   for( const auto& sample : samples ) {
+      for( const auto& v : sample ) {
+         out << v << ',';
+      }
+      out << ';';
+   }
+   w.end();
+}
+
+void write_planner( line_writer& w, const planner& p, const write_options& options )
+{
+   write_planner_header( w, p.header );
+   for( const auto& r : p.runs ) {
+      write_run( w, r.values, r.trailing_separator || !options.keep_layout );
    }
    if( p.progress ) {
-      w.count( p.progress->header.property_count );
-      for( const auto& prop : p.progress->header.properties ) {
-         w.property( prop );
-      }
-      w.count( p.progress->header.run_count );
+      write_progress_header( w, p.progress->header );
       for( const auto& r : p.progress->runs ) {
-         for( const auto& sample : r.samples ) {
-            for( const auto& v : sample ) {
-               out << v << ',';
-            }
-            out << ';';
-         }
-         w.end();
+         write_progress_run( w, r.samples );
       }
    }
-   out << '.';
+   w.out() << '.';
 }
 
 }  // namespace
 
 void write_log( const document& doc, std::ostream& out, const write_options& options )
 {
-   line_writer w( out, doc, options );
+   line_writer w( out, doc.lines, options );
    write_preamble( w, doc.pre );
    for( std::size_t k = 0; k < doc.planners.size(); ++k ) {
       write_planner( w, doc.planners[ k ], options );
@@ -170,6 +193,58 @@ void write_log( const document& doc, std::ostream& out, const write_options& opt
       if( !last || doc.lines.final_newline || !options.keep_layout ) {
          w.end();
       }
+   }
+}
+
+struct log_events_writer::impl {
+   impl( std::ostream& out, const write_options& options ) : w( out, layout{}, options ), keep_layout( options.keep_layout ) {}
+   line_writer w;
+   bool keep_layout;
+   bool planners = false;   // a planner was written: the next starts on a new line
+};
+
+log_events_writer::log_events_writer( std::ostream& out, const write_options& options ) : m( std::make_unique< impl >( out, options ) ) {}
+log_events_writer::~log_events_writer() = default;
+
+void log_events_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
+{
+   write_preamble( m->w, pre );
+   m->planners = false;
+}
+
+void log_events_writer::on_planner_begin( const planner_header& header )
+{
+   if( m->planners ) {
+      m->w.end();
+   }
+   m->planners = true;
+   write_planner_header( m->w, header );
+}
+
+void log_events_writer::on_run( const run_view& row )
+{
+   write_run( m->w, *row.cells, row.trailing_separator || !m->keep_layout );
+}
+
+void log_events_writer::on_progress_begin( const progress_header& header )
+{
+   write_progress_header( m->w, header );
+}
+
+void log_events_writer::on_progress_run( const progress_run_view& row )
+{
+   write_progress_run( m->w, *row.samples );
+}
+
+void log_events_writer::on_planner_end( const position& /*dot*/ )
+{
+   m->w.out() << '.';
+}
+
+void log_events_writer::on_end( const layout& lines )
+{
+   if( m->planners && ( lines.final_newline || !m->keep_layout ) ) {
+      m->w.end();
    }
 }
 

@@ -159,6 +159,7 @@ struct document_reader::impl {
    bool have_progress = false;
    std::vector< enum_decl > enums;
    std::map< std::int64_t, config > configs;
+   std::map< std::int64_t, std::pair< std::int64_t, std::int64_t > > ranges;   // experimentid: first and last run id
    std::vector< experiment_entry > entries;
    std::vector< experiment_plan > plans;
    std::string select_experiment;
@@ -216,8 +217,28 @@ struct document_reader::impl {
          select_experiment += ", " + quote( c.name );
       }
       select_experiment += " FROM experiments";
-      select_runs = "SELECT id, plannerid" + quoted_list( run_columns ) + " FROM runs WHERE experimentid = ? ORDER BY id";
-      select_progress = "SELECT runid" + quoted_list( progress_columns ) + " FROM progress WHERE runid IN (SELECT id FROM runs WHERE experimentid = ?) ORDER BY runid, rowid";
+      // Runs have no index on experimentid: the id range of each experiment (one pass
+      // in rowid order) keeps a reading of many experiments from scanning all runs for each.
+      select_runs = "SELECT id, plannerid" + quoted_list( run_columns ) + " FROM runs WHERE experimentid = ?1 AND id BETWEEN ?2 AND ?3 ORDER BY id";
+      select_progress = "SELECT runid" + quoted_list( progress_columns ) + " FROM progress WHERE runid IN (SELECT id FROM runs WHERE experimentid = ?1 AND id BETWEEN ?2 AND ?3) ORDER BY runid, rowid";
+      statement ids( h, "SELECT experimentid, id FROM runs" );
+      while( ids.step() ) {
+         const std::int64_t id = ids.int64( 1 );
+         const auto [ it, added ] = ranges.try_emplace( ids.int64( 0 ), id, id );
+         if( !added ) {
+            it->second.first = std::min( it->second.first, id );
+            it->second.second = std::max( it->second.second, id );
+         }
+      }
+   }
+
+   // The runs (or progress rows) of experiment `id`, bound to `s`.
+   void bind_experiment( statement& s, std::int64_t id ) const
+   {
+      const auto it = ranges.find( id );
+      s.bind( 1, id );
+      s.bind( 2, it == ranges.end() ? std::int64_t( 1 ) : it->second.first );
+      s.bind( 3, it == ranges.end() ? std::int64_t( 0 ) : it->second.second );
    }
 
    // The blocks of one experiment and the columns each writes; `first`: this is the
@@ -228,7 +249,7 @@ struct document_reader::impl {
       experiment_plan out;
       out.rowid = rowid;
       statement runs( db.get(), select_runs );
-      runs.bind( 1, id );
+      bind_experiment( runs, id );
       while( runs.step() ) {
          const std::int64_t planner = runs.int64( 1 );
          if( out.blocks.empty() || out.blocks.back().config != planner ) {
@@ -254,7 +275,7 @@ struct document_reader::impl {
       }
       if( have_progress && !out.blocks.empty() ) {
          statement progress( db.get(), select_progress );
-         progress.bind( 1, id );
+         bind_experiment( progress, id );
          while( progress.step() ) {
             const std::int64_t run = progress.int64( 0 );
             // The block of this run: the last that starts at or before it.
@@ -449,10 +470,10 @@ struct document_reader::impl {
       bool progress_row = false;   // `progress` holds a row not handed out yet
       if( rows ) {
          runs = std::make_unique< statement >( db.get(), select_runs );
-         runs->bind( 1, entries[ k ].id );
+         bind_experiment( *runs, entries[ k ].id );
          if( have_progress ) {
             progress = std::make_unique< statement >( db.get(), select_progress );
-            progress->bind( 1, entries[ k ].id );
+            bind_experiment( *progress, entries[ k ].id );
             progress_row = progress->step();
          }
       }

@@ -3,8 +3,7 @@
 // experiment in OMPL's layout, such that merging the logs into a fresh database
 // gives the same database (spec/json.md, "Databases"). The reading is
 // sqlite::document_reader's (benchlog/sqlite_reader.hpp): one experiment at a time,
-// rows pulled by cursor straight into the JSON, JSON Lines and CSV writers; a log is
-// written from one experiment's document.
+// rows pulled by cursor straight into the log, JSON, JSON Lines and CSV writers.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
@@ -127,7 +126,8 @@ int write_files( const sqlite::document_reader& reader, const std::string& path,
             reader.read( k, w );
          }
          else {
-            write_log( reader.read_document( k ), os );
+            log_events_writer w( os );
+            reader.read( k, w );
          }
       } );
       if( !ok ) {
