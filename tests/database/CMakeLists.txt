@@ -11,6 +11,8 @@ if(TARGET benchlog_python)
   add_dependencies(database_hostile_test benchlog_python)
   target_compile_definitions(database_hostile_test PRIVATE BENCHLOG_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
 endif()
+# The streaming reader of export and the log writer from events.
+benchlog_add_test(database_export_stream_test SOURCES export_stream_test.cpp LIBRARIES ${database_libraries} benchlog::json LABELS database TIMEOUT 120)
 # export's outputs against the SHA-256 sums of main's export before it streamed, and
 # --to jsonl against convert (a shell script: it runs the CLI and sqlite3 only).
 add_test(NAME database_export_identical
