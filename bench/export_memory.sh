@@ -72,7 +72,8 @@ for shape in "100000 1 one_experiment" "1000000 1 one_experiment" "1000000 10 ma
   "$make" db.db $(( runs / base ))
   db_mb=$(awk -v b="$(stat -c %s db.db)" 'BEGIN { printf "%.0f", b / 1e6 }')
   name="$runs runs, $experiments experiment(s), $db_mb MB"
-  for exe in "$benchlog" $old; do
+  walls="" peaks=""
+  for exe in "$benchlog" $([[ $experiments == 1 ]] && echo "$old"); do
     tag=""
     [[ $exe == "$old" ]] && tag=" (old)"
     for to in csv json jsonl log; do
@@ -80,13 +81,17 @@ for shape in "100000 1 one_experiment" "1000000 1 one_experiment" "1000000 10 ma
       rm -rf exported
       measure "$exe" export db.db --to "$to" -o exported
       printf '%-34s %-7s %10s %10s\n' "$name" "$to$tag" "$wall" "$rss"
-      [[ -z $tag ]] && table+=("TABLE|export $runs runs ($experiments experiment(s)) --to $to: time, peak memory|$wall s, $rss MB|-|-")
+      [[ -z $tag ]] && walls+="${walls:+ / }$wall" && peaks+="${peaks:+ / }$rss"
     done
   done
   rm -rf exported fresh.db
   "$benchlog" export db.db --to log -o exported > /dev/null
   measure "$benchlog" merge --database fresh.db exported/*.log
   printf '%-34s %-7s %10s %10s\n' "$name" "merge" "$wall" "$rss"
-  table+=("TABLE|merge of the same $runs runs ($experiments experiment(s)): time, peak memory|$wall s, $rss MB|-|-")
+  # The README's lines: the database of issue 23 (1,000,000 runs in one experiment).
+  if [[ $runs == 1000000 && $experiments == 1 ]]; then
+    table+=("TABLE|export 1,000,000 runs ($db_mb MB database) --to csv / json / jsonl / log, peak memory (RSS)|$peaks MB|-|-")
+    table+=("TABLE|export 1,000,000 runs --to csv / json / jsonl / log, wall (merge of the same logs: $wall s)|$walls s|-|-")
+  fi
 done
 printf '%s\n' "${table[@]}"

@@ -3,7 +3,6 @@
 // main's are checked byte for byte by export_identical.sh.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 
 #include "benchlog/document.hpp"
@@ -15,14 +14,6 @@
 
 namespace benchlog::test {
 namespace {
-
-std::string slurp_file( const fs::path& p )
-{
-   std::ifstream in( p, std::ios::binary );
-   std::ostringstream s;
-   s << in.rdbuf();
-   return s.str();
-}
 
 std::string events_log( const document& doc )
 {
@@ -57,7 +48,7 @@ fs::path fixture_database( const temp_dir& dir, const std::string& dump )
 {
    const fs::path db = dir.path() / ( dump + ".db" );
    sqlite::connection c( db.string() );
-   c.execute( slurp_file( fixtures_dir() / "db" / ( dump + ".sql" ) ) );
+   c.execute( read_file( fixtures_dir() / "db" / ( dump + ".sql" ) ) );
    return db;
 }
 
