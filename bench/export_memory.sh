@@ -4,7 +4,7 @@
 # to 100,000 runs and then copied with INSERT ... SELECT in sqlite3 (runs and their progress
 # rows, ids shifted) to 1,000,000 runs in the same experiment (the database of issue 23: 196 MB)
 # and to 1,000,000 runs in 10 experiments of 100,000. For each: wall time and maximum resident
-# set (/usr/bin/time -v) of `export --to csv|json|jsonl|log`, next to `merge` of the exported
+# set (/usr/bin/time -v; CPU = user + system) of `export --to csv|json|jsonl|log`, next to `merge` of the exported
 # logs into a fresh database (what writing the same database costs). Prints
 #   TABLE|<job>|<benchlog figure>|-|-
 # lines for bench/run_all.sh.
@@ -57,14 +57,15 @@ many_experiments() {
   sqlite3 "$1" "$sql COMMIT;"
 }
 
-measure() {   # label command...: sets wall and rss (MB)
+measure() {   # command...: sets wall, cpu (user + system, s) and rss (MB)
   /usr/bin/time -v "$@" > out.txt 2> time.txt || { echo "failed: $*" >&2; tail -3 time.txt >&2; exit 1; }
   wall=$(awk -F': ' '/Elapsed \(wall clock\)/ { n = split($2, p, ":"); s = 0; for (i = 1; i <= n; ++i) s = s * 60 + p[i]; printf "%.2f", s }' time.txt)
   rss=$(awk -F': ' '/Maximum resident set size/ { printf "%.0f", $2 / 1024 }' time.txt)
+  cpu=$(awk -F': ' '/User time|System time/ { s += $2 } END { printf "%.2f", s }' time.txt)
 }
 
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) CPUs"
-printf '%-34s %-7s %10s %10s\n' database command "wall s" "peak MB"
+printf '%-34s %-7s %10s %10s %10s\n' database command "wall s" "CPU s" "peak MB"
 table=()
 for shape in "100000 1 one_experiment" "1000000 1 one_experiment" "1000000 10 many_experiments"; do
   read -r runs experiments make <<< "$shape"
@@ -72,7 +73,7 @@ for shape in "100000 1 one_experiment" "1000000 1 one_experiment" "1000000 10 ma
   "$make" db.db $(( runs / base ))
   db_mb=$(awk -v b="$(stat -c %s db.db)" 'BEGIN { printf "%.0f", b / 1e6 }')
   name="$runs runs, $experiments experiment(s), $db_mb MB"
-  walls="" peaks=""
+  cpus="" peaks=""
   for exe in "$benchlog" $([[ $experiments == 1 ]] && echo "$old"); do
     tag=""
     [[ $exe == "$old" ]] && tag=" (old)"
@@ -80,18 +81,18 @@ for shape in "100000 1 one_experiment" "1000000 1 one_experiment" "1000000 10 ma
       [[ -n $tag && $to == jsonl ]] && continue
       rm -rf exported
       measure "$exe" export db.db --to "$to" -o exported
-      printf '%-34s %-7s %10s %10s\n' "$name" "$to$tag" "$wall" "$rss"
-      [[ -z $tag ]] && walls+="${walls:+ / }$wall" && peaks+="${peaks:+ / }$rss"
+      printf '%-34s %-7s %10s %10s %10s\n' "$name" "$to$tag" "$wall" "$cpu" "$rss"
+      [[ -z $tag ]] && cpus+="${cpus:+ / }$cpu" && peaks+="${peaks:+ / }$rss"
     done
   done
   rm -rf exported fresh.db
   "$benchlog" export db.db --to log -o exported > /dev/null
   measure "$benchlog" merge --database fresh.db exported/*.log
-  printf '%-34s %-7s %10s %10s\n' "$name" "merge" "$wall" "$rss"
+  printf '%-34s %-7s %10s %10s %10s\n' "$name" "merge" "$wall" "$cpu" "$rss"
   # The README's lines: the database of issue 23 (1,000,000 runs in one experiment).
   if [[ $runs == 1000000 && $experiments == 1 ]]; then
     table+=("TABLE|export 1,000,000 runs ($db_mb MB database) --to csv / json / jsonl / log, peak memory (RSS)|$peaks MB|-|-")
-    table+=("TABLE|export 1,000,000 runs --to csv / json / jsonl / log, wall (merge of the same logs: $wall s)|$walls s|-|-")
+    table+=("TABLE|export 1,000,000 runs --to csv / json / jsonl / log, CPU (merge of the same logs: $cpu s)|$cpus s|-|-")
   fi
 done
 printf '%s\n' "${table[@]}"

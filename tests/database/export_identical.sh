@@ -104,7 +104,8 @@ for c in "${cases[@]}"; do
     "$benchlog" convert "logs/$log" --to jsonl -o one.jsonl > /dev/null
     cat one.jsonl >> expected.jsonl
   done
-  if ! cmp -s expected.jsonl jsonl/runs.jsonl; then
+  # experimentid (where the writers carry it) is the database's id in export, 1 in each convert.
+  if ! cmp -s <(sed -E 's/"experimentid":[0-9]+,//' expected.jsonl) <(sed -E 's/"experimentid":[0-9]+,//' jsonl/runs.jsonl); then
     echo "$c: export --to jsonl differs from convert --to jsonl of the exported logs" >&2
     status=1
   fi
