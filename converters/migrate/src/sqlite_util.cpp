@@ -250,6 +250,8 @@ void harden( sqlite3* db )
    sqlite3_db_config( db, SQLITE_DBCONFIG_DQS_DML, 0, nullptr );
    sqlite3_db_config( db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr );
    sqlite3_db_config( db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
+   // A commit is durable only once its journal's unlink is (sqlite::connection).
+   sqlite3_exec( db, "PRAGMA synchronous = EXTRA", nullptr, nullptr, nullptr );
 }
 
 namespace {

@@ -110,6 +110,10 @@ connection::connection( const std::string& path, const open_options& options )
    sqlite3_db_config( m_db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr );
    sqlite3_busy_timeout( m_db, options.busy_timeout_ms );
    execute( "PRAGMA foreign_keys = ON" );
+   // EXTRA, not FULL: in DELETE journal mode a commit ends with the journal's unlink,
+   // which FULL does not sync; a power cut soon after could bring the journal back and
+   // the next open would roll the committed logs back (tests/durability, spec/database.md).
+   execute( "PRAGMA synchronous = EXTRA" );
 }
 
 connection::~connection()
