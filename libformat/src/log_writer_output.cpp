@@ -243,6 +243,12 @@ void log_writer::write_file( const std::string& path ) const
       std::remove( temp.c_str() );
       throw std::runtime_error( "benchlog::log_writer: cannot create " + path + ": " + std::strerror( error ) );
    }
+   // The rename is durable once the directory is (tests/durability: without this a
+   // power cut after write() returned could bring the old file back).
+   if( const int dfd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC ); dfd >= 0 ) {
+      ::fsync( dfd );
+      ::close( dfd );
+   }
 }
 
 }  // namespace benchlog

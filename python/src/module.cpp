@@ -61,6 +61,11 @@ void write_file_atomically( const std::string& path, std::string_view data )
       ::unlink( temp.c_str() );
       throw std::runtime_error( "cannot write " + path + ": " + reason );
    }
+   // The rename is durable once the directory is (tests/durability).
+   if( const int dfd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); dfd >= 0 ) {
+      ::fsync( dfd );
+      ::close( dfd );
+   }
 }
 
 }  // namespace benchlog::python

@@ -82,6 +82,12 @@ inline int run_process( const std::vector< std::string >& argv_s, const std::vec
    return WIFEXITED( status ) ? WEXITSTATUS( status ) : died;
 }
 
+inline std::vector< std::string > joined( std::vector< std::string > a, const std::vector< std::string >& b )
+{
+   a.insert( a.end(), b.begin(), b.end() );
+   return a;
+}
+
 inline std::string slurp( const fs::path& p )
 {
    std::ifstream in( p, std::ios::binary );

@@ -45,12 +45,6 @@ std::vector< std::string > corpus_logs()
    return out;
 }
 
-std::vector< std::string > with( std::vector< std::string > a, const std::vector< std::string >& b )
-{
-   a.insert( a.end(), b.begin(), b.end() );
-   return a;
-}
-
 struct scenario {
    std::string name;
    std::function< void( const fs::path& dir ) > setup;                        // the start, in the watched folder
@@ -86,7 +80,7 @@ void sweep( const scenario& sc )
    // The run without a crash.
    const fs::path traced = fresh( "traced" );
    const fs::path trace_file = root / "trace";
-   const int traced_code = t::run_process( sc.command( traced ), with( t::crash_env( traced, 0, "drop", seed, trace_file, traced / "target.db" ), sc.env ), root / "traced.out" );
+   const int traced_code = t::run_process( sc.command( traced ), t::joined( t::crash_env( traced, 0, "drop", seed, trace_file, traced / "target.db" ), sc.env ), root / "traced.out" );
    ASSERT_EQ( traced_code, 0 ) << t::slurp( root / "traced.out" );
    const t::trace tr = t::read_trace( trace_file );
    const t::state final_state = t::read_state( traced / "target.db" );
@@ -104,7 +98,7 @@ void sweep( const scenario& sc )
    for( const auto& p : points ) {
       const fs::path dir = fresh( "crashed" );
       const fs::path out = root / "crashed.out";
-      const int code = t::run_process( sc.command( dir ), with( t::crash_env( dir, p.at, p.mode, seed ), sc.env ), out );
+      const int code = t::run_process( sc.command( dir ), t::joined( t::crash_env( dir, p.at, p.mode, seed ), sc.env ), out );
       const std::string where = sc.name + ": crash after event " + std::to_string( p.at ) + " of " + std::to_string( tr.events + 1 ) + " (" + p.mode +
                                 ", BENCHLOG_DURABILITY_SEED=" + std::to_string( seed ) + ")";
       if( code != t::power_cut_exit ) {
@@ -196,7 +190,7 @@ protected:
 
 std::vector< std::string > merge_args( const fs::path& dir, const std::vector< std::string >& extra, const std::vector< std::string >& inputs )
 {
-   return benchlog_command( with( with( { "merge", "-d", ( dir / "target.db" ).string() }, extra ), inputs ) );
+   return benchlog_command( t::joined( t::joined( { "merge", "-d", ( dir / "target.db" ).string() }, extra ), inputs ) );
 }
 
 void nothing( const fs::path& ) {}
@@ -249,7 +243,7 @@ TEST_F( sqlite_crash, python_merge )
    for( const char* every : { "1", "256" } ) {
       sweep( { std::string( "Python merge(), commit_every=" ) + every, existing,
                [ every ]( const fs::path& d ) {
-                  return with( { BENCHLOG_PYTHON3, "-c",
+                  return t::joined( { BENCHLOG_PYTHON3, "-c",
                                  std::string( "import sys, benchlog; s = benchlog.merge(sys.argv[1], sys.argv[2:], commit_every=" ) + every + "); print(s.merged, 'merged')",
                                  ( d / "target.db" ).string() },
                                corpus_logs() );

@@ -145,14 +145,27 @@ bool atomic_output::commit()
    }
    // Durable before visible: the rename must not expose an unwritten file.
    if( const int fd = ::open( m_temp.c_str(), O_RDONLY ); fd >= 0 ) {
-      ::fsync( fd );
+      const bool synced = ::fsync( fd ) == 0;
+      const int error = errno;
       ::close( fd );
+      if( !synced ) {
+         m_error = "cannot write " + m_path + ": " + std::strerror( error );
+         return false;
+      }
    }
    if( std::rename( m_temp.c_str(), m_path.c_str() ) != 0 ) {
       m_error = "cannot create " + m_path + ": " + std::strerror( errno );
       return false;
    }
    m_committed = true;
+   // The rename is durable once the directory is (tests/durability: without this a
+   // power cut after the command had finished could bring the old file back).
+   const std::filesystem::path target( m_path );
+   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path( "." );
+   if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
+      ::fsync( fd );
+      ::close( fd );
+   }
    return true;
 }
 

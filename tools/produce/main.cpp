@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -28,6 +29,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 #include <vector>
 
@@ -295,6 +297,17 @@ public:
          error = "cannot write " + temporary_.string();
          return false;
       }
+      // Durable before visible, and the rename durable (tests/durability: without the
+      // syncs a power cut could leave an empty or half-written log, or the old one).
+      if( const int fd = ::open( temporary_.c_str(), O_RDONLY ); fd >= 0 ) {
+         const bool synced = ::fsync( fd ) == 0;
+         const int sync_error = errno;
+         ::close( fd );
+         if( !synced ) {
+            error = "cannot write " + temporary_.string() + ": " + std::strerror( sync_error );
+            return false;
+         }
+      }
       std::error_code ec;
       fs::rename( temporary_, target_, ec );
       if( ec ) {
@@ -302,6 +315,11 @@ public:
          return false;
       }
       committed_ = true;
+      const fs::path dir = temporary_.has_parent_path() ? temporary_.parent_path() : fs::path( "." );
+      if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
+         ::fsync( fd );
+         ::close( fd );
+      }
       return true;
    }
 

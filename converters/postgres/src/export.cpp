@@ -485,6 +485,11 @@ export_summary export_to_sqlite( connection& from, const std::string& path, cons
       throw storage::database_error( "cannot write " + path + ": " + std::strerror( errno ) );
    }
    temporary.path.clear();
+   // The rename is durable once the directory is (tests/durability).
+   if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
+      ::fsync( fd );
+      ::close( fd );
+   }
    return summary;
 }
 
