@@ -27,3 +27,12 @@ foreach(suite IN ITEMS sqlite files)
     add_dependencies(durability_${suite}_test benchlog-produce)
   endif()
 endforeach()
+
+# The PostgreSQL server killed under concurrent writers (its own throwaway cluster,
+# tests/postgres/cluster.sh; skipped without server binaries). No preload: it runs
+# under the sanitizers too.
+if(TARGET benchlog::postgres)
+  benchlog_add_test(durability_postgres_test SOURCES postgres_crash_test.cpp LIBRARIES PostgreSQL::PostgreSQL SQLite::SQLite3 Threads::Threads LABELS durability TIMEOUT 600)
+  target_include_directories(durability_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/postgres)
+  target_compile_definitions(durability_postgres_test PRIVATE ${durability_defs})
+endif()
