@@ -20,6 +20,7 @@
 
 #include "crash_sweep.hpp"
 #include "pg_support.hpp"
+#include "sqlite_sweep.hpp"
 
 namespace {
 
@@ -251,4 +252,29 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
       std::cout << std::endl;   // before the next fork
    }
    std::cout << "[durability] PostgreSQL: " << 2 * rounds << " server crashes under " << writers << " writers, " << interrupted << " writer runs interrupted, seed " << seed << "\n";
+}
+
+// export --to sqlite from PostgreSQL under power cuts, over an existing file: the
+// target is the old database or the whole export (sqlite_sweep.hpp's checks).
+TEST( postgres_crash, export_to_sqlite_under_power_cuts )
+{
+   if( t::under_address_sanitizer ) {
+      GTEST_SKIP() << "LD_PRELOAD of an uninstrumented library under AddressSanitizer";
+   }
+   if( !t::have_shared_corpus() ) {
+      GTEST_SKIP() << "no ../shared/corpus";
+   }
+   std::string why;
+   auto own = pg::cluster::start_private( why );
+   if( !own ) {
+      GTEST_SKIP() << why;
+   }
+   const std::string uri = own->create_database( "source" );
+   const auto logs = writer_logs();
+   ASSERT_EQ( pg::run( merge_args( uri, 1, logs[ 0 ] ) ).code, 0 );
+   t::durability_scratch base;
+   const fs::path old = base / "old.db";
+   ASSERT_EQ( pg::run( { "merge", "-q", "-d", old.string(), logs[ 1 ][ 0 ] } ).code, 0 );
+   t::sweep( { "export --to sqlite from PostgreSQL", [ old ]( const fs::path& d ) { fs::copy_file( old, d / "target.db" ); },
+               [ uri ]( const fs::path& d ) { return t::benchlog_command( { "export", uri, "--to", "sqlite", "-o", ( d / "target.db" ).string() } ); }, {}, 12 } );
 }

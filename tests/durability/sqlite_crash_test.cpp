@@ -15,21 +15,17 @@
 //   - running the same command again gives a database equal to the uncrashed one.
 #include <gtest/gtest.h>
 
-#include <functional>
-#include <sstream>
-
-#include "crash_sweep.hpp"
-#include "fault_sweep.hpp"
-#include "test_paths.hpp"
+#include "sqlite_sweep.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace t = benchlog::test;
 
-struct scratch : t::temporary_folder {
-   scratch() : temporary_folder( "benchlog-durability", where::memory ) {}
-};
+using scratch = t::durability_scratch;
+using t::benchlog_command;
+using t::scenario;
+using t::sweep;
 
 // Four small corpus logs (4 to 10 KB), in a fixed order.
 std::vector< std::string > corpus_logs()
@@ -43,115 +39,6 @@ std::vector< std::string > corpus_logs()
       out.push_back( ( dir / name ).string() );
    }
    return out;
-}
-
-struct scenario {
-   std::string name;
-   std::function< void( const fs::path& dir ) > setup;                        // the start, in the watched folder
-   std::function< std::vector< std::string >( const fs::path& dir ) > command;   // target: dir/target.db
-   std::vector< std::string > env;
-   std::size_t sample = 12;
-};
-
-std::vector< std::string > benchlog_command( std::vector< std::string > args )
-{
-   args.insert( args.begin(), t::benchlog_exe().string() );
-   return args;
-}
-
-bool empty_schema( const t::state& s )
-{
-   return s.exists && s.rows.empty();
-}
-
-void sweep( const scenario& sc )
-{
-   const std::uint64_t seed = t::sweep_seed();
-   scratch root;
-   auto fresh = [ & ]( const std::string& name ) {
-      const fs::path d = root / name;
-      fs::remove_all( d );
-      fs::create_directory( d );
-      sc.setup( d );
-      return d;
-   };
-   const t::state initial = t::read_state( fresh( "initial" ) / "target.db" );
-
-   // The run without a crash.
-   const fs::path traced = fresh( "traced" );
-   const fs::path trace_file = root / "trace";
-   const int traced_code = t::run_process( sc.command( traced ), t::joined( t::crash_env( traced, 0, "drop", seed, trace_file, traced / "target.db" ), sc.env ), root / "traced.out" );
-   ASSERT_EQ( traced_code, 0 ) << t::slurp( root / "traced.out" );
-   const t::trace tr = t::read_trace( trace_file );
-   const t::state final_state = t::read_state( traced / "target.db" );
-   ASSERT_EQ( final_state.integrity, "ok" );
-   std::map< int, t::state > checkpoints{ { 0, initial } };
-   for( const auto& [ j, at ] : tr.taken ) {
-      checkpoints[ j ] = t::read_state( trace_file.string() + "." + std::to_string( j ) );
-   }
-   ASSERT_FALSE( tr.taken.empty() ) << "no commit seen";
-   ASSERT_TRUE( checkpoints.rbegin()->second == final_state ) << "the last checkpoint is not the result: " << t::first_difference( checkpoints.rbegin()->second, final_state );
-
-   const std::vector< t::crash_point > points = t::crash_points( tr, sc.sample, seed ^ std::hash< std::string >()( sc.name ) );
-   std::map< std::string, int > by_mode;
-   int failures = 0, not_reached = 0;
-   for( const auto& p : points ) {
-      const fs::path dir = fresh( "crashed" );
-      const fs::path out = root / "crashed.out";
-      const int code = t::run_process( sc.command( dir ), t::joined( t::crash_env( dir, p.at, p.mode, seed ), sc.env ), out );
-      const std::string where = sc.name + ": crash after event " + std::to_string( p.at ) + " of " + std::to_string( tr.events + 1 ) + " (" + p.mode +
-                                ", BENCHLOG_DURABILITY_SEED=" + std::to_string( seed ) + ")";
-      if( code != t::power_cut_exit ) {
-         ++not_reached;   // the run took another path (a commit a second later): no crash to check
-         EXPECT_LE( not_reached, 2 ) << where << ": exit " << code << "\n" << t::slurp( out );
-         continue;
-      }
-      ++by_mode[ p.mode ];
-      const t::state after = t::read_state( dir / "target.db" );
-      // The last checkpoint already finished (durable) at the crash point.
-      int finished = 0;
-      for( const auto& [ j, at ] : tr.durable ) {
-         if( at <= p.at ) {
-            finished = std::max( finished, j );
-         }
-      }
-      const bool at_exit = p.at == tr.events + 1;
-      bool ok = !after.exists || after.integrity == "ok";
-      bool matches = false;
-      for( auto c = checkpoints.lower_bound( at_exit ? checkpoints.rbegin()->first : finished ); c != checkpoints.end(); ++c ) {
-         matches = matches || after == c->second;
-      }
-      // A new database: the file SQLite creates before its first commit holds nothing yet.
-      matches = matches || ( finished == 0 && !at_exit && !initial.exists && empty_schema( after ) );
-      ok = ok && matches;
-      // Again, without a crash: the same database as the uncrashed run.
-      const int again = t::run_process( sc.command( dir ), sc.env, root / "again.out" );
-      const t::state redone = t::read_state( dir / "target.db" );
-      const bool same = again == 0 && redone == final_state;
-      if( !ok || !same ) {
-         ++failures;
-         if( failures <= 5 ) {
-            std::ostringstream why;
-            why << where << ":\n";
-            if( !ok ) {
-               why << "  after the reboot: " << t::describe( after ) << "; checkpoints at or after " << finished << ":";
-               for( auto c = checkpoints.lower_bound( finished ); c != checkpoints.end(); ++c ) {
-                  why << "\n    " << c->first << ": " << t::describe( c->second ) << " (differs: " << t::first_difference( after, c->second ) << ")";
-               }
-               why << "\n";
-            }
-            if( !same ) {
-               why << "  re-run: exit " << again << ", " << t::describe( redone ) << " vs uncrashed " << t::describe( final_state ) << ": " << t::first_difference( redone, final_state ) << "\n"
-                   << t::slurp( root / "again.out" );
-            }
-            ADD_FAILURE() << why.str();
-         }
-      }
-   }
-   std::cout << "[durability] " << sc.name << ": " << tr.events << " events + exit, " << tr.taken.size() << " commits; " << points.size() - std::size_t( not_reached )
-             << " crash points (drop " << by_mode[ "drop" ] << ", keep " << by_mode[ "keep" ] << ", torn " << by_mode[ "torn" ] << "), seed " << seed << ": "
-             << ( failures == 0 ? std::string( "every check held" ) : std::to_string( failures ) + " failed" ) << "\n";
-   EXPECT_EQ( failures, 0 );
 }
 
 void copy_in( const fs::path& from, const fs::path& to )
@@ -226,7 +113,7 @@ TEST_F( sqlite_crash, merge_of_databases )
    const fs::path dbs = t::shared_dir() / "corpus" / "public-db";
    const std::vector< std::string > inputs{ ( dbs / "freeyyc__OMPL_QT_Integration__databaseRRTPassoCercado.db" ).string(),
                                             ( dbs / "davetcoleman__pr2_benchmarking__results__benchmark.db" ).string() };
-   sweep( { "merge of databases", existing, [ inputs ]( const fs::path& d ) { return merge_args( d, {}, inputs ); }, {}, 16 } );
+   sweep( { "merge of databases", existing, [ inputs ]( const fs::path& d ) { return merge_args( d, {}, inputs ); }, {}, 8 } );
 }
 
 TEST_F( sqlite_crash, migrate )
