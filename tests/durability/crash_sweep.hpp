@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "test_env.hpp"
+#include "test_paths.hpp"
 
 extern char** environ;
 
@@ -197,4 +198,21 @@ inline std::vector< crash_point > crash_points( const trace& t, std::size_t samp
    return out;
 }
 
+// Why the simulator cannot run here ("" when it can): under AddressSanitizer an
+// uninstrumented library is refused in LD_PRELOAD; the sweeps need the corpus.
+inline std::string why_not_simulated()
+{
+   if( under_address_sanitizer ) {
+      return "LD_PRELOAD of an uninstrumented library under AddressSanitizer";
+   }
+   return have_shared_corpus() ? std::string() : std::string( "no ../shared/corpus" );
+}
+
 }  // namespace benchlog::test
+
+#define BENCHLOG_NEED_SIMULATOR()                                                 \
+   do {                                                                           \
+      if( const std::string why = ::benchlog::test::why_not_simulated(); !why.empty() ) { \
+         GTEST_SKIP() << why;                                                     \
+      }                                                                           \
+   } while( false )

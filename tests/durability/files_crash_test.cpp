@@ -122,12 +122,7 @@ class files_crash : public ::testing::Test {
 protected:
    void SetUp() override
    {
-      if( t::under_address_sanitizer ) {
-         GTEST_SKIP() << "LD_PRELOAD of an uninstrumented library under AddressSanitizer";
-      }
-      if( !t::have_shared_corpus() ) {
-         GTEST_SKIP() << "no ../shared/corpus";
-      }
+      BENCHLOG_NEED_SIMULATOR();
    }
 };
 
@@ -250,7 +245,9 @@ void check_disk_full( const std::string& what, const std::vector< std::string >&
    EXPECT_NE( out.find( "error" ), std::string::npos ) << what << ": " << out;
    EXPECT_EQ( fs::exists( target ) ? t::slurp( target ) : std::string( "(none)" ), before ) << what << ": the target changed";
    EXPECT_EQ( names_in( target.parent_path() ), names ) << what << ": a file was left behind";
-   std::cout << "[durability] disk full: " << what << ": exit " << code << ", " << out.substr( 0, out.find( '\n' ) ) << "\n";
+   const std::size_t last = out.rfind( "benchlog " );   // the command's own error line
+   const std::string line = last == std::string::npos ? out.substr( 0, out.find( '\n' ) ) : out.substr( last, out.find( '\n', last ) - last );
+   std::cout << "[durability] disk full: " << what << ": exit " << code << ", " << line << "\n";
 }
 
 }  // namespace

@@ -67,57 +67,56 @@ std::vector< writer_result > run_writers( const std::string& uri, const fs::path
       pids.push_back( pg::spawn( merge_args( uri, w, logs[ std::size_t( w ) ] ), dir / ( "w" + std::to_string( w ) + ".out" ), dir / ( "w" + std::to_string( w ) + ".err" ) ) );
    }
    meanwhile();
+   // A writer that does not finish within two minutes hangs: killed, reported.
+   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes( 2 );
    std::vector< writer_result > out;
    for( int w = 0; w < writers; ++w ) {
       writer_result r;
-      r.code = pids[ std::size_t( w ) ] > 0 ? pg::wait_for( pids[ std::size_t( w ) ] ) : -1;
+      const pid_t pid = pids[ std::size_t( w ) ];
+      int status = 0;
+      while( pid > 0 && ::waitpid( pid, &status, WNOHANG ) == 0 ) {
+         if( std::chrono::steady_clock::now() > deadline ) {
+            ::kill( pid, SIGKILL );
+            ::waitpid( pid, &status, 0 );
+            ADD_FAILURE() << "writer " << w << " hung (killed after two minutes)";
+            break;
+         }
+         std::this_thread::sleep_for( std::chrono::milliseconds( 5 ) );
+      }
+      r.code = pid > 0 && WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
       r.err = pg::read_file( dir / ( "w" + std::to_string( w ) + ".err" ) );
       out.push_back( r );
    }
    return out;
 }
 
-// The postmaster's pid and data folder of the cluster whose socket folder is `socket`.
-pid_t postmaster( const std::string& socket )
-{
-   std::ifstream in( socket + "/data/postmaster.pid" );
-   long pid = 0;
-   in >> pid;
-   return pid_t( pid );
-}
-
-// Kills the postmaster and its children with SIGKILL, as a crash of the server would.
+// Kills every process of the server with SIGKILL, as a crash of the server would:
+// those whose working directory is its data folder (the postmaster and every child,
+// also one forked while the others were being killed), until none is left.
 void kill_server( const std::string& socket )
 {
-   const pid_t main = postmaster( socket );
-   if( main <= 1 ) {
-      return;
-   }
-   std::vector< pid_t > victims{ main };
-   for( const auto& e : fs::directory_iterator( "/proc" ) ) {
-      const std::string name = e.path().filename().string();
-      if( name.find_first_not_of( "0123456789" ) != std::string::npos ) {
-         continue;
+   const fs::path data = fs::path( socket ) / "data";
+   for( int round = 0; round < 200; ++round ) {
+      int found = 0;
+      for( const auto& e : fs::directory_iterator( "/proc" ) ) {
+         const std::string name = e.path().filename().string();
+         std::error_code ec;
+         if( name.find_first_not_of( "0123456789" ) == std::string::npos && fs::read_symlink( e.path() / "cwd", ec ) == data ) {
+            ::kill( pid_t( std::stol( name ) ), SIGKILL );
+            ++found;
+         }
       }
-      std::ifstream stat( e.path() / "stat" );
-      std::string line;
-      std::getline( stat, line );
-      const std::size_t close = line.rfind( ')' );
-      if( close == std::string::npos ) {
-         continue;
+      if( found == 0 ) {
+         break;
       }
-      std::istringstream rest( line.substr( close + 2 ) );
-      char state = 0;
-      long parent = 0;
-      rest >> state >> parent;
-      if( parent == main ) {
-         victims.push_back( pid_t( std::stol( name ) ) );
-      }
+      std::this_thread::sleep_for( std::chrono::milliseconds( 10 ) );
    }
-   for( const pid_t p : victims ) {
-      ::kill( p, SIGKILL );
-   }
-   for( int i = 0; i < 500 && ::kill( main, 0 ) == 0; ++i ) {
+   // Dead but not yet reaped (a zombie's pid still answers kill 0, and pg_ctl would
+   // wait for it to shut down): wait until init has reaped the postmaster.
+   std::ifstream in( data / "postmaster.pid" );
+   long main = 0;
+   in >> main;
+   for( int i = 0; i < 3000 && main > 1 && ::kill( pid_t( main ), 0 ) == 0; ++i ) {
       std::this_thread::sleep_for( std::chrono::milliseconds( 10 ) );
    }
 }
@@ -208,7 +207,15 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
             stop_immediately( own->socket() );
          }
       } );
-      ASSERT_TRUE( own->restart() ) << what;
+      if( !own->restart() ) {
+         std::string errors;   // cluster.sh's messages (pg_support.hpp names its state file so)
+         for( const auto& e : fs::directory_iterator( fs::temp_directory_path() ) ) {
+            if( e.path().filename().string().rfind( "benchlog-pgstate-" + std::to_string( ::getpid() ) + "-", 0 ) == 0 && e.path().extension() == ".err" ) {
+               errors += pg::read_file( e.path() );
+            }
+         }
+         FAIL() << what << ": the server does not restart\n" << errors << pg::read_file( own->socket() + "/server.log" ).substr( 0, 4000 );
+      }
       const fs::path after = exported( uri, dir / "after.db", true );
       const auto present = runs_per_log( after );
       for( const auto& [ file, runs ] : present ) {
@@ -258,12 +265,7 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
 // target is the old database or the whole export (sqlite_sweep.hpp's checks).
 TEST( postgres_crash, export_to_sqlite_under_power_cuts )
 {
-   if( t::under_address_sanitizer ) {
-      GTEST_SKIP() << "LD_PRELOAD of an uninstrumented library under AddressSanitizer";
-   }
-   if( !t::have_shared_corpus() ) {
-      GTEST_SKIP() << "no ../shared/corpus";
-   }
+   BENCHLOG_NEED_SIMULATOR();
    std::string why;
    auto own = pg::cluster::start_private( why );
    if( !own ) {

@@ -66,12 +66,7 @@ class sqlite_crash : public ::testing::Test {
 protected:
    void SetUp() override
    {
-      if( t::under_address_sanitizer ) {
-         GTEST_SKIP() << "LD_PRELOAD of an uninstrumented library under AddressSanitizer";
-      }
-      if( !t::have_shared_corpus() ) {
-         GTEST_SKIP() << "no ../shared/corpus";
-      }
+      BENCHLOG_NEED_SIMULATOR();
    }
 };
 
