@@ -7,9 +7,10 @@
 add_library(benchlog_crash_preload MODULE crash_preload.cpp)
 target_link_libraries(benchlog_crash_preload PRIVATE SQLite::SQLite3 ${CMAKE_DL_LIBS} benchlog_warnings)
 
-set(durability_defs BENCHLOG_CRASH_PRELOAD="$<TARGET_FILE:benchlog_crash_preload>" BENCHLOG_PYTHON3="/usr/bin/python3")
-if(TARGET benchlog_python)
-  list(APPEND durability_defs BENCHLOG_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+set(durability_defs BENCHLOG_CRASH_PRELOAD="$<TARGET_FILE:benchlog_crash_preload>")
+if(TARGET benchlog_python AND Python3_EXECUTABLE)
+  # The interpreter the module was built for.
+  list(APPEND durability_defs BENCHLOG_PYTHON_DIR="${PROJECT_BINARY_DIR}/python" BENCHLOG_PYTHON3="${Python3_EXECUTABLE}")
 endif()
 if(TARGET benchlog-produce)
   list(APPEND durability_defs BENCHLOG_PRODUCE_EXE="$<TARGET_FILE:benchlog-produce>")

@@ -4,7 +4,7 @@
 # where ctest's label durability runs a sample seeded by the date.
 #   tests/durability/full_sweep.sh [BUILD_DIR] [SEED]
 # Prints each operation's line ("... N crash points ...: every check held") and the
-# total; exit 0 when every check held. Takes about 15 minutes on 2 cores.
+# total; exit 0 when every check held. Takes about 12 minutes on 2 shared cores.
 set -eu
 build="${1:-build}"
 seed="${2:-$(date -u +%Y%m%d)}"
