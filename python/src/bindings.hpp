@@ -5,6 +5,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,9 +32,18 @@ py::list to_python( const std::vector< diagnostic >& diagnostics );
 // A path argument: str or os.PathLike.
 std::string path_argument( const py::handle& path );
 
+// A failed system call on a named file. module.cpp translates it into
+// OSError(errno, strerror, filename), which Python makes the errno's subclass
+// (FileNotFoundError, PermissionError, IsADirectoryError, ...), as open() does.
+struct os_error : std::runtime_error {
+   os_error( int error, std::string file );
+   int error;
+   std::string file;
+};
+
 // Writes `data` to `path` through a temporary file beside it and a rename, so that
 // `path` is never half-written (the CLI's atomic_output installs signal handlers,
-// which must stay Python's in an interpreter). Throws std::runtime_error.
+// which must stay Python's in an interpreter). Throws os_error.
 void write_file_atomically( const std::string& path, std::string_view data );
 
 }  // namespace benchlog::python

@@ -112,7 +112,7 @@ merge_run run_merge( const std::string& database, const std::vector< std::string
       work = ( dir / ( "." + p.filename().string() + ".benchlog-XXXXXX" ) ).string();
       const int fd = ::mkstemp( work.data() );
       if( fd < 0 ) {
-         throw std::runtime_error( "cannot create a file in " + dir.string() + ": " + std::strerror( errno ) );
+         throw os_error( errno, dir.string() );   // OSError (FileNotFoundError, PermissionError, ...)
       }
       ::close( fd );
    }

@@ -29,6 +29,8 @@ std::string path_argument( const py::handle& path )
    return p.cast< std::string >();
 }
 
+os_error::os_error( int e, std::string f ) : std::runtime_error( f + ": " + std::strerror( e ) ), error( e ), file( std::move( f ) ) {}
+
 void write_file_atomically( const std::string& path, std::string_view data )
 {
    const std::filesystem::path target( path );
@@ -36,7 +38,7 @@ void write_file_atomically( const std::string& path, std::string_view data )
    std::string temp = ( dir / ( "." + target.filename().string() + ".tmp-XXXXXX" ) ).string();
    const int fd = ::mkstemp( temp.data() );
    if( fd < 0 ) {
-      throw std::runtime_error( "cannot create a file in " + dir.string() + ": " + std::strerror( errno ) );
+      throw os_error( errno, path );   // the target's name, as open(path, "w") gives it
    }
    std::size_t done = 0;
    while( done < data.size() ) {
@@ -45,10 +47,10 @@ void write_file_atomically( const std::string& path, std::string_view data )
          continue;
       }
       if( n <= 0 ) {
-         const std::string reason = std::strerror( errno );
+         const int error = n < 0 ? errno : EIO;
          ::close( fd );
          ::unlink( temp.c_str() );
-         throw std::runtime_error( "cannot write " + path + ": " + reason );
+         throw os_error( error, path );
       }
       done += std::size_t( n );
    }
@@ -57,9 +59,9 @@ void write_file_atomically( const std::string& path, std::string_view data )
    ::umask( mask );
    const bool ok = ::fchmod( fd, 0666 & ~mask ) == 0 && ::fsync( fd ) == 0;
    if( ::close( fd ) != 0 || !ok || std::rename( temp.c_str(), path.c_str() ) != 0 ) {
-      const std::string reason = std::strerror( errno );
+      const int error = errno;   // rename onto a directory: EISDIR
       ::unlink( temp.c_str() );
-      throw std::runtime_error( "cannot write " + path + ": " + reason );
+      throw os_error( error, path );
    }
 }
 
@@ -67,8 +69,25 @@ void write_file_atomically( const std::string& path, std::string_view data )
 
 PYBIND11_MODULE( _benchlog, m )
 {
+   namespace py = pybind11;
    m.doc() = "The compiled core of benchlog; import benchlog instead.";
    m.attr( "__version__" ) = BENCHLOG_VERSION;
+   py::register_exception_translator( []( std::exception_ptr p ) {
+      try {
+         if( p ) {
+            std::rethrow_exception( p );
+         }
+      }
+      catch( const benchlog::python::os_error& e ) {
+         // OSError(errno, strerror, filename) is constructed as the errno's subclass.
+         PyObject* file = PyUnicode_DecodeFSDefaultAndSize( e.file.data(), Py_ssize_t( e.file.size() ) );
+         PyObject* args = file == nullptr ? nullptr : Py_BuildValue( "(isN)", e.error, std::strerror( e.error ), file );
+         if( args != nullptr ) {
+            PyErr_SetObject( PyExc_OSError, args );
+            Py_DECREF( args );
+         }
+      }
+   } );
    benchlog::python::bind_read( m );
    benchlog::python::bind_writer( m );
    benchlog::python::bind_merge( m );

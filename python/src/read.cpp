@@ -30,8 +30,10 @@ struct py_report {
    bool valid = false;
    std::string dialect;
    py::list diagnostics;
-   std::size_t errors = 0;
-   std::size_t warnings = 0;
+   py::list errors;     // the diagnostics of severity "error"
+   py::list warnings;
+   std::size_t error_count = 0;   // all of them, also those beyond the 1000 kept
+   std::size_t warning_count = 0;
    std::size_t dropped = 0;
    std::size_t planners = 0;
    std::size_t runs = 0;
@@ -45,8 +47,16 @@ py_report report_of( const validation_report& r )
    out.valid = r.valid();
    out.dialect = to_string( r.detected );
    out.diagnostics = python::to_python( r.diagnostics );
-   out.errors = r.errors;
-   out.warnings = r.warnings;
+   for( std::size_t k = 0; k < r.diagnostics.size(); ++k ) {
+      if( r.diagnostics[ k ].is_error() ) {
+         out.errors.append( out.diagnostics[ k ] );
+      }
+      else if( r.diagnostics[ k ].level == severity::warning ) {
+         out.warnings.append( out.diagnostics[ k ] );
+      }
+   }
+   out.error_count = r.errors;
+   out.warning_count = r.warnings;
    out.dropped = r.dropped;
    out.planners = r.planners;
    out.runs = r.runs;
@@ -64,6 +74,11 @@ validate_options options_for( const std::optional< std::string >& dialect_name, 
       }
    }
    return options;
+}
+
+std::string plural( std::size_t n, const char* word )
+{
+   return std::to_string( n ) + " " + word + ( n == 1 ? "" : "s" );
 }
 
 // A log given as bytes (its content) or as a path.
@@ -154,7 +169,7 @@ public:
       for( const auto& p : m_doc->planners ) {
          py::dict parameters;
          for( const auto& c : p.header.common ) {
-            parameters[ text( c.name ) ] = text( c.value );
+            parameters[ text( c.name ) ] = typed( c.value, parameter_kind( c.value ) );
          }
          py::dict run_properties;
          for( const auto& d : p.header.properties ) {
@@ -239,15 +254,15 @@ file, line, column (1-based; 0 for the whole file), severity ("error",
          }
          return where + ": " + d.severity + ": " + d.message + " [" + d.code + "]";
       } )
-      .def( "__repr__", []( const py_diagnostic& d ) {
-         return "<benchlog.Diagnostic " + d.code + " " + d.file + ":" + std::to_string( d.line ) + ":" + std::to_string( d.column ) + ">";
-      } );
+      .def( "__repr__", []( const py::object& self ) { return "<benchlog.Diagnostic " + std::string( py::str( self ) ) + ">"; } );
 
    py::class_< py_report >( m, "Report", R"doc(What validate() found in one log.
 
 valid (no error), dialect (the producer detected, e.g. "ompl", "moveit2"),
-diagnostics (list of Diagnostic in file order), and the counts file, errors,
-warnings, dropped (diagnostics beyond the first 1000), planners, runs.
+diagnostics (list of Diagnostic in file order), errors and warnings (the
+diagnostics of that severity, lists: len(report.errors)), and the counts file,
+error_count and warning_count (all of them, also those beyond the first 1000
+diagnostics, which are dropped: dropped counts them), planners, runs.
 )doc" )
       .def_readonly( "file", &py_report::file )
       .def_readonly( "valid", &py_report::valid )
@@ -255,16 +270,18 @@ warnings, dropped (diagnostics beyond the first 1000), planners, runs.
       .def_readonly( "diagnostics", &py_report::diagnostics )
       .def_readonly( "errors", &py_report::errors )
       .def_readonly( "warnings", &py_report::warnings )
+      .def_readonly( "error_count", &py_report::error_count )
+      .def_readonly( "warning_count", &py_report::warning_count )
       .def_readonly( "dropped", &py_report::dropped )
       .def_readonly( "planners", &py_report::planners )
       .def_readonly( "runs", &py_report::runs )
       .def( "__bool__", []( const py_report& r ) { return r.valid; } )
       .def( "__repr__", []( const py_report& r ) {
-         return "<benchlog.Report " + r.file + ": " + ( r.valid ? "valid" : "invalid" ) + ", " + r.dialect + ", " + std::to_string( r.errors ) + " errors, " + std::to_string( r.warnings ) + " warnings>";
+         return "<benchlog.Report " + r.file + ": " + ( r.valid ? "valid" : "invalid" ) + ", " + r.dialect + ", " + plural( r.planners, "planner" ) + ", " + plural( r.runs, "run" ) + ", " + plural( r.error_count, "error" ) + ", " + plural( r.warning_count, "warning" ) + ">";
       } );
 
    m.def(
-      "validate",
+      "_validate",
       []( const py::handle& path, std::optional< std::string > dialect_name, bool strict ) {
          const validate_options options = options_for( dialect_name, strict );
          const source s = source_of( path );
@@ -276,21 +293,7 @@ warnings, dropped (diagnostics beyond the first 1000), planners, runs.
          return report_of( report );
       },
       py::arg( "path" ), py::arg( "dialect" ) = py::none(), py::arg( "strict" ) = false,
-      R"doc(Check a log against the format (spec/format.md) and report every problem.
-
-path: the log's path (str or os.PathLike), or its content as bytes.
-dialect: skip detection ("ompl", "moveit-legacy-setup", "moveit-legacy",
-"moveit-legacy-start", "moveit", "moveit2", "robowflex",
-"moveit-benchmark-suite"); ValueError for another name.
-strict: warnings count as errors.
-
-Never raises for a broken or unreadable log: the Report says what is wrong,
-with the same diagnostics in the same order as `benchlog validate --format json`.
-
-    >>> r = benchlog.validate("broken.log")
-    >>> r.valid, [str(d) for d in r.diagnostics][:1]
-    (False, ['broken.log:12:1: error: ... [E206]'])
-)doc" );
+      "The validation behind benchlog.validate() (path or content as bytes)." );
 
    py::class_< log_core, std::shared_ptr< log_core > >( m, "_LogCore", "The parsed document behind benchlog.Log." )
       .def_property_readonly( "file", &log_core::file )
@@ -300,8 +303,11 @@ with the same diagnostics in the same order as `benchlog validate --format json`
 
    m.def(
       "_read",
-      []( const py::handle& path ) -> py::tuple {
-         const source s = source_of( path );
+      []( const py::handle& path, const std::optional< std::string >& name ) -> py::tuple {
+         source s = source_of( path );
+         if( s.in_memory && name ) {
+            s.path = *name;   // parse(str) names its content <str>
+         }
          read_result r;
          {
             py::gil_scoped_release unlocked;
@@ -314,7 +320,7 @@ with the same diagnostics in the same order as `benchlog validate --format json`
          auto doc = std::make_shared< const document >( std::move( r.doc ) );
          return py::make_tuple( std::make_shared< log_core >( std::move( doc ), s.path ), report );
       },
-      py::arg( "path" ), "(core or None, Report): the parse behind benchlog.read()." );
+      py::arg( "path" ), py::arg( "name" ) = py::none(), "(core or None, Report): the parse behind benchlog.read() and benchlog.parse()." );
 }
 
 }  // namespace benchlog::python

@@ -3,6 +3,7 @@
 
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -56,13 +57,21 @@ public:
       return it == index.end() ? std::size_t( -1 ) : it->second;
    }
 
-   // The first declaration of a column gives its starting kind.
-   void declare( std::size_t c, value_kind k )
+   // The first declaration of a column gives its starting kind. An ENUM column
+   // stays one (a Categorical) while every declaration names the same enum.
+   void declare( std::size_t c, value_kind k, const enum_decl* e = nullptr )
    {
-      if( c < columns.size() && !declared( c ) ) {
+      if( c >= columns.size() ) {
+         return;
+      }
+      if( !declared( c ) ) {
          seen.resize( columns.size() );
          seen[ c ] = 1;
          columns[ c ].kind = kind_for( k );
+         columns[ c ].enumeration = k == value_kind::enum_index ? e : nullptr;
+      }
+      else if( columns[ c ].enumeration != e ) {
+         columns[ c ].enumeration = nullptr;
       }
    }
 
@@ -169,6 +178,7 @@ private:
          col.missing = {};
       }
       col.kind = k;   // boolean -> integer keeps the 0/1 values
+      col.enumeration = nullptr;
    }
 
    std::unordered_map< std::string, std::size_t > index;
@@ -219,28 +229,82 @@ struct property_map {
    }
 };
 
-void declare_properties( table_builder& b, const std::vector< property_decl >& properties )
+const enum_decl* enum_named( const document& doc, const std::string& name )
+{
+   for( const auto& e : doc.pre.enums ) {
+      if( e.name == name ) {
+         return &e;
+      }
+   }
+   return nullptr;
+}
+
+void declare_properties( table_builder& b, const std::vector< property_decl >& properties, const document& doc )
 {
    for( const auto& p : properties ) {
-      b.declare( b.find( run_column_name( p.name ) ), kind_of_type( p.type ) );
+      const value_kind k = kind_of_type( p.type );
+      b.declare( b.find( run_column_name( p.name ) ), k, k == value_kind::enum_index ? enum_named( doc, p.name ) : nullptr );
    }
 }
 
-void fill( table_builder& b, const document& doc, csv::table which )
+// The kind of a parameter column: its widest value (a boolean and a number: text).
+value_kind parameter_column_kind( const document& doc, const std::string& name )
+{
+   bool any = false;
+   bool boolean = false;
+   value_kind widest = value_kind::integer;
+   for( const auto& p : doc.planners ) {
+      for( const auto& c : p.header.common ) {
+         if( c.name != name || c.value.empty() ) {
+            continue;
+         }
+         const value_kind k = parameter_kind( c.value );
+         if( k == value_kind::text ) {
+            return value_kind::text;
+         }
+         any = true;
+         boolean = boolean || k == value_kind::boolean;
+         if( k == value_kind::real ) {
+            widest = value_kind::real;
+         }
+         else if( k == value_kind::integer && boolean ) {
+            return value_kind::text;
+         }
+      }
+   }
+   if( !any ) {
+      return value_kind::text;
+   }
+   if( boolean ) {
+      return widest == value_kind::integer ? value_kind::boolean : value_kind::text;
+   }
+   return widest;
+}
+
+// run_index: the runs table has the column `run` (index 2), unless a run
+// property is named so (it keeps its column, as in the CSV).
+void fill( table_builder& b, const document& doc, csv::table which, bool run_index )
 {
    const std::string& experiment = doc.pre.experiment.value;
    switch( which ) {
       case csv::table::runs: {
+         if( run_index ) {
+            b.declare( 2, value_kind::integer );
+         }
          for( const auto& p : doc.planners ) {
-            declare_properties( b, p.header.properties );
+            declare_properties( b, p.header.properties, doc );
          }
          b.finish_declarations();
          for( const auto& p : doc.planners ) {
-            const property_map map( b, p.header.properties, 2 );
-            for( const auto& r : p.runs ) {
+            const property_map map( b, p.header.properties, run_index ? 3 : 2 );
+            for( std::size_t run = 0; run < p.runs.size(); ++run ) {
                b.append_text( 0, experiment );
                b.append_text( 1, p.header.name.value );
-               map.append( b, r.values );
+               if( run_index ) {
+                  b.columns[ 2 ].integers.push_back( std::int64_t( run ) );
+                  b.columns[ 2 ].missing.push_back( 0 );
+               }
+               map.append( b, p.runs[ run ].values );
             }
          }
          return;
@@ -249,7 +313,7 @@ void fill( table_builder& b, const document& doc, csv::table which )
          b.declare( 2, value_kind::integer );
          for( const auto& p : doc.planners ) {
             if( p.progress ) {
-               declare_properties( b, p.progress->header.properties );
+               declare_properties( b, p.progress->header.properties, doc );
             }
          }
          b.finish_declarations();
@@ -271,7 +335,13 @@ void fill( table_builder& b, const document& doc, csv::table which )
          return;
       }
       case csv::table::planners: {
-         b.finish_declarations();   // parameters are untyped in a log: text
+         // Parameters are untyped in a log: each column typed by its values.
+         std::vector< value_kind > kinds( b.columns.size(), value_kind::text );
+         for( std::size_t k = 2; k < b.columns.size(); ++k ) {
+            kinds[ k ] = parameter_column_kind( doc, b.columns[ k ].name );
+            b.declare( k, kinds[ k ] );
+         }
+         b.finish_declarations();
          for( const auto& p : doc.planners ) {
             std::vector< std::string_view > row( b.columns.size() );
             row[ 0 ] = experiment;
@@ -281,8 +351,10 @@ void fill( table_builder& b, const document& doc, csv::table which )
                   row[ k ] = c.value;
                }
             }
-            for( std::size_t k = 0; k < row.size(); ++k ) {
-               b.append_text( k, row[ k ] );
+            b.append_text( 0, row[ 0 ] );
+            b.append_text( 1, row[ 1 ] );
+            for( std::size_t k = 2; k < row.size(); ++k ) {
+               b.append( k, row[ k ], kinds[ k ] );
             }
          }
          return;
@@ -325,18 +397,33 @@ py::array owned_array( std::vector< U >&& values )
 
 }  // namespace
 
+value_kind parameter_kind( std::string_view cell ) noexcept
+{
+   if( cell == "true" || cell == "false" ) {
+      return value_kind::boolean;
+   }
+   if( is_integer_text( cell ) ) {
+      return parse_int64( cell ) ? value_kind::integer : value_kind::real;   // beyond 64 bits: a float
+   }
+   return is_real_text( cell ) ? value_kind::real : value_kind::text;
+}
+
 std::vector< column > build_table( const document& doc, csv::table which )
 {
    // The header row of the CSV writer: the same names in the same order.
    std::ostringstream unused;
    csv::writer header( unused, which );
    header.plan( { &doc } );
-   const std::vector< std::string > names = header.columns();
+   std::vector< std::string > names = header.columns();
+   const bool run_index = which == csv::table::runs && std::find( names.begin(), names.end(), "run" ) == names.end();
+   if( run_index ) {
+      names.insert( names.begin() + 2, "run" );   // experiment, planner, run: the progress table's keys
+   }
 
    std::vector< std::string > text_only;
    for( int attempt = 0; attempt < 2; ++attempt ) {
       table_builder b( names, text_only );
-      fill( b, doc, which );
+      fill( b, doc, which, run_index );
       text_only.clear();
       for( const auto& c : b.columns ) {
          if( c.as_text ) {
@@ -356,17 +443,27 @@ py::list to_python( std::vector< column >&& columns )
    for( auto& c : columns ) {
       switch( c.kind ) {
          case column_kind::real:
-            out.append( py::make_tuple( c.name, "real", owned_array< double >( std::move( c.reals ) ), py::none() ) );
+            out.append( py::make_tuple( c.name, "real", owned_array< double >( std::move( c.reals ) ), py::none(), py::none() ) );
             break;
-         case column_kind::integer:
-            out.append( py::make_tuple( c.name, "integer", owned_array< std::int64_t >( std::move( c.integers ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ) ) );
+         case column_kind::integer: {
+            py::object labels = py::none();
+            if( c.enumeration != nullptr ) {
+               py::list l;
+               for( const auto& v : c.enumeration->values ) {
+                  l.append( text( v ) );
+               }
+               labels = l;
+            }
+            out.append( py::make_tuple( c.name, labels.is_none() ? "integer" : "enum", owned_array< std::int64_t >( std::move( c.integers ) ),
+               owned_array< bool, std::uint8_t >( std::move( c.missing ) ), labels ) );
             break;
+         }
          case column_kind::boolean: {
             std::vector< std::uint8_t > values( c.integers.size() );
             for( std::size_t i = 0; i < values.size(); ++i ) {
                values[ i ] = c.integers[ i ] != 0 ? 1 : 0;
             }
-            out.append( py::make_tuple( c.name, "boolean", owned_array< bool, std::uint8_t >( std::move( values ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ) ) );
+            out.append( py::make_tuple( c.name, "boolean", owned_array< bool, std::uint8_t >( std::move( values ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ), py::none() ) );
             break;
          }
          case column_kind::text: {
@@ -386,7 +483,7 @@ py::list to_python( std::vector< column >&& columns )
                }
                values[ i ] = previous;
             }
-            out.append( py::make_tuple( c.name, "text", std::move( values ), py::none() ) );
+            out.append( py::make_tuple( c.name, "text", std::move( values ), py::none(), py::none() ) );
             break;
          }
       }

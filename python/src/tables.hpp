@@ -12,6 +12,7 @@
 
 #include "benchlog/csv.hpp"
 #include "benchlog/model.hpp"
+#include "benchlog/value.hpp"
 
 namespace benchlog::python {
 
@@ -27,16 +28,25 @@ struct column {
    std::vector< std::string_view > texts;  // text: a null view where the cell is empty
    std::deque< std::string > owned;        // texts not in the document (experiments.version)
    bool as_text = false;                   // a value of another kind came: rebuilt as text
+   const enum_decl* enumeration = nullptr; // every declaration ENUM of this enum: a Categorical
 };
+
+// The type of a planner parameter, which a log does not declare, from its text:
+// "true"/"false" boolean, [+-]?[0-9]+ integer, a decimal, nan or inf real, else text.
+value_kind parameter_kind( std::string_view cell ) noexcept;
 
 // The columns of one table of `doc`: names and order from csv::writer (the CSV
 // header), values read by interpret() as the declared type of their property says.
 // A column whose declared types differ between planners takes the wider kind
-// (boolean < integer < real < text). Views point into `doc`. No Python calls.
+// (boolean < integer < real < text). The runs table gets a column `run` after
+// `planner` (the run's index in its planner, as the progress table's `run`).
+// Planner parameters are typed by parameter_kind(), a column by its widest value.
+// Views point into `doc`. No Python calls.
 std::vector< column > build_table( const document& doc, csv::table which );
 
-// [(name, kind, values, mask)] with kind "real" | "integer" | "boolean" | "text":
-// values a NumPy array (object array of str/None for text), mask a bool array or None.
+// [(name, kind, values, mask, labels)] with kind "real" | "integer" | "boolean" |
+// "enum" | "text": values a NumPy array (a list of str/None for text; the indices
+// for enum), mask a bool array or None, labels the enum's descriptions or None.
 pybind11::list to_python( std::vector< column >&& columns );
 
 }  // namespace benchlog::python

@@ -3,6 +3,8 @@
 
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "benchlog/log_writer.hpp"
 #include "bindings.hpp"
@@ -106,7 +108,37 @@ property_vector properties_of( const py::handle& properties )
 // Handles keep the writer alive: a Planner or Run outliving its LogWriter object stays valid.
 struct py_writer {
    std::shared_ptr< log_writer > w;
+   std::string name;
+   py::object path = py::none();              // LogWriter(name, path): written when a `with` block ends
+   std::vector< planner_recorder > planners;   // for repr's run count
 };
+
+std::string plural( std::size_t n, const char* word )
+{
+   return std::to_string( n ) + " " + word + ( n == 1 ? "" : "s" );
+}
+
+std::string writer_repr( const py_writer& w )
+{
+   std::size_t runs = 0;
+   for( const auto& p : w.planners ) {
+      runs += p.run_count();
+   }
+   std::string out = "<benchlog.LogWriter " + std::string( py::repr( py::str( w.name ) ) );
+   if( !w.path.is_none() ) {
+      out += " -> " + std::string( py::str( w.path ) );
+   }
+   return out + ": " + plural( w.planners.size(), "planner" ) + ", " + plural( runs, "run" ) + ">";
+}
+
+// The log through write_file_atomically: an I/O failure is an OSError with errno and filename.
+void write_log( const py_writer& w, const py::handle& path )
+{
+   const std::string p = path_argument( path );
+   const std::string log = checked( [ & ] { return w.w->to_string(); } );
+   py::gil_scoped_release unlocked;
+   write_file_atomically( p, log );
+}
 struct py_planner {
    std::shared_ptr< log_writer > w;
    planner_recorder p;
@@ -225,8 +257,40 @@ the property has in this planner.)doc" )
 Python bool, int, float and str become BOOLEAN, INTEGER, REAL and TEXT
 properties. What would break a log raises ValueError naming the property when it
 is recorded; write() and to_string() validate the finished log before any byte
-is written. The layout is exactly ompl::tools::Benchmark's.)doc" )
-      .def( py::init( []( const std::string& name ) { return py_writer{ checked( [ & ] { return std::make_shared< log_writer >( name ); } ) }; } ), py::arg( "experiment_name" ) )
+is written. The layout is exactly ompl::tools::Benchmark's.
+
+As a context manager, with the file given: the log is written when the block
+ends without an exception, and not at all (no file, an old one untouched) when
+it raises:
+
+    with benchlog.LogWriter("maze", "maze.log") as log:
+        log.add_planner("my_RRT").add_run({"time": 0.01})
+)doc" )
+      .def( py::init( []( const std::string& name, const py::object& path ) {
+         if( !path.is_none() ) {
+            path_argument( path );   // TypeError now rather than at the end of the block
+         }
+         return py_writer{ checked( [ & ] { return std::make_shared< log_writer >( name ); } ), name, path, {} };
+      } ), py::arg( "experiment_name" ), py::arg( "path" ) = py::none() )
+      .def_property_readonly( "path", []( const py_writer& w ) { return w.path; }, "The file a `with` block writes when it ends (None: none given)." )
+      .def( "__repr__", &writer_repr )
+      .def(
+         "__enter__",
+         []( py_writer& w ) -> py_writer& {
+            if( w.path.is_none() ) {
+               throw py::value_error( "with LogWriter(...) needs the file to write: LogWriter(experiment_name, path)" );
+            }
+            return w;
+         },
+         py::return_value_policy::reference_internal )
+      .def(
+         "__exit__",
+         []( const py_writer& w, const py::handle& type, const py::handle&, const py::handle& ) {
+            if( type.is_none() ) {
+               write_log( w, w.path );   // the block succeeded: the whole log, validated, or an exception
+            }
+            return false;   // an exception in the block propagates; nothing is written
+         } )
 #define BENCHLOG_SETTER( NAME, TYPE, DOC ) \
    def( \
       #NAME, []( py_writer& w, TYPE v ) -> py_writer& { checked( [ & ] { return &w.w->NAME( v ); } ); return w; }, py::arg( "value" ), \
@@ -261,7 +325,9 @@ is written. The layout is exactly ompl::tools::Benchmark's.)doc" )
          "add_planner",
          []( py_writer& w, const std::string& name, const py::handle& parameters ) {
             const property_vector v = properties_of( parameters );
-            return py_planner{ w.w, checked( [ & ] { return w.w->add_planner( name, v ); } ) };
+            py_planner p{ w.w, checked( [ & ] { return w.w->add_planner( name, v ); } ) };
+            w.planners.push_back( p.p );
+            return p;
          },
          py::arg( "name" ), py::arg( "parameters" ) = py::none(), "A planner block with these parameters: log.add_planner(\"my_RRT\", {\"range\": 0.1}) -> Planner." )
       .def_property_readonly( "planner_count", []( const py_writer& w ) { return w.w->planner_count(); } )
@@ -269,9 +335,9 @@ is written. The layout is exactly ompl::tools::Benchmark's.)doc" )
          "to_string", []( const py_writer& w ) { return text( checked( [ & ] { return w.w->to_string(); } ) ); },
          "The log text; ValueError (with the reason) if the log would not be valid." )
       .def(
-         "write", []( const py_writer& w, const py::handle& path ) { const std::string p = path_argument( path ); checked( [ & ] { w.w->write_file( p ); return 0; } ); },
-         py::arg( "path" ),
-         "Write the log to `path` through a temporary file and a rename (never half-written); ValueError if it would not be valid, OSError/RuntimeError on I/O failure." );
+         "write", &write_log, py::arg( "path" ),
+         "Write the log to `path` through a temporary file and a rename (never half-written); ValueError if it would not be valid, "
+         "OSError (FileNotFoundError, PermissionError, IsADirectoryError, ...; errno and filename set) if it cannot be written." );
 }
 
 }  // namespace benchlog::python
