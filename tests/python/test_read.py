@@ -27,8 +27,11 @@ def csv_table(path, table):
     return rows[0], rows[1:]
 
 
-def same_cell(value, text, dtype) -> bool:
-    """A DataFrame cell against its CSV field (spec/csv.md: empty = missing, nan/inf as words)."""
+def same_cell(value, text, dtype, labels=None) -> bool:
+    """A DataFrame cell against its CSV field (spec/csv.md: empty = missing, nan/inf as words);
+    an ENUM cell (a category) against the description of the CSV's index."""
+    if dtype == "category":
+        return (value is pd.NA or value != value) if text == "" else value == labels[int(text)]
     if dtype == "float64":
         if text == "":
             return math.isnan(value)
@@ -38,25 +41,38 @@ def same_cell(value, text, dtype) -> bool:
         return value is None or value is pd.NA
     if dtype == "Int64":
         return value is not pd.NA and int(text) == value
-    if dtype == "boolean":
-        return value is not pd.NA and (text == "1") == bool(value)
+    if dtype == "boolean":   # a run property 0/1, a planner parameter true/false
+        return value is not pd.NA and (text in ("1", "true")) == bool(value)
     return value == text
+
+
+def enum_labels(log) -> dict:
+    return {e["name"]: e["values"] for e in log.to_dict()["enums"] or []}
+
+
+def run_indices(frame) -> list:
+    return frame.groupby("planner", sort=False).cumcount().tolist()
 
 
 @pytest.mark.parametrize("path", READABLE, ids=log_id)
 def test_tables_equal_the_csv(path):
     log = benchlog.read(path)
+    labels = enum_labels(log)
     for table, method in TABLES.items():
         frame = getattr(log, method)()
         header, rows = csv_table(path, table)
+        if table == "runs":   # the run index, which the CSV's runs table has not
+            assert frame.columns[2] == "run" and frame["run"].tolist() == run_indices(frame)
+            frame = frame.drop(columns="run")
         assert list(frame.columns) == header, table
         assert len(frame) == len(rows), table
         for k, name in enumerate(header):
             column = frame[name]
             dtype = str(column.dtype)
-            assert dtype in ("float64", "Int64", "boolean", "object"), (table, name, dtype)
-            for i, value in enumerate(column.tolist() if dtype == "object" else list(column.array)):
-                assert same_cell(value, rows[i][k], dtype), f"{table}.{name} row {i}: {value!r} vs CSV {rows[i][k]!r}"
+            assert dtype in ("float64", "Int64", "boolean", "object", "category"), (table, name, dtype)
+            values = column.tolist() if dtype in ("object", "category") else list(column.array)
+            for i, value in enumerate(values):
+                assert same_cell(value, rows[i][k], dtype, labels.get(name)), f"{table}.{name} row {i}: {value!r} vs CSV {rows[i][k]!r}"
 
 
 @pytest.mark.parametrize("path", READABLE, ids=log_id)
@@ -67,15 +83,21 @@ def test_runs_equal_the_merged_database(path, tmp):
         cursor = db.execute("SELECT p.name, r.* FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id")
         columns = [c[0] for c in cursor.description][4:]   # planner name, id, experimentid, plannerid
         rows = cursor.fetchall()
-    runs = benchlog.read(path).runs()
+    log = benchlog.read(path)
+    labels = enum_labels(log)
+    runs = log.runs().drop(columns="run")
     assert list(runs.columns[2:]) == columns
     assert len(runs) == len(rows)
     assert runs["planner"].tolist() == [r[0] for r in rows]
     for k, name in enumerate(columns):
         column = runs[name]
-        values = column.tolist() if str(column.dtype) == "object" else list(column.array)
+        category = str(column.dtype) == "category"
+        values = column.tolist() if str(column.dtype) in ("object", "category") else list(column.array)
         for i, value in enumerate(values):
             stored = rows[i][4 + k]
+            if category:   # the database stores the index, the DataFrame its description
+                assert (value != value) if stored is None else value == labels[name][stored], f"{name} row {i}"
+                continue
             missing = value is None or value is pd.NA or (isinstance(value, float) and not math.isfinite(value))
             if stored is None:
                 # The reference stores nan and inf as NULL; a missing value is NULL.
@@ -99,7 +121,7 @@ def test_dtypes_follow_the_declared_types():
     dtypes = {name: str(t) for name, t in log.runs().dtypes.items()}
     assert dtypes["experiment"] == "object" and dtypes["planner"] == "object"
     assert dtypes["time"] == "float64" and dtypes["best_cost"] == "float64"
-    assert dtypes["iterations"] == "Int64" and dtypes["status"] == "Int64"
+    assert dtypes["iterations"] == "Int64" and dtypes["status"] == "category"
     assert dtypes["solved"] == "boolean"
     assert math.isinf(log.runs()["solution_clearance"][0])
     (experiment,) = log.experiments
@@ -130,7 +152,7 @@ def test_without_pandas_only_the_frames_fail():
     )
     r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=os.environ)
     assert r.returncode == 0, r.stderr
-    assert "need pandas" in r.stdout and "python3-pandas" in r.stdout
+    assert "need pandas" in r.stdout and "python3-pandas" in r.stdout and sys.executable in r.stdout
 
 
 def test_every_public_name_has_a_docstring_and_a_stub():

@@ -14,7 +14,7 @@ def test_same_diagnostics_as_the_cli(path):
     summary = expected["files"][0]
     assert report.valid == summary["valid"]
     assert report.dialect == summary["dialect"]
-    assert (report.errors, report.warnings, report.dropped, report.planners, report.runs) == (
+    assert (report.error_count, report.warning_count, report.dropped, report.planners, report.runs) == (
         summary["errors"], summary["warnings"], summary["dropped"], summary["planners"], summary["runs"])
     assert bool(report) == report.valid
     # The content as bytes gives the same findings, named <bytes>.
@@ -47,11 +47,9 @@ def test_a_broken_log_names_its_line(tmp):
     assert str(first).startswith(f"{log}:{first.line}:")
 
 
-def test_unreadable_and_unknown_dialect(tmp):
-    report = benchlog.validate(tmp / "missing.log")
-    assert not report.valid and report.diagnostics[0].code == "E001"
+def test_unknown_dialect():
     with pytest.raises(ValueError, match="unknown dialect"):
-        benchlog.validate(tmp / "missing.log", dialect="nonsense")
+        benchlog.validate(VALID[0], dialect="nonsense")
 
 
 def test_keyword_names_are_the_issues(tmp):

@@ -45,7 +45,7 @@ def test_round_trip(tmp):
     (experiment,) = log.experiments
     assert experiment.name == "python_roundtrip"
     assert experiment.properties == {"map size": 32, "wall height": 0.25, "robot": "disc", "dynamic": False}
-    assert experiment.planners[0]["parameters"] == {"goal_bias": "0.05", "name": "rrt", "range": "0.1"}
+    assert experiment.planners[0]["parameters"] == {"goal_bias": 0.05, "name": "rrt", "range": 0.1}
     frame = log.runs()
     rrt = frame[frame["planner"] == "py_RRT"].reset_index(drop=True)
     for k, properties in enumerate(runs):
@@ -54,7 +54,7 @@ def test_round_trip(tmp):
         assert rrt["iterations"][k] == properties["iterations"]
         expected = properties["best cost"]
         assert rrt["best_cost"][k] == expected or (math.isnan(expected) and math.isnan(rrt["best_cost"][k]))
-        assert rrt["status"][k] == (6 if properties["solved"] else 4)
+        assert rrt["status"][k] == ("Exact solution" if properties["solved"] else "Timeout")
     assert rrt["note"].tolist() == ["first", "a, \"quoted\" text", None]
     prm = frame[frame["planner"] == "py_PRM"].reset_index(drop=True)
     assert prm["time"][0] == 0.75 and bool(prm["solved"][0]) and prm["iterations"][0] is pd.NA
@@ -109,7 +109,7 @@ def test_to_string_and_write_refuse_an_invalid_log(tmp):
     assert not target.exists()
     log.set_enum("mode", ["a", "b", "c", "d"])
     log.write(target)
-    assert benchlog.read(target).runs()["mode"].tolist() == [3]
+    assert benchlog.read(target).runs()["mode"].tolist() == ["d"]
 
 
 def test_empty_experiment_name_is_refused():
