@@ -159,7 +159,10 @@ def _open_input(path) -> bytes:
     if path in ("-", b"-"):
         return b""
     with open(path, "rb") as f:
-        return f.read(len(_SQLITE_HEADER))
+        try:
+            return f.read(len(_SQLITE_HEADER))
+        except OSError as e:   # read() names no file: say which
+            raise OSError(e.errno, e.strerror, path) from None
 
 
 def _refuse_database(name, head: bytes) -> None:
@@ -169,12 +172,16 @@ def _refuse_database(name, head: bytes) -> None:
                               f"(pandas.read_sql), or see what it holds with `benchlog info {shown}`")
 
 
+def _refuse_unreadable(errors) -> None:
+    for d in errors:
+        if d.code == "E001":   # opened, then not readable (an I/O error, a size limit): not its content
+            raise OSError(_errno.EIO, d.message, d.file)
+
+
 def _log(core, report: Report, content=None) -> Log:
     if core is not None:
         return Log(core, report)
-    for d in report.errors:
-        if d.code == "E001":   # opened, then not readable (an I/O error, a size limit): not its content
-            raise OSError(_errno.EIO, d.message, d.file)
+    _refuse_unreadable(report.errors)
     message = _first_error(report.diagnostics)
     if isinstance(content, str) and "\n" not in content and _os.path.exists(content):
         message += f" (parse() takes a log's content; to read the file {content!r} use benchlog.read())"
@@ -232,7 +239,8 @@ def validate(path, dialect: "str | None" = None, strict: bool = False) -> Report
     strict: warnings count as errors.
 
     A file that cannot be opened raises what open() raises (FileNotFoundError,
-    PermissionError, IsADirectoryError). Never raises for what a file contains:
+    PermissionError, IsADirectoryError), one that cannot be read an OSError (EIO).
+    Never raises for what a file contains:
     the Report says what is wrong (report.errors, report.warnings: lists of
     Diagnostic), with the same diagnostics in the same order as
     `benchlog validate --format json`.
@@ -244,7 +252,9 @@ def validate(path, dialect: "str | None" = None, strict: bool = False) -> Report
     if not _is_content(path):
         path = _os.fspath(path)
         _open_input(path)
-    return _benchlog._validate(path, dialect, strict)
+    report = _benchlog._validate(path, dialect, strict)
+    _refuse_unreadable(report.errors)
+    return report
 
 
 def merge(database, paths, replace: bool = False,
@@ -300,5 +310,6 @@ def convert(path, to: str = "json", table: str = "runs", output=None,
     _refuse_database(path, _open_input(path))
     result = _benchlog._convert(path, to, table, output, nonfinite)
     if isinstance(result, list):
+        _refuse_unreadable(result)
         raise InvalidLogError(_first_error(result), result)
     return result

@@ -110,6 +110,27 @@ def test_writing_where_one_cannot_is_an_os_error(tmp):
     check_os_error(caught, FileNotFoundError, errno.ENOENT, tmp / "no" / "a.csv")
 
 
+def test_read_failures_after_open_are_os_errors(tmp):
+    # /proc/self/mem opens but reading its offset 0 fails (EIO).
+    for call in ("read", "validate", "convert"):
+        with pytest.raises(OSError) as caught:
+            ON_FILES[call]("/proc/self/mem")
+        check_os_error(caught, OSError, errno.EIO, "/proc/self/mem")
+    # Beyond the parser's size limit (64 GiB, spec/robustness.md): a sparse file.
+    huge = tmp / "huge.log"
+    with open(huge, "wb") as f:
+        f.write(small_log().to_string().encode())
+        try:
+            f.truncate((64 << 30) + 1)
+        except OSError:
+            pytest.skip("no sparse files here")
+    for call in ("read", "validate", "convert"):
+        with pytest.raises(OSError) as caught:
+            ON_FILES[call](huge)
+        check_os_error(caught, OSError, errno.EIO, huge)
+        assert "exceeds the limit" in str(caught.value)
+
+
 def test_content_errors_stay_invalid_log_errors(tmp):
     broken = tmp / "broken.log"
     broken.write_text(small_log().to_string().replace("\n1 planners\n", "\n3 planners\n").replace("\n2 planners\n", "\n3 planners\n"))

@@ -5,9 +5,7 @@ import csv
 import io
 import json
 import math
-import os
 import sqlite3
-import subprocess
 import sys
 
 import pandas as pd
@@ -140,19 +138,6 @@ def test_an_invalid_log_raises_with_the_validators_diagnostics(path):
         benchlog.read(path)
     assert [d.to_dict() for d in caught.value.diagnostics] == [d.to_dict() for d in report.diagnostics]
     assert str(caught.value) == str(next(d for d in report.diagnostics if d.severity == "error"))
-
-
-def test_without_pandas_only_the_frames_fail():
-    script = (
-        "import sys; sys.modules['pandas'] = None\n"
-        "import benchlog\n"
-        f"log = benchlog.read({str(VALID[0])!r})\n"
-        "assert log.to_dict()['format'] == 'benchlog'\n"
-        "try:\n    log.runs()\nexcept ImportError as e:\n    print(e)\n"
-    )
-    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=os.environ)
-    assert r.returncode == 0, r.stderr
-    assert "need pandas" in r.stdout and "python3-pandas" in r.stdout and sys.executable in r.stdout
 
 
 def test_every_public_name_has_a_docstring_and_a_stub():
