@@ -15,7 +15,7 @@ import pandas as pd
 import pytest
 
 import benchlog
-from conftest import INVALID, SOURCE_DIR, SHARED_DIR
+from conftest import CORPUS, INVALID, SHARED_DIR, SOURCE_DIR, VALID
 
 OMPL_LOG = SOURCE_DIR / "fixtures" / "valid" / "ompl-2.0.log"
 ON_FILES = {
@@ -276,6 +276,22 @@ def test_runs_join_progress_on_experiment_planner_run():
     keys = ["experiment", "planner", "run"]
     joined = progress.merge(runs, on=keys, how="left", validate="many_to_one", suffixes=("", "_run"))
     assert len(joined) == len(progress) == 4 and joined["time_run"].tolist() == [0.5, 0.5, 1.0, 0.25]
+
+
+def test_every_progress_row_joins_one_run():
+    joined = 0
+    for path in VALID + CORPUS:
+        try:
+            log = benchlog.read(path)
+        except benchlog.InvalidLogError:
+            continue
+        runs, progress = log.runs(), log.progress()
+        keys = ["experiment", "planner", "run"]
+        assert not runs.duplicated(keys).any(), path
+        both = progress.merge(runs[keys], on=keys, how="left", validate="many_to_one", indicator=True)
+        assert (both["_merge"] == "both").all(), path
+        joined += len(progress) > 0
+    assert joined >= 10
 
 
 class PathObject:
