@@ -74,7 +74,7 @@ class DatabaseError(Error, OSError):
 
 
 class Experiment:
-    """The header of a log: name, properties (dict, typed by their declared type),
+    """The header of a log: name, properties (dict, typed by their declared type, an ENUM by its description),
     planners (list of dicts: name, parameters, run_properties, progress_properties, runs).
 
     A planner's parameters are typed by their text, which a log does not declare:

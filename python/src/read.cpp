@@ -163,7 +163,16 @@ public:
       const preamble& pre = m_doc->pre;
       py::dict properties;
       for( const auto& p : pre.experiment_properties ) {
-         properties[ text( p.name ) ] = typed( p.value, kind_of_type( p.type ) );
+         const value_kind kind = kind_of_type( p.type );
+         py::object value = typed( p.value, kind );
+         const enum_decl* e = kind == value_kind::enum_index ? enum_named( *m_doc, p.name ) : nullptr;
+         if( e != nullptr && py::isinstance< py::int_ >( value ) ) {
+            const auto i = value.cast< long long >();
+            if( i >= 0 && std::size_t( i ) < e->values.size() ) {
+               value = text( e->values[ std::size_t( i ) ] );   // an ENUM by its description, as in the DataFrames
+            }
+         }
+         properties[ text( p.name ) ] = value;
       }
       py::list planners;
       for( const auto& p : m_doc->planners ) {

@@ -229,16 +229,6 @@ struct property_map {
    }
 };
 
-const enum_decl* enum_named( const document& doc, const std::string& name )
-{
-   for( const auto& e : doc.pre.enums ) {
-      if( e.name == name ) {
-         return &e;
-      }
-   }
-   return nullptr;
-}
-
 void declare_properties( table_builder& b, const std::vector< property_decl >& properties, const document& doc )
 {
    for( const auto& p : properties ) {
@@ -367,15 +357,16 @@ void fill( table_builder& b, const document& doc, csv::table which, bool run_ind
             version = b.columns[ k ].owned.emplace_back( csv::reference_version( pre ) );
          }
          std::vector< std::pair< std::string_view, value_kind > > row( b.columns.size(), { std::string_view(), value_kind::text } );
-         auto set = [ & ]( const std::string& name, std::string_view cell, value_kind kind ) {
+         auto set = [ & ]( const std::string& name, std::string_view cell, value_kind kind, const enum_decl* e = nullptr ) {
             if( const std::size_t k = b.find( name ); k < row.size() ) {
                row[ k ] = { cell, kind };
-               b.declare( k, kind );
+               b.declare( k, kind, e );
             }
          };
          csv::for_each_experiment_cell( pre, version, set );
          for( const auto& p : pre.experiment_properties ) {
-            set( experiment_column_name( p.name ), p.value, kind_of_type( p.type ) );
+            const value_kind kind = kind_of_type( p.type );
+            set( experiment_column_name( p.name ), p.value, kind, kind == value_kind::enum_index ? enum_named( doc, p.name ) : nullptr );
          }
          b.finish_declarations();
          for( std::size_t k = 0; k < row.size(); ++k ) {
@@ -396,6 +387,16 @@ py::array owned_array( std::vector< U >&& values )
 }
 
 }  // namespace
+
+const enum_decl* enum_named( const document& doc, std::string_view name ) noexcept
+{
+   for( const auto& e : doc.pre.enums ) {
+      if( e.name == name ) {
+         return &e;
+      }
+   }
+   return nullptr;
+}
 
 value_kind parameter_kind( std::string_view cell ) noexcept
 {

@@ -31,6 +31,9 @@ struct column {
    const enum_decl* enumeration = nullptr; // every declaration ENUM of this enum: a Categorical
 };
 
+// The enum an ENUM property of that name takes its descriptions from, or nullptr.
+const enum_decl* enum_named( const document& doc, std::string_view name ) noexcept;
+
 // The type of a planner parameter, which a log does not declare, from its text:
 // "true"/"false" boolean, [+-]?[0-9]+ integer, a decimal, nan or inf real, else text.
 value_kind parameter_kind( std::string_view cell ) noexcept;

@@ -266,6 +266,11 @@ def test_enum_columns_are_categoricals_with_the_logs_labels(tmp):
     mode = benchlog.parse(writer.to_string()).runs()["mode"]
     assert list(mode.cat.categories) == ["slow", "fast"] and mode.tolist() == ["fast", "slow"]
     assert str(benchlog.read(OMPL_LOG).runs()["status"].dtype) == "category"
+    # An ENUM experiment property: a Categorical column of experiment_table(), its description in properties.
+    writer.set_property("speed", benchlog.EnumIndex(0)).set_enum("speed", ["low", "high"])
+    log = benchlog.parse(writer.to_string())
+    assert log.experiment_table()["speed"].tolist() == ["low"] and str(log.experiment_table()["speed"].dtype) == "category"
+    assert log.experiments[0].properties["speed"] == "low"
 
 
 def test_runs_join_progress_on_experiment_planner_run():
