@@ -86,6 +86,9 @@ def test_unreadable_file_is_a_permission_error(tmp):
         kwargs = {}
         if os.geteuid() == 0:
             kwargs["user"] = 65534
+            probe = subprocess.run([sys.executable, "-c", "import benchlog"], capture_output=True, env=os.environ, **kwargs)
+            if probe.returncode != 0:   # a build tree under a folder only root may enter
+                pytest.skip(f"run as root, and user nobody cannot import the module: {probe.stderr.decode()[-200:]}")
         r = subprocess.run([sys.executable, "-c", unreadable_script(log)], capture_output=True, text=True, env=os.environ, **kwargs)
         assert r.returncode == 0 and r.stdout == "ok\n", r.stderr
     finally:
