@@ -46,7 +46,7 @@ def best_of_3(job):
 
 ours_wall, ours_cpu, runs = best_of_3(lambda: benchlog.read(log).runs())
 theirs_wall, theirs_cpu, table = best_of_3(lambda: pandas.read_csv(csv))
-runs = runs.drop(columns="run")   # the run index, which the CSV's runs table has not
+runs = runs.drop(columns=[c for c in ("experimentid", "run") if c not in table.columns])   # keys an older CSV lacks
 assert list(runs.columns) == list(table.columns) and runs.shape == table.shape
 mb = os.path.getsize(log) / 1e6
 print(f"log: {mb:.1f} MB, {runs.shape[0]} runs x {runs.shape[1]} columns; CSV {os.path.getsize(csv) / 1e6:.1f} MB; "

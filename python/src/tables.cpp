@@ -196,7 +196,10 @@ struct property_map {
    {
       std::vector< std::uint8_t > used( b.columns.size() );
       for( const auto& p : properties ) {
-         const std::size_t c = b.find( run_column_name( p.name ) );
+         std::size_t c = b.find( run_column_name( p.name ) );
+         if( c < first_property_column ) {
+            c = std::size_t( -1 );   // a property named as a key ("run"): the key's column
+         }
          for( auto& earlier : column_of ) {
             if( earlier == c ) {
                earlier = std::size_t( -1 );
@@ -271,36 +274,75 @@ value_kind parameter_column_kind( const document& doc, const std::string& name )
    return widest;
 }
 
-// run_index: the runs table has the column `run` (index 2), unless a run
-// property is named so (it keeps its column, as in the CSV).
-void fill( table_builder& b, const document& doc, csv::table which, bool run_index )
+// The key columns a table starts with (spec/csv.md): experimentid, experiment,
+// planner and, in runs and progress, run. Found by name, so that a CSV writer
+// with or without some of them gives the same table.
+struct keys {
+   std::size_t id = std::size_t( -1 ), experiment = std::size_t( -1 ), planner = std::size_t( -1 ), run = std::size_t( -1 );
+   std::size_t first_property = 0;   // the columns before it are keys
+
+   keys( table_builder& b, bool with_run )
+   {
+      const auto leading = [ & ]( const char* name, std::size_t& at ) {
+         if( first_property < b.columns.size() && b.columns[ first_property ].name == name ) {
+            at = first_property++;
+         }
+      };
+      leading( "experimentid", id );
+      leading( "experiment", experiment );
+      leading( "planner", planner );
+      if( with_run ) {
+         leading( "run", run );
+      }
+      for( const std::size_t c : { id, run } ) {
+         b.declare( c, value_kind::integer );
+      }
+   }
+
+   // The experiment of a log is experiment 1, as `benchlog convert --to csv` numbers it.
+   void append( table_builder& b, std::string_view experiment_name, std::string_view planner_name, std::size_t run_index ) const
+   {
+      append_integer( b, id, 1 );
+      if( experiment < b.columns.size() ) {
+         b.append_text( experiment, experiment_name );
+      }
+      if( planner < b.columns.size() ) {
+         b.append_text( planner, planner_name );
+      }
+      append_integer( b, run, std::int64_t( run_index ) );
+   }
+
+private:
+   static void append_integer( table_builder& b, std::size_t c, std::int64_t v )
+   {
+      if( c < b.columns.size() ) {
+         b.columns[ c ].integers.push_back( v );
+         b.columns[ c ].missing.push_back( 0 );
+      }
+   }
+};
+
+void fill( table_builder& b, const document& doc, csv::table which )
 {
    const std::string& experiment = doc.pre.experiment.value;
    switch( which ) {
       case csv::table::runs: {
-         if( run_index ) {
-            b.declare( 2, value_kind::integer );
-         }
+         const keys key( b, true );
          for( const auto& p : doc.planners ) {
             declare_properties( b, p.header.properties, doc );
          }
          b.finish_declarations();
          for( const auto& p : doc.planners ) {
-            const property_map map( b, p.header.properties, run_index ? 3 : 2 );
+            const property_map map( b, p.header.properties, key.first_property );
             for( std::size_t run = 0; run < p.runs.size(); ++run ) {
-               b.append_text( 0, experiment );
-               b.append_text( 1, p.header.name.value );
-               if( run_index ) {
-                  b.columns[ 2 ].integers.push_back( std::int64_t( run ) );
-                  b.columns[ 2 ].missing.push_back( 0 );
-               }
+               key.append( b, experiment, p.header.name.value, run );
                map.append( b, p.runs[ run ].values );
             }
          }
          return;
       }
       case csv::table::progress: {
-         b.declare( 2, value_kind::integer );
+         const keys key( b, true );   // "time" is a property column
          for( const auto& p : doc.planners ) {
             if( p.progress ) {
                declare_properties( b, p.progress->header.properties, doc );
@@ -311,13 +353,10 @@ void fill( table_builder& b, const document& doc, csv::table which, bool run_ind
             if( !p.progress ) {
                continue;
             }
-            const property_map map( b, p.progress->header.properties, 3 );
+            const property_map map( b, p.progress->header.properties, key.first_property );
             for( std::size_t run = 0; run < p.progress->runs.size(); ++run ) {
                for( const auto& sample : p.progress->runs[ run ].samples ) {
-                  b.append_text( 0, experiment );
-                  b.append_text( 1, p.header.name.value );
-                  b.columns[ 2 ].integers.push_back( std::int64_t( run ) );
-                  b.columns[ 2 ].missing.push_back( 0 );
+                  key.append( b, experiment, p.header.name.value, run );
                   map.append( b, sample );
                }
             }
@@ -326,24 +365,22 @@ void fill( table_builder& b, const document& doc, csv::table which, bool run_ind
       }
       case csv::table::planners: {
          // Parameters are untyped in a log: each column typed by its values.
+         const keys key( b, false );
          std::vector< value_kind > kinds( b.columns.size(), value_kind::text );
-         for( std::size_t k = 2; k < b.columns.size(); ++k ) {
+         for( std::size_t k = key.first_property; k < b.columns.size(); ++k ) {
             kinds[ k ] = parameter_column_kind( doc, b.columns[ k ].name );
             b.declare( k, kinds[ k ] );
          }
          b.finish_declarations();
          for( const auto& p : doc.planners ) {
             std::vector< std::string_view > row( b.columns.size() );
-            row[ 0 ] = experiment;
-            row[ 1 ] = p.header.name.value;
             for( const auto& c : p.header.common ) {
                if( const std::size_t k = b.find( c.name ); k < row.size() ) {
                   row[ k ] = c.value;
                }
             }
-            b.append_text( 0, row[ 0 ] );
-            b.append_text( 1, row[ 1 ] );
-            for( std::size_t k = 2; k < row.size(); ++k ) {
+            key.append( b, experiment, p.header.name.value, 0 );
+            for( std::size_t k = key.first_property; k < row.size(); ++k ) {
                b.append( k, row[ k ], kinds[ k ] );
             }
          }
@@ -363,6 +400,7 @@ void fill( table_builder& b, const document& doc, csv::table which, bool run_ind
                b.declare( k, kind, e );
             }
          };
+         set( "id", "1", value_kind::integer );   // experiment 1, as the keys of the other tables
          csv::for_each_experiment_cell( pre, version, set );
          for( const auto& p : pre.experiment_properties ) {
             const value_kind kind = kind_of_type( p.type );
@@ -416,15 +454,25 @@ std::vector< column > build_table( const document& doc, csv::table which )
    csv::writer header( unused, which );
    header.plan( { &doc } );
    std::vector< std::string > names = header.columns();
-   const bool run_index = which == csv::table::runs && std::find( names.begin(), names.end(), "run" ) == names.end();
-   if( run_index ) {
-      names.insert( names.begin() + 2, "run" );   // experiment, planner, run: the progress table's keys
+   // The keys a CSV writer without them lacks: experimentid (experiments: id) first,
+   // run after planner in the runs table (unless a run property is named so).
+   const auto absent = [ & ]( const char* name ) { return std::find( names.begin(), names.end(), name ) == names.end(); };
+   if( which == csv::table::experiments ) {
+      if( absent( "id" ) ) {
+         names.insert( names.begin(), "id" );
+      }
+   }
+   else if( absent( "experimentid" ) ) {
+      names.insert( names.begin(), "experimentid" );
+   }
+   if( which == csv::table::runs && absent( "run" ) ) {
+      names.insert( names.begin() + 3, "run" );
    }
 
    std::vector< std::string > text_only;
    for( int attempt = 0; attempt < 2; ++attempt ) {
       table_builder b( names, text_only );
-      fill( b, doc, which, run_index );
+      fill( b, doc, which );
       text_only.clear();
       for( const auto& c : b.columns ) {
          if( c.as_text ) {

@@ -41,8 +41,10 @@ value_kind parameter_kind( std::string_view cell ) noexcept;
 // The columns of one table of `doc`: names and order from csv::writer (the CSV
 // header), values read by interpret() as the declared type of their property says.
 // A column whose declared types differ between planners takes the wider kind
-// (boolean < integer < real < text). The runs table gets a column `run` after
-// `planner` (the run's index in its planner, as the progress table's `run`).
+// (boolean < integer < real < text). Every table starts with the keys of
+// spec/csv.md, added where the CSV writer has not got them: experimentid (1, the
+// log's experiment; `id` in experiments), experiment, planner, and in runs and
+// progress `run` (the run's index in its planner).
 // Planner parameters are typed by parameter_kind(), a column by its widest value.
 // Views point into `doc`. No Python calls.
 std::vector< column > build_table( const document& doc, csv::table which );

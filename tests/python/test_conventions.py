@@ -244,7 +244,7 @@ def test_planner_parameters_are_typed(tmp):
     assert [type(parameters[k]) for k in ("range", "max_nearest_neighbors", "name")] == [float, int, str]
     planners = log.planners()
     assert {k: str(t) for k, t in planners.dtypes.items()} == {
-        "experiment": "object", "planner": "object", "flag": "Int64", "max_nearest_neighbors": "Int64", "name": "object", "range": "float64"}
+        "experimentid": "Int64", "experiment": "object", "planner": "object", "flag": "Int64", "max_nearest_neighbors": "Int64", "name": "object", "range": "float64"}
     text = small_log().to_string().replace("flag = 1", "flag = true")
     assert benchlog.parse(text).experiments[0].planners[0]["parameters"]["flag"] is True
     assert str(benchlog.parse(text).planners()["flag"].dtype) == "boolean"
@@ -276,12 +276,13 @@ def test_enum_columns_are_categoricals_with_the_logs_labels(tmp):
     assert log.experiments[0].properties["speed"] == "low"
 
 
-def test_runs_join_progress_on_experiment_planner_run():
+def test_runs_join_progress_on_their_keys():
     log = benchlog.parse(small_log().to_string())
     runs, progress = log.runs(), log.progress()
-    assert list(runs.columns[:3]) == ["experiment", "planner", "run"]
-    assert runs["run"].tolist() == [0, 1, 2, 0]
-    keys = ["experiment", "planner", "run"]
+    keys = ["experimentid", "experiment", "planner", "run"]
+    assert list(runs.columns[:4]) == keys and list(progress.columns[:4]) == keys
+    assert list(log.planners().columns[:3]) == keys[:3] and log.experiment_table().columns[0] == "id"
+    assert runs["run"].tolist() == [0, 1, 2, 0] and set(runs["experimentid"]) == {1}
     joined = progress.merge(runs, on=keys, how="left", validate="many_to_one", suffixes=("", "_run"))
     assert len(joined) == len(progress) == 4 and joined["time_run"].tolist() == [0.5, 0.5, 1.0, 0.25]
 
@@ -294,7 +295,7 @@ def test_every_progress_row_joins_one_run():
         except benchlog.InvalidLogError:
             continue
         runs, progress = log.runs(), log.progress()
-        keys = ["experiment", "planner", "run"]
+        keys = ["experimentid", "experiment", "planner", "run"]
         assert not runs.duplicated(keys).any(), path
         both = progress.merge(runs[keys], on=keys, how="left", validate="many_to_one", indicator=True)
         assert (both["_merge"] == "both").all(), path

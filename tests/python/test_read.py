@@ -59,9 +59,12 @@ def test_tables_equal_the_csv(path):
     for table, method in TABLES.items():
         frame = getattr(log, method)()
         header, rows = csv_table(path, table)
-        if table == "runs":   # the run index, which the CSV's runs table has not
-            assert frame.columns[2] == "run" and frame["run"].tolist() == run_indices(frame)
-            frame = frame.drop(columns="run")
+        keys = ["id"] if table == "experiments" else ["experimentid", "experiment", "planner"] + (["run"] if table in ("runs", "progress") else [])
+        assert list(frame.columns[:len(keys)]) == keys, table   # the keys of spec/csv.md, first
+        assert set(frame["id" if table == "experiments" else "experimentid"]) <= {1}
+        if table == "runs":
+            assert frame["run"].tolist() == run_indices(frame)
+        frame = frame.drop(columns=[k for k in keys if k not in header])   # keys a CSV writer without them lacks
         assert list(frame.columns) == header, table
         assert len(frame) == len(rows), table
         for k, name in enumerate(header):
@@ -83,7 +86,7 @@ def test_runs_equal_the_merged_database(path, tmp):
         rows = cursor.fetchall()
     log = benchlog.read(path)
     labels = enum_labels(log)
-    runs = log.runs().drop(columns="run")
+    runs = log.runs().drop(columns=["experimentid", "run"])
     assert list(runs.columns[2:]) == columns
     assert len(runs) == len(rows)
     assert runs["planner"].tolist() == [r[0] for r in rows]

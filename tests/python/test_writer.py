@@ -59,7 +59,7 @@ def test_round_trip(tmp):
     prm = frame[frame["planner"] == "py_PRM"].reset_index(drop=True)
     assert prm["time"][0] == 0.75 and bool(prm["solved"][0]) and prm["iterations"][0] is pd.NA
     progress = log.progress()
-    assert list(progress.columns) == ["experiment", "planner", "run", "time", "best_cost", "iterations"]
+    assert list(progress.columns) == ["experimentid", "experiment", "planner", "run", "time", "best_cost", "iterations"]
     assert progress["run"].tolist() == [0, 0, 1, 1, 2, 2]
     assert progress["best_cost"].tolist() == [3.0, 2.0] * 3
     table = log.experiment_table()
