@@ -98,7 +98,9 @@ class Log:
     nullable Int64, ENUM (status) a Categorical of the enum's descriptions in the log,
     BOOLEAN nullable boolean, text object (None when missing).
 
-    runs() and progress() share the keys experiment, planner, run: join them on these."""
+    Every table starts with the keys of spec/csv.md: experimentid (1, the log's
+    experiment; id in experiment_table()), experiment, planner and, in runs() and
+    progress(), run: join runs() and progress() on these four."""
 
     def __init__(self, core, report: Report):
         self._core = core
@@ -107,23 +109,23 @@ class Log:
         self.experiments: list[Experiment] = [Experiment(core.experiment())]
 
     def runs(self):
-        """One row per run: experiment, planner, run (the index of the run within its
-        planner, as progress()'s run), then a column per run property
-        (`solution length` -> `solution_length`), as `benchlog convert --to csv` (which has no run)."""
+        """One row per run: experimentid, experiment, planner, run (the index of the run
+        within its planner, as progress()'s run), then a column per run property
+        (`solution length` -> `solution_length`), as `benchlog convert --to csv`."""
         return _frame(self._core, "runs")
 
     def progress(self):
-        """One row per progress sample: experiment, planner, run (index of the run
-        within its planner), time, then the other progress properties."""
+        """One row per progress sample: experimentid, experiment, planner, run (index of
+        the run within its planner), time, then the other progress properties."""
         return _frame(self._core, "progress")
 
     def planners(self):
-        """One row per planner block: experiment, planner, then its parameters, each
+        """One row per planner block: experimentid, experiment, planner, then its parameters, each
         column typed by its values as Experiment.planners' parameters are."""
         return _frame(self._core, "planners")
 
     def experiment_table(self):
-        """One row per experiment: name, totaltime, timelimit, memorylimit, runcount,
+        """One row per experiment: id, name, totaltime, timelimit, memorylimit, runcount,
         version, hostname, cpuinfo, date, seed, setup, then the experiment properties."""
         return _frame(self._core, "experiments")
 
