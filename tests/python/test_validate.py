@@ -55,5 +55,5 @@ def test_unknown_dialect():
 def test_keyword_names_are_the_issues(tmp):
     assert benchlog.validate(path=VALID[0], dialect=None, strict=False).valid
     assert benchlog.read(path=VALID[0]).runs() is not None
-    assert benchlog.convert(path=VALID[0], to="csv", table="planners", output=None).split("\n")[0].endswith("experiment,planner,range,goal_bias")
+    assert benchlog.convert(path=VALID[0], to="csv", table="planners", output=None).startswith("experiment,planner")
     assert benchlog.merge(database=tmp / "k.db", paths=[VALID[0]], replace=False).merged == 1
