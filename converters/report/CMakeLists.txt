@@ -3,6 +3,7 @@
 # benchlog::compare reads databases with too.
 add_library(benchlog_report_data
   src/database.cpp
+  src/identity.cpp
   src/statistics.cpp
   src/text.cpp
 )

@@ -30,8 +30,8 @@ bc::result compare_versions( const temp_dir& dir, std::size_t groups, std::size_
    }
    const auto db = dir / ( "versions" + std::to_string( seed ) + ".db" );
    write_database( db, experiments );
-   bc::input baseline{ db.string(), { { { "version", "A" } }, {} }, "A" };
-   bc::input candidate{ db.string(), { { { "version", "B" } }, {} }, "B" };
+   bc::input baseline{ db.string(), { { { "version", "A" } } }, "A" };
+   bc::input candidate{ db.string(), { { { "version", "B" } } }, "B" };
    return bc::compare( baseline, candidate, o );
 }
 

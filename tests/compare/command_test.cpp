@@ -41,10 +41,12 @@ outcome compare( const temp_dir& dir, const std::string& arguments )
 fs::path versions( const temp_dir& dir, double factor, std::size_t runs = 60 )
 {
    std::mt19937_64 rng( 11 );
-   std::vector< synthetic_experiment > e{ { "maze", "OMPL 1.5.2", "geometric_RRTConnect", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ) },
-                                          { "maze", "OMPL 1.6.0", "geometric_RRTConnect", 5, lognormal_runs( rng, runs, 0.6, factor, 5 ) },
-                                          { "maze", "OMPL 1.5.2", "geometric_RRT", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ) },
-                                          { "maze", "OMPL 1.6.0", "geometric_RRT", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ) } };
+   // RRTConnect ran on a maze with one obstacle, RRT on one without: two experiments
+   // named "maze", kept apart as "maze (num_obstacles 1)" and "maze (num_obstacles 0)".
+   std::vector< synthetic_experiment > e{ { "maze", "OMPL 1.5.2", "geometric_RRTConnect", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ), 1 },
+                                          { "maze", "OMPL 1.6.0", "geometric_RRTConnect", 5, lognormal_runs( rng, runs, 0.6, factor, 5 ), 1 },
+                                          { "maze", "OMPL 1.5.2", "geometric_RRT", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ), 0 },
+                                          { "maze", "OMPL 1.6.0", "geometric_RRT", 5, lognormal_runs( rng, runs, 0.6, 1.0, 5 ), 0 } };
    const fs::path db = dir / ( "versions" + std::to_string( factor ) + ".db" );
    write_database( db, e );
    return db;
@@ -68,8 +70,9 @@ TEST( compare_command, a_slowdown_is_a_regression_with_planner_attribute_effect_
    const auto o = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0'" );
    EXPECT_EQ( o.code, 1 ) << o.out << o.err;
    EXPECT_NE( o.out.find( "REGRESSION" ), std::string::npos ) << o.out;
-   EXPECT_NE( o.out.find( "regression: maze / RRTConnect: time" ), std::string::npos ) << o.out;
-   EXPECT_NE( o.out.find( "HR " ), std::string::npos ) << o.out;
+   EXPECT_NE( o.out.find( "regression: maze (num_obstacles 1) / RRTConnect: time" ), std::string::npos ) << o.out;
+   const auto wide = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --wide" );
+   EXPECT_NE( wide.out.find( "HR " ), std::string::npos ) << wide.out;
    EXPECT_EQ( o.out.find( "\x1b[" ), std::string::npos );   // no colour into a file
    const auto md = compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0' --format markdown --runs-needed" );
    EXPECT_EQ( md.code, 1 );
@@ -118,7 +121,10 @@ TEST( compare_command, usage_and_input_errors )
    const auto bad = compare( dir, quote( dir / "bad.log" ) + " " + quote( db ) );
    EXPECT_EQ( bad.code, 3 );
    EXPECT_NE( bad.err.find( "bad.log:" ), std::string::npos ) << bad.err;
-   EXPECT_EQ( compare( dir, quote( db ) + " --baseline version=none --candidate 'version=OMPL 1.6.0'" ).code, 3 );
+   // A value no experiment has is a usage error that lists the values.
+   const auto value = compare( dir, quote( db ) + " --baseline version=none --candidate 'version=OMPL 1.6.0'" );
+   EXPECT_EQ( value.code, 2 );
+   EXPECT_NE( value.err.find( "no experiment has version=none (values of version: OMPL 1.5.2, OMPL 1.6.0)" ), std::string::npos ) << value.err;
    EXPECT_EQ( compare( dir, "--help" ).code, 0 );
 }
 
@@ -181,8 +187,9 @@ TEST( compare_command, report_gains_the_comparison_section_and_parameter_panels 
    EXPECT_EQ( run_shell( "/usr/bin/python3 " + quote( source_dir() / "tests" / "report" / "check_html.py" ) + ' ' + quote( html ) + " >/dev/null" ), 0 );
    // Two planners instead of two versions.
    ASSERT_EQ( run_shell( report + " --planners RRTConnect,RRT >/dev/null" ), 0 );
-   EXPECT_NE( slurp( html ).find( "maze / RRTConnect -&gt; RRT" ), std::string::npos );
+   // RRTConnect ran in two versions: each is compared with RRT's runs of that version.
+   EXPECT_NE( slurp( html ).find( "maze (version OMPL 1.6.0) / RRTConnect -&gt; RRT" ), std::string::npos );
    EXPECT_EQ( run_shell( report + " --facet no_such_column >/dev/null 2>&1" ), 1 );
    EXPECT_EQ( run_shell( report + " --baseline novalue >/dev/null 2>&1" ), 2 );
-   EXPECT_EQ( run_shell( report + " --baseline version=none --candidate 'version=OMPL 1.6.0' >/dev/null 2>&1" ), 1 );
+   EXPECT_EQ( run_shell( report + " --baseline version=none --candidate 'version=OMPL 1.6.0' >/dev/null 2>&1" ), 2 );
 }

@@ -279,9 +279,19 @@ TEST( compare_statistics, hodges_lehmann_selection_matches_all_differences )
    // against the sorted list, with ties and the normal-approximation interval.
    std::mt19937_64 rng( 7 );
    std::uniform_int_distribution< std::size_t > size( 1, 400 );
-   for( int i = 0; i < 200; ++i ) {
-      auto x = i % 2 ? with_ties( rng, size( rng ), 0 ) : continuous( rng, size( rng ), 0 );
-      auto y = i % 2 ? with_ties( rng, size( rng ), 0.3 ) : continuous( rng, size( rng ), 0.2 );
+   // Every third case has only a few distinct values (integer attributes: segments,
+   // states), where most differences are tied.
+   std::uniform_int_distribution< int > few( 0, 3 );
+   const auto integers = [ & ]( std::size_t n, int offset ) {
+      std::vector< double > v;
+      for( std::size_t k = 0; k < n; ++k ) {
+         v.push_back( few( rng ) + offset );
+      }
+      return v;
+   };
+   for( int i = 0; i < 300; ++i ) {
+      auto x = i % 3 == 2 ? integers( size( rng ), 0 ) : i % 3 ? with_ties( rng, size( rng ), 0 ) : continuous( rng, size( rng ), 0 );
+      auto y = i % 3 == 2 ? integers( size( rng ), i % 2 ) : i % 3 ? with_ties( rng, size( rng ), 0.3 ) : continuous( rng, size( rng ), 0.2 );
       std::vector< double > d;
       for( double b : y ) {
          for( double a : x ) {
@@ -297,7 +307,13 @@ TEST( compare_statistics, hodges_lehmann_selection_matches_all_differences )
       const auto hl = bc::hodges_lehmann( x, y, 0.95, bc::rank_method::asymptotic );
       const double median = d.size() % 2 ? d[ d.size() / 2 ] : ( d[ d.size() / 2 - 1 ] + d[ d.size() / 2 ] ) / 2;
       EXPECT_DOUBLE_EQ( hl.estimate, median );
-      EXPECT_LE( hl.ci.low, hl.estimate );
-      EXPECT_GE( hl.ci.high, hl.estimate );
+      // The interval's ends: the c-th and (mn + 1 - c)-th of the sorted differences.
+      std::vector< double > pooled( x );
+      pooled.insert( pooled.end(), y.begin(), y.end() );
+      std::sort( pooled.begin(), pooled.end() );
+      const double mn = static_cast< double >( d.size() );
+      const auto c = static_cast< std::size_t >( std::max( 1.0, std::floor( mn / 2 - bc::two_sided_z( 0.05 ) * bc::u_sigma_sorted( pooled, x.size(), y.size() ) ) ) );
+      EXPECT_EQ( hl.ci.low, d[ c - 1 ] ) << "case " << i;
+      EXPECT_EQ( hl.ci.high, d[ d.size() - c ] ) << "case " << i;
    }
 }

@@ -76,6 +76,7 @@ struct synthetic_experiment {
    std::string planner = "geometric_RRTConnect";
    double time_limit = 10;
    std::vector< synthetic_run > runs;
+   int obstacles = 0;   // the num_obstacles parameter: experiments that differ in it are kept apart
 };
 
 // Writes the tables ompl_benchmark_statistics writes (the columns compare reads).
@@ -109,7 +110,7 @@ inline void write_database( const std::filesystem::path& path, const std::vector
       sqlite3_bind_double( experiment, 2, e.time_limit );
       sqlite3_bind_int64( experiment, 3, static_cast< sqlite3_int64 >( e.runs.size() ) );
       sqlite3_bind_text( experiment, 4, e.version.c_str(), -1, SQLITE_TRANSIENT );
-      sqlite3_bind_int64( experiment, 5, static_cast< sqlite3_int64 >( i % 3 ) );
+      sqlite3_bind_int64( experiment, 5, static_cast< sqlite3_int64 >( e.obstacles ) );
       sqlite3_step( experiment );
       sqlite3_reset( experiment );
       const sqlite3_int64 id = sqlite3_last_insert_rowid( db );

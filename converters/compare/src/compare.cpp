@@ -15,6 +15,7 @@
 #include "benchlog/compare/ranks.hpp"
 #include "benchlog/report.hpp"
 #include "database.hpp"
+#include "identity.hpp"
 
 namespace benchlog::compare {
 
@@ -22,14 +23,21 @@ namespace {
 
 using report::detail::attribute_kind;
 using report::detail::database;
+using report::detail::experiment_set;
 
 constexpr double nan = std::numeric_limits< double >::quiet_NaN();
 constexpr double infinity = std::numeric_limits< double >::infinity();
 const double changes_needed[] = { 0.10, 0.25, 0.50 };
+// Runs of the two sides more than this apart get the wall-clock warning.
+constexpr double far_apart_seconds = 3600;
+// The A/A false-alarm rate measured by bench/compare_aa.sh (spec/compare.md).
+constexpr const char* aa_false_alarms = "AA_RATE";
 
 struct side_runs {
    const database* db = nullptr;
    std::vector< std::size_t > runs;   // run indices
+   std::set< std::size_t > experiments;
+   std::set< std::string > planners;   // labels
    std::set< std::string > settings;
 };
 
@@ -45,19 +53,48 @@ std::unique_ptr< database > open( const std::string& path )
    }
 }
 
+std::string listed( const std::set< std::string >& values, std::size_t most = 20 )
+{
+   std::string out;
+   std::size_t i = 0;
+   for( const auto& v : values ) {
+      if( i++ == most ) {
+         return out + ", ... (" + std::to_string( values.size() ) + " in all)";
+      }
+      out += ( out.empty() ? "" : ", " ) + ( v.empty() ? std::string( "''" ) : v );
+   }
+   return out.empty() ? std::string( "none" ) : out;
+}
+
 std::vector< bool > selected_experiments( const database& db, const selection& s, const options& o )
 {
    std::vector< int > columns;
    for( const auto& [ column, value ] : s.where ) {
       const auto it = std::find( db.experiment_columns.begin(), db.experiment_columns.end(), column );
       if( it == db.experiment_columns.end() ) {
-         std::string known;
-         for( const auto& c : db.experiment_columns ) {
-            known += ( known.empty() ? "" : ", " ) + c;
-         }
-         throw compare_error( compare_error::kind::usage, db.path + ": no experiments column '" + column + "' (columns: " + known + ")" );
+         throw compare_error( compare_error::kind::usage, db.path + ": no experiments column '" + column + "' (columns: " +
+                                                              listed( std::set< std::string >( db.experiment_columns.begin(), db.experiment_columns.end() ), 100 ) + ")" );
       }
-      columns.push_back( static_cast< int >( it - db.experiment_columns.begin() ) );
+      const auto c = static_cast< std::size_t >( it - db.experiment_columns.begin() );
+      std::set< std::string > values;
+      for( const auto& ex : db.experiments ) {
+         if( ex.cells[ c ] ) {
+            values.insert( *ex.cells[ c ] );
+         }
+      }
+      if( values.count( value ) == 0 ) {
+         throw compare_error( compare_error::kind::usage, db.path + ": no experiment has " + column + "=" + value + " (values of " + column + ": " + listed( values ) + ")" );
+      }
+      columns.push_back( static_cast< int >( c ) );
+   }
+   std::set< std::string > names;
+   for( const auto& ex : db.experiments ) {
+      names.insert( ex.name );
+   }
+   for( const auto& wanted : o.experiments ) {
+      if( names.count( wanted ) == 0 ) {
+         throw compare_error( compare_error::kind::usage, db.path + ": no experiment named '" + wanted + "' (experiments: " + listed( names ) + ")" );
+      }
    }
    std::vector< bool > keep( db.experiments.size(), false );
    for( std::size_t e = 0; e < db.experiments.size(); ++e ) {
@@ -72,22 +109,65 @@ std::vector< bool > selected_experiments( const database& db, const selection& s
    return keep;
 }
 
-std::map< group_key, side_runs > collect( const database& db, const selection& s, const options& o, const std::string& only_planner )
+// A planner given by the user: its label (RRT) or its stored name (geometric_RRT).
+std::string resolve_planner( const database& db, const std::string& wanted )
 {
-   const std::vector< bool > keep = selected_experiments( db, s, o );
+   std::set< std::string > labels;
+   for( const auto& p : db.planners ) {
+      labels.insert( p.label );
+   }
+   if( labels.count( wanted ) > 0 ) {
+      return wanted;
+   }
+   for( const char* prefix : { "geometric_", "control_" } ) {
+      const std::string pre( prefix );
+      if( wanted.compare( 0, pre.size(), pre ) == 0 && labels.count( wanted.substr( pre.size() ) ) > 0 ) {
+         return wanted.substr( pre.size() );
+      }
+   }
+   throw compare_error( compare_error::kind::usage, db.path + ": no planner '" + wanted + "' (planners: " + listed( labels, 100 ) + ")" );
+}
+
+// The planner's class: its label without the parameters of benchlog-produce's
+// "RRTConnect[range=0.05]".
+std::string planner_class( const std::string& label )
+{
+   const auto bracket = label.find( '[' );
+   if( bracket == std::string::npos || bracket == 0 || label.back() != ']' || label.find( '=', bracket ) == std::string::npos ) {
+      return label;   // MoveIt's "OMPL_right_arm[RRTkConfigDefault]" names a planner, not parameters
+   }
+   return label.substr( 0, bracket );
+}
+
+// Attributes a user acts on, judged by default: success, time to solve, and the
+// solution's length or cost. The others with --attribute all (or by name).
+bool judged_by_default( const std::string& column )
+{
+   const auto ends_with = [ & ]( const std::string& tail ) { return column.size() >= tail.size() && column.compare( column.size() - tail.size(), tail.size(), tail ) == 0; };
+   return column == "solved" || column == "success" || column == "time" || column == "total_time" || column == "solution_length" || column == "simplified_solution_length" || column == "best_cost" ||
+          column == "cost" || ends_with( "_cost" );
+}
+
+// Measured in seconds of wall-clock: depends on the machine and what else runs on it.
+bool wall_clock( const std::string& column )
+{
+   return column == "time" || column == "total_time" || ( column.size() > 5 && column.compare( column.size() - 5, 5, "_time" ) == 0 );
+}
+
+std::map< group_key, side_runs > collect( const database& db, const std::vector< bool >& keep, const std::vector< std::string >& labels, const std::string& only_planner )
+{
    std::map< group_key, side_runs > out;
    for( std::size_t r = 0; r < db.run_ids.size(); ++r ) {
       const std::size_t e = db.run_experiment[ r ];
       const auto& planner = db.planners[ db.run_planner[ r ] ];
-      if( !keep[ e ] ) {
+      if( !keep[ e ] || ( !only_planner.empty() && planner.label != only_planner ) ) {
          continue;
       }
-      if( !only_planner.empty() ? planner.label != only_planner : ( !s.planners.empty() && std::find( s.planners.begin(), s.planners.end(), planner.label ) == s.planners.end() ) ) {
-         continue;
-      }
-      auto& side = out[ { db.experiments[ e ].name, only_planner.empty() ? planner.label : std::string() } ];
+      auto& side = out[ { labels[ e ], only_planner.empty() ? planner.label : std::string() } ];
       side.db = &db;
       side.runs.push_back( r );
+      side.experiments.insert( e );
+      side.planners.insert( planner.label );
       side.settings.insert( planner.settings.begin(), planner.settings.end() );
    }
    return out;
@@ -394,6 +474,141 @@ bool beyond_threshold( const attribute_comparison& a, const threshold& t, int ba
    return magnitude >= t.value;
 }
 
+// One matched experiment and planner: a row per wanted attribute both sides have.
+template< typename Wanted >
+void compare_group( group_comparison& g, const side_runs& b, const side_runs& c, const options& o, Wanted wanted )
+{
+   g.baseline_runs = b.runs.size();
+   g.candidate_runs = c.runs.size();
+   if( const std::string diff = settings_difference( b, c ); !diff.empty() ) {
+      g.notes.push_back( "planner settings differ: " + diff );
+   }
+   const database& dbb = *b.db;
+   const database& dbc = *c.db;
+   const auto values = []( const side_runs& s, std::size_t attribute ) {
+      std::vector< double > v;
+      v.reserve( s.runs.size() );
+      for( std::size_t run : s.runs ) {
+         if( const double x = value_of( s, attribute, run ); !std::isnan( x ) ) {
+            v.push_back( x );
+         }
+      }
+      return v;
+   };
+   // Success.
+   if( dbb.solved_attribute && dbc.solved_attribute && wanted( "solved" ) ) {
+      g.attributes.push_back( compare_rate( "solved", values( b, *dbb.solved_attribute ), values( c, *dbc.solved_attribute ), o ) );
+   }
+   // Time to solve, each run censored at its own experiment's time limit.
+   if( dbb.time_attribute && dbc.time_attribute && wanted( "time" ) ) {
+      const auto tb = timed_runs( b );
+      const auto tc = timed_runs( c );
+      std::set< double > limits;
+      for( const auto* side : { &tb, &tc } ) {
+         for( const auto& t : *side ) {
+            g.time_limit = std::max( g.time_limit, t.limit );
+            limits.insert( t.limit );
+         }
+      }
+      g.attributes.push_back( compare_time( tb, tc, g.time_limit, o ) );
+      if( limits.size() > 1 ) {
+         g.attributes.back().notes.push_back( "time limits differ (" + std::to_string( limits.size() ) + " values up to " + std::to_string( g.time_limit ) +
+                                              " s): each run is censored at its own experiment's limit" );
+      }
+      g.baseline_times = observations( tb );
+      g.candidate_times = observations( tc );
+   }
+   // Every other attribute both sides have.
+   for( std::size_t ab = 0; ab < dbb.attributes.size(); ++ab ) {
+      const auto& attribute = dbb.attributes[ ab ];
+      if( ( dbb.solved_attribute && ab == *dbb.solved_attribute ) || ( dbb.time_attribute && ab == *dbb.time_attribute ) || !wanted( attribute.column ) ) {
+         continue;
+      }
+      const auto ac = attribute_index( dbc, attribute.column );
+      if( !ac ) {
+         continue;
+      }
+      const auto kind = attribute.kind == attribute_kind::empty ? dbc.attributes[ *ac ].kind : attribute.kind;
+      if( kind != attribute_kind::numeric && kind != attribute_kind::boolean ) {
+         continue;
+      }
+      const std::vector< double > vb = values( b, ab );
+      const std::vector< double > vc = values( c, *ac );
+      if( vb.empty() && vc.empty() ) {
+         continue;
+      }
+      auto row = kind == attribute_kind::boolean ? compare_rate( attribute.column, vb, vc, o ) : compare_numeric( attribute.column, vb, vc, o );
+      if( vb.size() < b.runs.size() || vc.size() < c.runs.size() ) {
+         row.notes.push_back( "measured on " + std::to_string( vb.size() ) + " of " + std::to_string( b.runs.size() ) + " baseline and " + std::to_string( vc.size() ) + " of " +
+                              std::to_string( c.runs.size() ) + " candidate runs (the runs that have a value)" );
+      }
+      g.attributes.push_back( std::move( row ) );
+   }
+}
+
+// Every attribute a user may name: solved, time and the run columns of either side.
+std::set< std::string > attribute_names( const database& b, const database& c )
+{
+   std::set< std::string > out{ "all" };
+   for( const database* db : { &b, &c } ) {
+      if( db->solved_attribute ) {
+         out.insert( "solved" );
+      }
+      if( db->time_attribute ) {
+         out.insert( "time" );
+      }
+      for( const auto& a : db->attributes ) {
+         out.insert( a.column );
+      }
+   }
+   return out;
+}
+
+std::string normalised_attribute( std::string name )
+{
+   std::replace( name.begin(), name.end(), ' ', '_' );
+   return name;
+}
+
+std::string duration( double seconds )
+{
+   const double h = seconds / 3600;
+   return h >= 48 ? std::to_string( static_cast< long >( h / 24 ) ) + " days" : h >= 1 ? std::to_string( static_cast< long >( h ) ) + " h" : std::to_string( static_cast< long >( seconds / 60 ) ) + " min";
+}
+
+// Wall-clock attributes measured on other hosts, or far apart in time on one host,
+// differ for reasons other than the planner: say so.
+void wall_clock_warnings( result& r, const database& db_b, const std::set< std::size_t >& eb, const database& db_c, const std::set< std::size_t >& ec )
+{
+   std::set< std::string > clocks;
+   for( const auto& g : r.groups ) {
+      for( const auto& a : g.attributes ) {
+         if( wall_clock( a.attribute ) ) {
+            clocks.insert( a.attribute );
+         }
+      }
+   }
+   if( clocks.empty() || ( &db_b == &db_c && eb == ec ) ) {
+      return;
+   }
+   const auto ob = report::detail::origin_of( db_b, std::vector< std::size_t >( eb.begin(), eb.end() ) );
+   const auto oc = report::detail::origin_of( db_c, std::vector< std::size_t >( ec.begin(), ec.end() ) );
+   std::string names;
+   for( const auto& c : clocks ) {
+      names += ( names.empty() ? "" : ", " ) + c;
+   }
+   const std::string rate = "; in A/A tests on one host (the same benchlog-produce command twice, spec/compare.md) " + std::string( aa_false_alarms ) + " of wall-clock verdicts were false alarms";
+   if( !ob.hosts.empty() && !oc.hosts.empty() && ob.hosts != oc.hosts ) {
+      r.warnings.push_back( "wall-clock attributes (" + names + ") compared across different hosts (" + listed( ob.hosts, 3 ) + " against " + listed( oc.hosts, 3 ) + "): a change may be the machine's" );
+   }
+   else if( !std::isnan( ob.first_date ) && !std::isnan( oc.first_date ) ) {
+      const double apart = std::max( { 0.0, oc.first_date - ob.last_date, ob.first_date - oc.last_date } );
+      if( apart > far_apart_seconds ) {
+         r.warnings.push_back( "wall-clock attributes (" + names + ") compared across runs " + duration( apart ) + " apart" + rate );
+      }
+   }
+}
+
 }  // namespace
 
 result compare( const input& baseline, const input& candidate, const options& o )
@@ -412,108 +627,146 @@ result compare( const input& baseline, const input& candidate, const options& o 
       db_c_owned = open( candidate.database );
       db_c = db_c_owned.get();
    }
+   // Every name the user gave must exist: a typo is a usage error, never an empty pass.
+   const std::set< std::string > known_attributes = attribute_names( *db_b, *db_c );
+   std::vector< std::string > attributes;
+   for( const auto& a : o.attributes ) {
+      const std::string name = normalised_attribute( a );
+      if( known_attributes.count( name ) == 0 ) {
+         throw compare_error( compare_error::kind::usage, "no attribute '" + a + "' (attributes: " + listed( known_attributes, 200 ) + ")" );
+      }
+      attributes.push_back( name );
+   }
+   const bool all = std::find( attributes.begin(), attributes.end(), "all" ) != attributes.end();
+   const auto wanted = [ & ]( const std::string& column ) {
+      return all || ( attributes.empty() ? judged_by_default( column ) : std::find( attributes.begin(), attributes.end(), column ) != attributes.end() );
+   };
    const bool pairing = !o.planner_pair.first.empty();
-   auto sb = collect( *db_b, baseline.select, o, pairing ? o.planner_pair.first : std::string() );
-   auto sc = collect( *db_c, candidate.select, o, pairing ? o.planner_pair.second : std::string() );
+   const std::string planner_b = pairing ? resolve_planner( *db_b, o.planner_pair.first ) : std::string();
+   const std::string planner_c = pairing ? resolve_planner( *db_c, o.planner_pair.second ) : std::string();
+   std::vector< bool > keep_b = selected_experiments( *db_b, baseline.select, o );
+   std::vector< bool > keep_c = selected_experiments( *db_c, candidate.select, o );
+   if( pairing ) {
+      // Only the experiments that ran the side's planner tell its problems apart.
+      const auto ran = []( const database& db, std::vector< bool >& keep, const std::string& planner ) {
+         std::vector< bool > has( keep.size(), false );
+         for( std::size_t run = 0; run < db.run_ids.size(); ++run ) {
+            has[ db.run_experiment[ run ] ] = has[ db.run_experiment[ run ] ] || db.planners[ db.run_planner[ run ] ].label == planner;
+         }
+         for( std::size_t e = 0; e < keep.size(); ++e ) {
+            keep[ e ] = keep[ e ] && has[ e ];
+         }
+      };
+      ran( *db_b, keep_b, planner_b );
+      ran( *db_c, keep_c, planner_c );
+   }
+   // Experiments that share a name but not their identity are kept apart (labelled),
+   // unless pooled; the columns the sides are selected on are not part of the label.
+   std::set< std::string > excluded;
+   for( const auto* s : { &baseline.select, &candidate.select } ) {
+      for( const auto& [ column, value ] : s->where ) {
+         excluded.insert( column );
+      }
+   }
+   const auto labels = report::detail::experiment_labels( { { db_b.get(), keep_b }, { db_c, keep_c } }, excluded, o.pool );
+   auto sb = collect( *db_b, keep_b, labels[ 0 ], planner_b );
+   auto sc = collect( *db_c, keep_c, labels[ 1 ], planner_c );
    if( sb.empty() ) {
       throw compare_error( compare_error::kind::invalid, "no runs in the baseline selection" );
    }
    if( sc.empty() ) {
       throw compare_error( compare_error::kind::invalid, "no runs in the candidate selection" );
    }
-   const auto wanted = [ & ]( const std::string& column ) { return o.attributes.empty() || std::find( o.attributes.begin(), o.attributes.end(), column ) != o.attributes.end(); };
+   // Planners that differ only in parameters (RRTConnect, RRTConnect[range=0.05]) are
+   // paired when each side has exactly one planner of that class in the experiment.
+   std::vector< std::pair< group_key, group_key > > pairs;
+   std::set< group_key > paired_b;
+   std::set< group_key > paired_c;
    for( const auto& [ key, b ] : sb ) {
-      const auto it = sc.find( key );
-      const std::string shown = key.first + ( key.second.empty() ? "" : " / " + key.second );
-      if( it == sc.end() ) {
-         r.unmatched.push_back( shown + ": only in the " + r.baseline_label );
-         continue;
+      if( sc.count( key ) > 0 ) {
+         pairs.push_back( { key, key } );
+         paired_b.insert( key );
+         paired_c.insert( key );
       }
-      const side_runs& c = it->second;
+   }
+   if( !pairing ) {
+      const auto of_class = []( const std::map< group_key, side_runs >& side, const std::string& experiment, const std::string& cls ) {
+         std::vector< group_key > out;
+         for( const auto& [ key, runs ] : side ) {
+            if( key.first == experiment && planner_class( key.second ) == cls ) {
+               out.push_back( key );
+            }
+         }
+         return out;
+      };
+      for( const auto& [ key, b ] : sb ) {
+         if( paired_b.count( key ) > 0 ) {
+            continue;
+         }
+         const auto mine = of_class( sb, key.first, planner_class( key.second ) );
+         const auto theirs = of_class( sc, key.first, planner_class( key.second ) );
+         if( mine.size() == 1 && theirs.size() == 1 && paired_c.count( theirs.front() ) == 0 ) {
+            pairs.push_back( { key, theirs.front() } );
+            paired_b.insert( key );
+            paired_c.insert( theirs.front() );
+         }
+      }
+   }
+   std::sort( pairs.begin(), pairs.end() );
+   std::set< std::size_t > experiments_b;
+   std::set< std::size_t > experiments_c;
+   for( const auto& [ kb, kc ] : pairs ) {
+      const side_runs& b = sb.at( kb );
+      const side_runs& c = sc.at( kc );
       group_comparison g;
-      g.experiment = key.first;
-      g.baseline_planner = pairing ? o.planner_pair.first : key.second;
-      g.candidate_planner = pairing ? o.planner_pair.second : key.second;
-      g.baseline_runs = b.runs.size();
-      g.candidate_runs = c.runs.size();
-      if( const std::string diff = settings_difference( b, c ); !diff.empty() ) {
-         g.notes.push_back( "planner settings differ: " + diff );
+      g.experiment = kb.first;
+      g.baseline_planner = pairing ? planner_b : kb.second;
+      g.candidate_planner = pairing ? planner_c : kc.second;
+      if( kb.second != kc.second ) {
+         g.notes.push_back( kb.second + " vs " + kc.second + ": paired by class" );
       }
-      // Success.
-      const database& dbb = *b.db;
-      const database& dbc = *c.db;
-      if( dbb.solved_attribute && dbc.solved_attribute && wanted( "solved" ) ) {
-         std::vector< double > vb;
-         std::vector< double > vc;
-         for( std::size_t run : b.runs ) {
-            if( const double v = value_of( b, *dbb.solved_attribute, run ); !std::isnan( v ) ) {
-               vb.push_back( v );
+      if( o.pool ) {
+         for( const side_runs* side : { &b, &c } ) {
+            const auto fields = report::detail::differing_fields( *side->db, std::vector< std::size_t >( side->experiments.begin(), side->experiments.end() ), excluded );
+            if( !fields.empty() ) {
+               std::string list;
+               for( const auto& f : fields ) {
+                  list += ( list.empty() ? "" : ", " ) + f;
+               }
+               g.notes.push_back( "pooled (--pool): " + std::to_string( side->experiments.size() ) + " experiments of the " + ( side == &b ? r.baseline_label : r.candidate_label ) +
+                                  " that differ in " + list );
             }
          }
-         for( std::size_t run : c.runs ) {
-            if( const double v = value_of( c, *dbc.solved_attribute, run ); !std::isnan( v ) ) {
-               vc.push_back( v );
-            }
-         }
-         g.attributes.push_back( compare_rate( "solved", vb, vc, o ) );
       }
-      // Time to solve, censored.
-      if( dbb.time_attribute && dbc.time_attribute && wanted( "time" ) ) {
-         const auto tb = timed_runs( b );
-         const auto tc = timed_runs( c );
-         for( const auto& t : tb ) {
-            g.time_limit = std::max( g.time_limit, t.limit );
-         }
-         for( const auto& t : tc ) {
-            g.time_limit = std::max( g.time_limit, t.limit );
-         }
-         g.attributes.push_back( compare_time( tb, tc, g.time_limit, o ) );
-         g.baseline_times = observations( tb );
-         g.candidate_times = observations( tc );
-      }
-      // Every other attribute both sides have.
-      for( std::size_t ab = 0; ab < dbb.attributes.size(); ++ab ) {
-         const auto& attribute = dbb.attributes[ ab ];
-         if( ( dbb.solved_attribute && ab == *dbb.solved_attribute ) || ( dbb.time_attribute && ab == *dbb.time_attribute ) || !wanted( attribute.column ) ) {
-            continue;
-         }
-         const auto ac = attribute_index( dbc, attribute.column );
-         if( !ac ) {
-            continue;
-         }
-         const auto kind = attribute.kind == attribute_kind::empty ? dbc.attributes[ *ac ].kind : attribute.kind;
-         if( kind != attribute_kind::numeric && kind != attribute_kind::boolean ) {
-            continue;
-         }
-         std::vector< double > vb;
-         std::vector< double > vc;
-         for( std::size_t run : b.runs ) {
-            if( const double v = value_of( b, ab, run ); !std::isnan( v ) ) {
-               vb.push_back( v );
-            }
-         }
-         for( std::size_t run : c.runs ) {
-            if( const double v = value_of( c, *ac, run ); !std::isnan( v ) ) {
-               vc.push_back( v );
-            }
-         }
-         if( vb.empty() && vc.empty() ) {
-            continue;
-         }
-         auto row = kind == attribute_kind::boolean ? compare_rate( attribute.column, vb, vc, o ) : compare_numeric( attribute.column, vb, vc, o );
-         if( vb.size() < b.runs.size() || vc.size() < c.runs.size() ) {
-            row.notes.push_back( "measured on " + std::to_string( vb.size() ) + " of " + std::to_string( b.runs.size() ) + " baseline and " + std::to_string( vc.size() ) + " of " +
-                                 std::to_string( c.runs.size() ) + " candidate runs (the runs that have a value)" );
-         }
-         g.attributes.push_back( std::move( row ) );
-      }
+      experiments_b.insert( b.experiments.begin(), b.experiments.end() );
+      experiments_c.insert( c.experiments.begin(), c.experiments.end() );
+      compare_group( g, b, c, o, wanted );
       r.groups.push_back( std::move( g ) );
    }
+   for( const auto& [ key, b ] : sb ) {
+      if( paired_b.count( key ) == 0 ) {
+         r.unmatched.push_back( key.first + ( key.second.empty() ? "" : " / " + key.second ) + ": only in the " + r.baseline_label );
+      }
+   }
    for( const auto& [ key, c ] : sc ) {
-      if( sb.count( key ) == 0 ) {
+      if( paired_c.count( key ) == 0 ) {
          r.unmatched.push_back( key.first + ( key.second.empty() ? "" : " / " + key.second ) + ": only in the " + r.candidate_label );
       }
    }
+   if( attributes.empty() ) {
+      std::set< std::string > others;
+      for( const database* db : std::initializer_list< const database* >{ db_b.get(), db_c } ) {
+         for( const auto& a : db->attributes ) {
+            if( !judged_by_default( a.column ) && ( a.kind == attribute_kind::numeric || a.kind == attribute_kind::boolean ) ) {
+               others.insert( a.column );
+            }
+         }
+      }
+      if( !others.empty() ) {
+         r.notes.push_back( std::to_string( others.size() ) + " other attributes not compared (--attribute all, or --attribute NAME)" );
+      }
+   }
+   wall_clock_warnings( r, *db_b, experiments_b, *db_c, experiments_c );
 
    // Directions, the family, the correction, the verdicts.
    std::vector< double > family;
@@ -554,6 +807,18 @@ result compare( const input& baseline, const input& candidate, const options& o 
       }
       r.regressions += a.outcome == verdict::regression ? 1 : 0;
       r.improvements += a.outcome == verdict::improvement ? 1 : 0;
+   }
+   // A gate that tested nothing must not pass: say why.
+   if( r.groups.empty() ) {
+      r.nothing_compared = "no experiment and planner in common between the " + r.baseline_label + " and the " + r.candidate_label + " (see 'not compared'; --planners A,B pairs two planners)";
+   }
+   else if( r.tests == 0 ) {
+      std::size_t rows = 0;
+      for( const auto& g : r.groups ) {
+         rows += g.attributes.size();
+      }
+      r.nothing_compared = rows == 0 ? std::string( "none of the attributes asked for is in both sides' runs" )
+                                     : "none of the " + std::to_string( rows ) + " rows could give a verdict (fewer than --min-runs " + std::to_string( o.min_runs ) + " runs a side, constant, or no direction)";
    }
    return r;
 }

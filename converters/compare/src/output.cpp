@@ -116,6 +116,77 @@ std::string verdict_cell( const attribute_comparison& a, double power )
    return v;
 }
 
+std::string compact_value( const attribute_comparison& a, bool candidate )
+{
+   const double v = candidate ? a.candidate : a.baseline;
+   switch( a.kind ) {
+      case test_kind::rate:
+         return percent( v );
+      case test_kind::time:
+         return std::isnan( v ) ? std::string( "not reached" ) : number( v ) + " s";
+      case test_kind::numeric:
+         break;
+   }
+   return number( v );
+}
+
+std::string compact_change( const attribute_comparison& a )
+{
+   if( a.kind == test_kind::rate ) {
+      return points( a.change );
+   }
+   if( std::isinf( a.change ) ) {
+      return a.change > 0 ? "beyond limit" : "from beyond";
+   }
+   return percent( a.change, true );
+}
+
+std::string compact_verdict( const attribute_comparison& a )
+{
+   std::string v = verdict_name( a.outcome );
+   if( a.outcome == verdict::regression || a.outcome == verdict::improvement ) {
+      for( char& c : v ) {
+         c = static_cast< char >( c - 'a' + 'A' );
+      }
+   }
+   return v;
+}
+
+// Words of `text` in lines of at most `width` columns, the first after `first`,
+// the others after `rest` (a word longer than a line is cut).
+std::string wrapped( const std::string& text, const std::string& first, const std::string& rest, std::size_t width = 100 )
+{
+   std::string out;
+   std::string line = first;
+   bool empty = true;
+   std::size_t start = 0;
+   while( start < text.size() ) {
+      std::size_t end = text.find( ' ', start );
+      if( end == std::string::npos ) {
+         end = text.size();
+      }
+      std::string word = text.substr( start, end - start );
+      start = end + 1;
+      if( word.empty() ) {
+         continue;
+      }
+      if( !empty && line.size() + 1 + word.size() > width ) {
+         out += line + '\n';
+         line = rest;
+         empty = true;
+      }
+      while( empty && line.size() + word.size() > width && width > line.size() + 1 ) {
+         const std::size_t room = width - line.size();
+         out += line + word.substr( 0, room ) + '\n';
+         word.erase( 0, room );
+         line = rest;
+      }
+      line += ( empty ? "" : " " ) + word;
+      empty = false;
+   }
+   return out + line + '\n';
+}
+
 }  // namespace
 
 std::string group_title( const group_comparison& g )
@@ -190,62 +261,108 @@ std::string needed_line( const attribute_comparison& a )
 
 }  // namespace
 
-void write_text( const result& r, std::ostream& out, bool colour, bool show_runs_needed )
+void write_text( const result& r, std::ostream& out, bool colour, bool show_runs_needed, bool wide )
 {
    const char* red = colour ? "\x1b[1;31m" : "";
    const char* green = colour ? "\x1b[32m" : "";
    const char* yellow = colour ? "\x1b[33m" : "";
    const char* bold = colour ? "\x1b[1m" : "";
    const char* reset = colour ? "\x1b[0m" : "";
-   out << bold << r.baseline_label << " -> " << r.candidate_label << reset << '\n';
+   // 100 columns unless --wide: the compact table, every other line wrapped.
+   const std::size_t width = wide ? std::string::npos : 100;
+   const auto print = [ & ]( const std::string& text, const std::string& first, const std::string& rest ) { out << ( wide ? first + text + '\n' : wrapped( text, first, rest, width ) ); };
+   const auto bolded = [ & ]( const std::string& text, const std::string& first ) {
+      const std::string lines = wide ? first + text + '\n' : wrapped( text, first, first + "  ", width );
+      out << bold << lines.substr( 0, lines.size() - 1 ) << reset << '\n';
+   };
+   bolded( r.baseline_label + " -> " + r.candidate_label, "" );
+   for( const auto& w : r.warnings ) {
+      print( "warning: " + w, "", "  " );
+   }
+   for( const auto& n : r.notes ) {
+      print( "note: " + n, "", "  " );
+   }
+   static const std::vector< std::string > compact_header = { "attribute", "baseline", "candidate", "change", "verdict" };
+   const auto& header = wide ? headers : compact_header;
    for( const auto& g : r.groups ) {
-      out << '\n' << bold << group_title( g ) << reset << " (" << g.baseline_runs << " vs " << g.candidate_runs << " runs)\n";
+      out << '\n';
+      bolded( group_title( g ) + " (" + std::to_string( g.baseline_runs ) + " vs " + std::to_string( g.candidate_runs ) + " runs)", "" );
       for( const auto& n : g.notes ) {
-         out << "  note: " << n << '\n';
+         print( "note: " + n, "  ", "    " );
       }
-      const auto rows = table_cells( g, r.used.power );
-      std::vector< std::size_t > width( headers.size() );
-      for( std::size_t c = 0; c < headers.size(); ++c ) {
-         width[ c ] = headers[ c ].size();
+      std::vector< std::vector< std::string > > rows;
+      if( wide ) {
+         rows = table_cells( g, r.used.power );
+      }
+      else {
+         for( const auto& a : g.attributes ) {
+            rows.push_back( { a.attribute, compact_value( a, false ), compact_value( a, true ), compact_change( a ), compact_verdict( a ) } );
+         }
+      }
+      std::vector< std::size_t > w( header.size() );
+      for( std::size_t c = 0; c < header.size(); ++c ) {
+         w[ c ] = header[ c ].size();
          for( const auto& row : rows ) {
-            width[ c ] = std::max( width[ c ], row[ c ].size() );
+            w[ c ] = std::max( w[ c ], row[ c ].size() );
+         }
+      }
+      if( !wide ) {
+         // Long attribute names are cut to keep the table within the width.
+         std::size_t total = 2;
+         for( std::size_t c = 0; c < w.size(); ++c ) {
+            total += w[ c ] + ( c + 1 < w.size() ? 2 : 0 );
+         }
+         if( total > width && w[ 0 ] > 12 ) {
+            w[ 0 ] = std::max< std::size_t >( 12, w[ 0 ] - ( total - width ) );
+            for( auto& row : rows ) {
+               if( row[ 0 ].size() > w[ 0 ] ) {
+                  row[ 0 ] = row[ 0 ].substr( 0, w[ 0 ] - 3 ) + "...";
+               }
+            }
          }
       }
       const auto line = [ & ]( const std::vector< std::string >& cells, const char* on ) {
          out << "  ";
          for( std::size_t c = 0; c < cells.size(); ++c ) {
-            const bool last = c + 1 == cells.size();
-            if( last ) {
+            if( c + 1 == cells.size() ) {
                out << on << cells[ c ] << ( *on ? reset : "" );
             }
             else {
-               out << cells[ c ] << std::string( width[ c ] - cells[ c ].size() + 2, ' ' );
+               out << cells[ c ] << std::string( w[ c ] - std::min( w[ c ], cells[ c ].size() ) + 2, ' ' );
             }
          }
          out << '\n';
       };
-      line( headers, "" );
+      line( header, "" );
       for( std::size_t i = 0; i < rows.size(); ++i ) {
          const auto v = g.attributes[ i ].outcome;
          line( rows[ i ], v == verdict::regression ? red : v == verdict::improvement ? green : v == verdict::not_enough_runs ? yellow : "" );
       }
       for( const auto& a : g.attributes ) {
          for( const auto& n : a.notes ) {
-            out << "  note: " << a.attribute << ": " << n << '\n';
+            print( "note: " + a.attribute + ": " + n, "  ", "    " );
          }
       }
       if( show_runs_needed ) {
          for( const auto& a : g.attributes ) {
-            out << "  runs a side for " << number( 100 * r.used.power, 2 ) << "% power, " << a.attribute << ( a.kind == test_kind::rate ? " rate down by " : " worse by " ) << needed_line( a ) << '\n';
+            print( "runs a side for " + number( 100 * r.used.power, 2 ) + "% power, " + a.attribute + ( a.kind == test_kind::rate ? " rate down by " : " worse by " ) + needed_line( a ), "  ", "    " );
          }
       }
    }
-   for( const auto& u : r.unmatched ) {
-      out << "\nnot compared: " << u;
+   if( !r.unmatched.empty() ) {
+      out << '\n';
    }
-   out << ( r.unmatched.empty() ? "" : "\n" ) << '\n' << ( r.regression() ? red : bold ) << summary_text( r ) << reset << '\n';
+   for( const auto& u : r.unmatched ) {
+      print( "not compared: " + u, "", "  " );
+   }
+   out << '\n';
+   const std::string summary = wide ? summary_text( r ) + '\n' : wrapped( summary_text( r ), "", "  ", width );
+   out << ( r.regression() ? red : bold ) << summary.substr( 0, summary.size() - 1 ) << reset << '\n';
    for( const auto& f : finding_lines( r ) ) {
-      out << "  " << f << '\n';
+      print( f, "  ", "    " );
+   }
+   if( !r.nothing_compared.empty() ) {
+      print( "nothing tested: " + r.nothing_compared, "", "  " );
    }
 }
 
@@ -265,6 +382,15 @@ void write_markdown( const result& r, std::ostream& out, bool show_runs_needed )
    };
    out << "### benchlog compare: " << cell( r.baseline_label ) << " → " << cell( r.candidate_label ) << "\n\n";
    out << "**" << summary_text( r ) << "**\n\n";
+   if( !r.nothing_compared.empty() ) {
+      out << "**Nothing tested: " << cell( r.nothing_compared ) << "**\n\n";
+   }
+   for( const auto& w : r.warnings ) {
+      out << "> **Warning:** " << cell( w ) << "\n\n";
+   }
+   for( const auto& n : r.notes ) {
+      out << "*" << cell( n ) << "*\n\n";
+   }
    for( const auto& f : finding_lines( r ) ) {
       out << "- " << cell( f ) << '\n';
    }
@@ -370,9 +496,12 @@ void write_json( const result& r, std::ostream& out )
                       { "tests", r.tests },
                       { "regressions", r.regressions },
                       { "improvements", r.improvements },
-                      { "verdict", r.regression() ? "regression" : "no regression" },
+                      { "verdict", r.regression() ? "regression" : r.nothing_compared.empty() ? "no regression" : "nothing tested" },
                       { "groups", groups },
-                      { "unmatched", r.unmatched } };
+                      { "unmatched", r.unmatched },
+                      { "warnings", r.warnings },
+                      { "notes", r.notes },
+                      { "nothing_compared", r.nothing_compared.empty() ? json( nullptr ) : json( r.nothing_compared ) } };
    out << doc.dump( 2 ) << '\n';
 }
 

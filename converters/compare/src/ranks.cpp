@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <random>
 
 #include "benchlog/compare/distributions.hpp"
 
@@ -81,29 +83,6 @@ double u_sigma( const std::vector< double >& x, const std::vector< double >& y )
    all.insert( all.end(), y.begin(), y.end() );
    std::sort( all.begin(), all.end() );
    return u_sigma_sorted( all, x.size(), y.size() );
-}
-
-// For each y_j, the first x_i with y_j - x_i <= d (x sorted ascending: the x_i with
-// y_j - x_i > d are a prefix, and it grows with j). The differences are compared as
-// computed, so counting and listing agree exactly, also with ties.
-template< typename F >
-void for_each_boundary( const std::vector< double >& x, const std::vector< double >& y, double d, F f )
-{
-   std::size_t i = 0;
-   for( std::size_t j = 0; j < y.size(); ++j ) {
-      while( i < x.size() && y[ j ] - x[ i ] > d ) {
-         ++i;
-      }
-      f( j, i );
-   }
-}
-
-// #(y_j - x_i <= d) for sorted samples.
-double count_at_most( const std::vector< double >& x, const std::vector< double >& y, double d )
-{
-   double count = 0;
-   for_each_boundary( x, y, d, [ & ]( std::size_t, std::size_t i ) { count += static_cast< double >( x.size() - i ); } );
-   return count;
 }
 
 }  // namespace
@@ -186,52 +165,84 @@ mann_whitney_result mann_whitney( const std::vector< double >& x, const std::vec
 
 double kth_difference( const std::vector< double >& x, const std::vector< double >& y, double k )
 {
-   // Bisection on the value until few differences remain between the bounds, then
-   // list those and select: never stores the m n differences.
-   double lo = y.front() - x.back();   // count_at_most(lo) >= 1
-   double hi = y.back() - x.front();   // count = m n
+   // Selection in the implicit m x n matrix of the differences d(i, j) = y_j - x_i
+   // (Monahan 1984; Johnson & Mizoguchi 1978): each row j is decreasing in i, so the
+   // differences strictly between two values are one interval [lo_j, hi_j) of each
+   // row. A random active difference is the pivot; two-pointer counts of the active
+   // ones below and equal to it keep one side, or return it when the k-th is one of
+   // the equal ones (ties never need listing). Expected O(log(m n)) rounds of
+   // O(m + n); memory O(m + n). The differences are compared as computed, and the
+   // rounding of y_j - x_i is monotone in both, so the rows stay sorted.
+   const std::size_t m = x.size();
+   const std::size_t n = y.size();
+   const double total = static_cast< double >( m ) * static_cast< double >( n );
    if( k <= 1 ) {
-      return lo;
+      k = 1;
    }
-   const double total = static_cast< double >( x.size() ) * static_cast< double >( y.size() );
    if( k >= total ) {
-      return hi;
+      k = total;
    }
-   // Invariant: count(lo') < k <= count(hi) with lo' just below lo.
-   double below = lo - ( std::abs( lo ) + 1 );  // count(below) = 0
-   const double window = static_cast< double >( x.size() + y.size() );
-   double c_below = 0;
-   double c_hi = total;
-   for( int iteration = 0; iteration < 200 && c_hi - c_below > window; ++iteration ) {
-      const double mid = below + ( hi - below ) / 2;
-      if( mid <= below || mid >= hi ) {
-         break;
+   std::vector< std::size_t > lo( n, 0 );
+   std::vector< std::size_t > hi( n, m );
+   std::vector< std::size_t > below( n );
+   std::vector< std::size_t > at_most( n );
+   // Rank among the active differences, 1-based; the active ones are the candidates.
+   auto rank = static_cast< std::uint64_t >( k );
+   std::uint64_t active = static_cast< std::uint64_t >( m ) * n;
+   std::mt19937_64 rng( 0x5eedu );
+   const auto d = [ & ]( std::size_t i, std::size_t j ) { return y[ j ] - x[ i ]; };
+   while( active > 2 * ( m + n ) ) {
+      // A uniformly random active difference.
+      std::uint64_t pick = std::uniform_int_distribution< std::uint64_t >( 0, active - 1 )( rng );
+      std::size_t row = 0;
+      while( pick >= hi[ row ] - lo[ row ] ) {
+         pick -= hi[ row ] - lo[ row ];
+         ++row;
       }
-      const double c_mid = count_at_most( x, y, mid );
-      if( c_mid >= k ) {
-         hi = mid;
-         c_hi = c_mid;
+      const double pivot = d( lo[ row ] + static_cast< std::size_t >( pick ), row );
+      // Per row, the first i with d < pivot and with d <= pivot: non-decreasing in j.
+      std::uint64_t less = 0;
+      std::uint64_t less_equal = 0;
+      std::size_t a = 0;
+      std::size_t b = 0;
+      for( std::size_t j = 0; j < n; ++j ) {
+         while( a < m && d( a, j ) >= pivot ) {
+            ++a;
+         }
+         while( b < m && d( b, j ) > pivot ) {
+            ++b;
+         }
+         below[ j ] = std::clamp( a, lo[ j ], hi[ j ] );
+         at_most[ j ] = std::clamp( b, lo[ j ], hi[ j ] );
+         less += hi[ j ] - below[ j ];
+         less_equal += hi[ j ] - at_most[ j ];
+      }
+      if( rank <= less ) {
+         lo.swap( below );   // keep d < pivot: the end of each row
+         active = less;
+      }
+      else if( rank <= less_equal ) {
+         return pivot;
       }
       else {
-         below = mid;
-         c_below = c_mid;
+         hi.swap( at_most );   // keep d > pivot: the start of each row
+         rank -= less_equal;
+         active -= less_equal;
       }
    }
-   // The differences in (below, hi], sorted; the answer is among them.
-   std::vector< std::size_t > first_at_most_hi( y.size() );
-   for_each_boundary( x, y, hi, [ & ]( std::size_t j, std::size_t i ) { first_at_most_hi[ j ] = i; } );
-   std::vector< double > between;
-   for_each_boundary( x, y, below, [ & ]( std::size_t j, std::size_t first_at_most_below ) {
-      for( std::size_t i = first_at_most_hi[ j ]; i < first_at_most_below; ++i ) {
-         between.push_back( y[ j ] - x[ i ] );
+   std::vector< double > rest;
+   rest.reserve( static_cast< std::size_t >( active ) );
+   for( std::size_t j = 0; j < n; ++j ) {
+      for( std::size_t i = lo[ j ]; i < hi[ j ]; ++i ) {
+         rest.push_back( d( i, j ) );
       }
-   } );
-   std::sort( between.begin(), between.end() );
-   const auto index = static_cast< std::ptrdiff_t >( k - c_below ) - 1;
-   if( index < 0 || between.empty() ) {
-      return hi;
    }
-   return between[ static_cast< std::size_t >( std::min< std::ptrdiff_t >( index, static_cast< std::ptrdiff_t >( between.size() ) - 1 ) ) ];
+   if( rest.empty() ) {
+      return std::numeric_limits< double >::quiet_NaN();
+   }
+   const auto at = rest.begin() + static_cast< std::ptrdiff_t >( std::min< std::uint64_t >( rank, rest.size() ) - 1 );
+   std::nth_element( rest.begin(), at, rest.end() );
+   return *at;
 }
 
 shift_estimate hodges_lehmann( std::vector< double > x, std::vector< double > y, double confidence, rank_method method )

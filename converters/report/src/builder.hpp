@@ -33,9 +33,11 @@ std::string version_label( const std::string& version );
 std::string unit_suffix( const std::string& column );
 std::string category_colour( const std::string& description, std::size_t index );
 
-// Experiments sharing a name form one problem, as in Planner Arena.
+// Experiments sharing a name and identity (identity.hpp) form one problem; its versions
+// are shown apart (the newest, and the regression view).
 struct problem {
-   std::string name;
+   std::string name;              // the experiment's label: "Benchmark (timelimit 0.01 s)"
+   std::string experiment_name;   // its name in the database
    std::vector< std::size_t > experiments;   // indices into database::experiments
    std::vector< std::size_t > runs;          // all versions
    std::vector< std::string > versions;      // sorted

@@ -62,16 +62,24 @@ void report_builder::write_comparison()
    if( m_options.baseline.empty() && m_options.candidate.empty() && m_options.planners.first.empty() ) {
       return;
    }
-   compare::input baseline{ m_db.path, { m_options.baseline, {} }, selection_label( m_options.baseline, m_options.planners.first ) };
-   compare::input candidate{ m_db.path, { m_options.candidate, {} }, selection_label( m_options.candidate, m_options.planners.second ) };
+   compare::input baseline{ m_db.path, { m_options.baseline }, selection_label( m_options.baseline, m_options.planners.first ) };
+   compare::input candidate{ m_db.path, { m_options.candidate }, selection_label( m_options.candidate, m_options.planners.second ) };
    compare::options o;
    o.planner_pair = m_options.planners;
+   o.pool = m_options.pool;
    o.experiments = m_options.experiments;
    // --attribute limits the comparison too; success and time are always compared.
    if( !m_options.attributes.empty() ) {
-      o.attributes = { "solved", "time" };
+      if( m_db.solved_attribute ) {
+         o.attributes.push_back( "solved" );
+      }
+      if( m_db.time_attribute ) {
+         o.attributes.push_back( "time" );
+      }
       for( const auto& a : m_options.attributes ) {
-         o.attributes.push_back( normalised( a ) );
+         if( m_db.find_attribute( normalised( a ) ) != nullptr ) {   // progress columns are not compared
+            o.attributes.push_back( normalised( a ) );
+         }
       }
    }
    compare::result r;
@@ -79,7 +87,8 @@ void report_builder::write_comparison()
       r = compare::compare( baseline, candidate, o );
    }
    catch( const compare::compare_error& e ) {
-      throw report_error( e.error_kind() == compare::compare_error::kind::io ? report_error::kind::io : report_error::kind::invalid, e.what() );
+      const auto k = e.error_kind();
+      throw report_error( k == compare::compare_error::kind::io ? report_error::kind::io : k == compare::compare_error::kind::usage ? report_error::kind::usage : report_error::kind::invalid, e.what() );
    }
    m_out += "<section class=\"experiment comparison\" id=\"comparison\" data-verdict=\"" + std::string( r.regression() ? "regression" : "no regression" ) + "\">\n";
    m_out += "<h2>Comparison: " + h( r.baseline_label ) + " → " + h( r.candidate_label ) + "</h2>\n";

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <ostream>
 
+#include "identity.hpp"
 #include "svg.hpp"
 #include "text.hpp"
 
@@ -28,14 +29,26 @@ bool report_builder::attribute_selected( const std::string& column ) const
 
 void report_builder::make_problems()
 {
+   // Experiments that share a name but not their time limit, memory limit, host or
+   // parameters are apart, labelled (identity.hpp); versions stay together (the
+   // newest is shown, the regression view compares them); a facet's column is the
+   // panels' and not part of the label.
+   std::set< std::string > excluded{ "version" };
+   if( !m_options.facet.empty() ) {
+      excluded.insert( m_options.facet );
+   }
+   const auto labels = experiment_labels( { { &m_db, std::vector< bool >( m_db.experiments.size(), true ) } }, excluded, m_options.pool ).front();
    std::map< std::string, std::size_t > by_name;
+   std::map< std::string, std::size_t > by_label;
    std::vector< std::size_t > problem_of_experiment( m_db.experiments.size() );
    for( std::size_t e = 0; e < m_db.experiments.size(); ++e ) {
       const auto& name = m_db.experiments[ e ].name;
-      auto [ it, inserted ] = by_name.emplace( name, m_problems.size() );
+      by_name.emplace( name, 0 );
+      auto [ it, inserted ] = by_label.emplace( labels[ e ], m_problems.size() );
       if( inserted ) {
          m_problems.push_back( problem{} );
-         m_problems.back().name = name;
+         m_problems.back().name = labels[ e ];
+         m_problems.back().experiment_name = name;
       }
       m_problems[ it->second ].experiments.push_back( e );
       problem_of_experiment[ e ] = it->second;
@@ -44,8 +57,8 @@ void report_builder::make_problems()
       for( const auto& wanted : m_options.experiments ) {
          if( by_name.count( wanted ) == 0 ) {
             std::string known;
-            for( const auto& p : m_problems ) {
-               known += ( known.empty() ? "" : ", " ) + ( "'" + p.name + "'" );
+            for( const auto& [ n, unused ] : by_name ) {
+               known += ( known.empty() ? "" : ", " ) + ( "'" + n + "'" );
             }
             throw report_error( report_error::kind::invalid, m_db.path + ": no experiment named '" + wanted + "' (experiments: " + ( known.empty() ? "none" : known ) + ")" );
          }
@@ -86,7 +99,7 @@ void report_builder::make_problems()
    if( !m_options.experiments.empty() ) {
       std::vector< problem > kept;
       for( auto& p : m_problems ) {
-         if( std::find( m_options.experiments.begin(), m_options.experiments.end(), p.name ) != m_options.experiments.end() ) {
+         if( std::find( m_options.experiments.begin(), m_options.experiments.end(), p.experiment_name ) != m_options.experiments.end() ) {
             kept.push_back( std::move( p ) );
          }
       }
@@ -215,6 +228,7 @@ void report_builder::write_problem( std::size_t index, const problem& p )
    // One line of facts; details are in the setup table at the end.
    std::set< std::string > hosts;
    double time_limit = nan;
+   double shortest_limit = nan;
    double memory_limit = nan;
    const auto host_column = static_cast< std::size_t >( std::find( m_db.experiment_columns.begin(), m_db.experiment_columns.end(), "hostname" ) - m_db.experiment_columns.begin() );
    for( auto e : p.experiments ) {
@@ -223,6 +237,7 @@ void report_builder::write_problem( std::size_t index, const problem& p )
          hosts.insert( *x.cells[ host_column ] );
       }
       if( is_usable( x.time_limit ) ) {
+         shortest_limit = std::isnan( shortest_limit ) ? x.time_limit : std::min( shortest_limit, x.time_limit );
          time_limit = std::isnan( time_limit ) ? x.time_limit : std::max( time_limit, x.time_limit );
       }
       if( is_usable( x.memory_limit ) ) {
@@ -237,13 +252,18 @@ void report_builder::write_problem( std::size_t index, const problem& p )
       m_out += " · host <b>" + h( *hosts.begin() ) + "</b>" + ( hosts.size() > 1 ? " and " + std::to_string( hosts.size() - 1 ) + " more" : "" );
    }
    if( !std::isnan( time_limit ) ) {
-      m_out += " · time limit <b>" + format_number( time_limit ) + " s</b>";
+      m_out += " · time limit <b>" + ( shortest_limit < time_limit ? format_number( shortest_limit ) + "–" : std::string() ) + format_number( time_limit ) + " s</b>";
    }
    if( !std::isnan( memory_limit ) && memory_limit > 0 ) {
       m_out += " · memory limit <b>" + format_number( memory_limit ) + " MB</b>";
    }
    if( p.experiments.size() > 1 ) {
-      m_out += " · " + std::to_string( p.experiments.size() ) + " database experiments with this name, pooled";
+      const auto fields = differing_fields( m_db, p.experiments, { "version" } );
+      std::string list;
+      for( const auto& f : fields ) {
+         list += ( list.empty() ? "" : ", " ) + f;
+      }
+      m_out += " · " + std::to_string( p.experiments.size() ) + " database experiments with this name" + ( fields.empty() ? std::string( "" ) : ( m_options.pool ? ", pooled (--pool) across " : ", by " ) + h( list ) );
    }
    m_out += "</p>\n";
    if( p.shown_runs.empty() ) {

@@ -14,13 +14,11 @@
 #include <ostream>
 
 #include "benchlog/compare.hpp"
-#include "benchlog/migrate.hpp"
-#include "benchlog/sqlite.hpp"
 #include "benchlog/storage.hpp"
-#include "benchlog/validator.hpp"
 #include "command.hpp"
 #include "output.hpp"
 #include "postgres_cli.hpp"
+#include "scratch.hpp"
 
 namespace benchlog::cli {
 
@@ -28,45 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct input_failure {
-   int code;
-   std::string message;
-};
-
-// A folder for the databases made from logs; removed with everything in it.
-class scratch {
-public:
-   scratch()
-   {
-      std::string pattern = ( fs::temp_directory_path() / "benchlog-compare-XXXXXX" ).string();
-      if( ::mkdtemp( pattern.data() ) == nullptr ) {
-         throw input_failure{ exit_io, "cannot create a temporary folder in " + fs::temp_directory_path().string() };
-      }
-      m_path = pattern;
-   }
-   ~scratch()
-   {
-      std::error_code ec;
-      fs::remove_all( m_path, ec );
-   }
-   scratch( const scratch& ) = delete;
-   scratch& operator=( const scratch& ) = delete;
-
-   std::string file( const std::string& name )
-   {
-      const std::string path = ( fs::path( m_path ) / name ).string();
-      m_guards.push_back( std::make_unique< removed_on_interrupt >( path, true ) );
-      return path;
-   }
-
-private:
-   std::string m_path;
-   std::vector< std::unique_ptr< removed_on_interrupt > > m_guards;
-};
-
 // The SQLite database that holds one side's runs.
 std::string side_database( const std::vector< std::string >& items, const std::string& side, scratch& temp, std::ostream& err )
 {
+   static_cast< void >( err );   // used without PostgreSQL support
    if( items.size() == 1 && postgres_target( items.front() ) ) {
 #ifdef BENCHLOG_HAVE_POSTGRESQL
       const std::string path = temp.file( side + ".db" );
@@ -83,44 +46,23 @@ std::string side_database( const std::vector< std::string >& items, const std::s
       throw input_failure{ exit_usage, "" };
 #endif
    }
-   if( items.size() == 1 && benchlog::migrate::is_sqlite_file( items.front() ) ) {
-      return items.front();
-   }
-   for( const auto& item : items ) {
-      std::error_code ec;
-      if( item != "-" && !fs::is_regular_file( item, ec ) ) {
-         throw input_failure{ exit_io, item + ": no such file" };
-      }
-      if( benchlog::migrate::is_sqlite_file( item ) ) {
-         throw input_failure{ exit_usage, item + ": a database must be the only input of its side (merge logs into it, or give logs only)" };
-      }
-   }
-   const std::string path = temp.file( side + ".db" );
    try {
-      sqlite::connection connection( path );
-      sqlite::backend backend( connection );
-      backend.begin();
-      backend.ensure_schema();
-      backend.commit();
-      storage::merge_options options;
-      options.views = false;
-      const storage::merge_summary summary = storage::merge_logs( backend, items, options );
-      if( summary.database_failed ) {
-         throw input_failure{ exit_io, summary.database_error };
-      }
-      for( const auto& log : summary.logs ) {
-         if( log.outcome == storage::log_outcome::rejected ) {
-            if( const diagnostic* d = log.first_error() ) {
-               err << format_text( *d );
-            }
-            throw input_failure{ exit_io, log.file + ": cannot be read as a benchmark log" };
-         }
-      }
+      return compare::load_side( items, compare::is_database( items.front() ) && items.size() == 1 ? std::string() : temp.file( side + ".db" ) );
    }
-   catch( const storage::database_error& e ) {
-      throw input_failure{ exit_io, e.what() };
+   catch( const compare::compare_error& e ) {
+      throw input_failure{ e.error_kind() == compare::compare_error::kind::usage ? exit_usage : exit_io, e.what() };
    }
-   return path;
+}
+
+// "benchlog compare: error: MESSAGE"; a diagnostic before the message's last line
+// (a log that fails validation) is printed as it is.
+void print_error( const std::string& message, std::ostream& err )
+{
+   if( message.empty() ) {
+      return;
+   }
+   const auto cut = message.rfind( '\n' );
+   err << ( cut == std::string::npos ? std::string() : message.substr( 0, cut + 1 ) ) << "benchlog compare: error: " << ( cut == std::string::npos ? message : message.substr( cut + 1 ) ) << '\n';
 }
 
 std::string side_label( const std::vector< std::string >& items, const compare::selection& s )
@@ -151,6 +93,7 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
    std::string directions;
    std::string correction = "holm";
    bool runs_needed = false;
+   bool wide = false;
    compare::options options;
    app.add_option( "INPUT", inputs, "BASELINE CANDIDATE (each a log, an SQLite database or a PostgreSQL URI), BASE.log... vs CAND.log..., or one database with --baseline/--candidate or --planners" )
       ->required();
@@ -159,16 +102,18 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
    app.add_option( "--candidate", candidate_where, "the candidate's experiments, as --baseline" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--planners", planners, "A,B: compare planner A (baseline) with planner B (candidate) on the same experiments" );
    app.add_option( "--experiment", options.experiments, "only this experiment (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
-   app.add_option( "--attribute", options.attributes, "only this run attribute (repeatable; solved and time included)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
+   app.add_option( "--attribute", options.attributes, "compare this run attribute (repeatable); 'all' for every one (default: solved, time and the solution length/cost attributes)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--alpha", options.alpha, "significance level after correction" )->capture_default_str();
    app.add_option( "--correction", correction, "over all the tests of this call: holm (family-wise), bh (false discovery rate) or none" )->check( CLI::IsMember( { "holm", "bh", "none" } ) )->capture_default_str();
    app.add_option( "--threshold", thresholds, "practical thresholds NAME=VALUE[,...]: % = relative change, pt = points of a rate; names are attributes, 'rates' or 'default' (defaults: time=10%,rates=5pt,default=10%)" );
    app.add_option( "--direction", directions, "NAME=lower|higher|none[,...]: which way is better, for attributes the built-in table does not know (or to override it)" );
    app.add_option( "--min-runs", options.min_runs, "runs a side below which the verdict is 'not enough runs'" )->capture_default_str();
+   app.add_flag( "--pool", options.pool, "pool experiments that share a name but differ in time limit, memory limit, version, host or parameters (kept apart by default)" );
+   app.add_flag( "--wide", wide, "the full text table (n, intervals, p-values, detectable change) instead of the compact one within 100 columns" );
    app.add_flag( "--runs-needed", runs_needed, "print, for each attribute, the runs a side that would show a 10, 25 and 50% change with 80% power" );
    app.add_option( "--format", format, "text (an aligned table, coloured on a terminal unless NO_COLOR is set), markdown (for a pull-request comment) or json (spec/compare.schema.json)" )
       ->check( CLI::IsMember( { "text", "markdown", "json" } ) )->capture_default_str();
-   app.footer( "Exit codes: 0 no regression, 1 a regression, 2 usage, 3 an input cannot be read (missing, invalid log, database error).\n"
+   app.footer( "Exit codes: 0 no regression, 1 a regression or nothing tested (no planner in common, ...), 2 usage (also an unknown attribute, planner or selection value), 3 an input cannot be read (missing, invalid log, database error).\n"
                "Examples: benchlog compare main.db pr.db\n"
                "          benchlog compare results.db --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.6.0'\n"
                "          benchlog compare maze.db --planners RRT,RRTConnect --format markdown" );
@@ -245,22 +190,24 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
       }
       else {
          const char* no_colour = std::getenv( "NO_COLOR" );
-         compare::write_text( r, out, is_terminal( out ) && ( no_colour == nullptr || *no_colour == '\0' ), runs_needed );
+         compare::write_text( r, out, is_terminal( out ) && ( no_colour == nullptr || *no_colour == '\0' ), runs_needed, wide );
       }
       out.flush();
       if( !out ) {
          return exit_io;
       }
+      if( !r.nothing_compared.empty() ) {
+         err << "benchlog compare: error: nothing tested: " << r.nothing_compared << '\n';
+         return exit_invalid;
+      }
       return r.regression() ? exit_invalid : exit_ok;
    }
    catch( const input_failure& f ) {
-      if( !f.message.empty() ) {
-         err << "benchlog compare: error: " << f.message << '\n';
-      }
+      print_error( f.message, err );
       return f.code;
    }
    catch( const compare::compare_error& e ) {
-      err << "benchlog compare: error: " << e.what() << '\n';
+      print_error( e.what(), err );
       return e.error_kind() == compare::compare_error::kind::usage ? exit_usage : exit_io;
    }
    catch( const std::bad_alloc& ) {

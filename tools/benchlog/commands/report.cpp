@@ -1,4 +1,4 @@
-// `benchlog report DB [-o report.html] [--experiment NAME]... [--attribute NAME]...
+// `benchlog report DB|LOG... [-o report.html] [--experiment NAME]... [--attribute NAME]...
 //  [--baseline COLUMN=VALUE --candidate COLUMN=VALUE | --planners A,B] [--facet COLUMN]`
 #include <CLI/CLI.hpp>
 
@@ -11,6 +11,7 @@
 #include "benchlog/report.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "scratch.hpp"
 
 namespace {
 
@@ -18,10 +19,10 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
 {
    namespace cli = benchlog::cli;
    CLI::App app( "Write the plots Planner Arena draws, as one self-contained HTML file (inline SVG, no scripts, opens offline).", "benchlog report" );
-   std::string db_path;
+   std::vector< std::string > inputs;
    std::string output = "report.html";
    benchlog::report::report_options options;
-   app.add_option( "DB", db_path, "SQLite database written by ompl_benchmark_statistics or benchlog merge" )->required();
+   app.add_option( "INPUT", inputs, "an SQLite database (ompl_benchmark_statistics, benchlog merge) or one or more logs" )->required();
    app.add_option( "-o,--output", output, "HTML file to write ('-' = standard output)" )->capture_default_str();
    app.add_option( "--experiment", options.experiments, "only this experiment (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--attribute", options.attributes, "only plot this run or progress attribute (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
@@ -32,7 +33,8 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
    app.add_option( "--baseline", baseline, "add a comparison section (benchlog compare): the baseline's experiments, COLUMN=VALUE (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--candidate", candidate, "the candidate's experiments of the comparison, COLUMN=VALUE (repeatable)" )->expected( 1 )->allow_extra_args( false )->multi_option_policy( CLI::MultiOptionPolicy::TakeAll );
    app.add_option( "--planners", planners, "A,B: a comparison section of planner A (baseline) against planner B (candidate)" );
-   app.add_option( "--facet", options.facet, "an experiments column (a benchmark parameter): the solve time in one panel per value" );
+   app.add_option( "--facet", options.facet, "an experiments column (a benchmark parameter) or a planner parameter (range): the solve time in one panel per value" );
+   app.add_flag( "--pool", options.pool, "pool experiments that share a name but differ in time limit, memory limit, host or parameters (kept apart by default)" );
    app.footer( "Exit codes: 0 written, 1 not a benchmark database or unknown --experiment/--attribute, 2 usage, 3 I/O error.\n"
                "Example: benchlog report results.db -o results.html --experiment wall2d" );
    if( const int rc = cli::parse_arguments( app, args, out, err ); rc >= 0 ) {
@@ -59,6 +61,22 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
       options.planners = { planners.substr( 0, comma ), planners.substr( comma + 1 ) };
    }
    try {
+      // Logs are merged into a temporary database first (benchlog::compare::load_side).
+      cli::scratch temp;
+      std::string db_path;
+      try {
+         const bool database = inputs.size() == 1 && benchlog::compare::is_database( inputs.front() );
+         db_path = benchlog::compare::load_side( inputs, database ? std::string() : temp.file( "report.db" ) );
+         if( !database && options.title.empty() ) {
+            options.title = std::filesystem::path( inputs.front() ).filename().string() + ( inputs.size() > 1 ? " and " + std::to_string( inputs.size() - 1 ) + " more" : "" );
+         }
+      }
+      catch( const benchlog::compare::compare_error& e ) {
+         const std::string message = e.what();
+         const auto cut = message.rfind( '\n' );
+         err << ( cut == std::string::npos ? std::string() : message.substr( 0, cut + 1 ) ) << "benchlog report: error: " << ( cut == std::string::npos ? message : message.substr( cut + 1 ) ) << '\n';
+         return e.error_kind() == benchlog::compare::compare_error::kind::usage ? cli::exit_usage : e.error_kind() == benchlog::compare::compare_error::kind::io ? cli::exit_io : cli::exit_invalid;
+      }
       if( output == "-" ) {
          benchlog::report::write_report( db_path, out, options );
          out.flush();
@@ -88,7 +106,12 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
    }
    catch( const benchlog::report::report_error& e ) {
       err << "benchlog report: error: " << e.what() << '\n';
-      return e.error_kind() == benchlog::report::report_error::kind::io ? cli::exit_io : cli::exit_invalid;
+      const auto k = e.error_kind();
+      return k == benchlog::report::report_error::kind::io ? cli::exit_io : k == benchlog::report::report_error::kind::usage ? cli::exit_usage : cli::exit_invalid;
+   }
+   catch( const cli::input_failure& f ) {
+      err << "benchlog report: error: " << f.message << '\n';
+      return f.code;
    }
    catch( const std::bad_alloc& ) {
       err << "benchlog report: error: out of memory\n";

@@ -33,8 +33,6 @@ struct threshold {
 struct selection {
    // experiments.<column> = value, all of them (text comparison of the stored value).
    std::vector< std::pair< std::string, std::string > > where;
-   // Planner labels (the name without geometric_/control_); empty = all.
-   std::vector< std::string > planners;
 };
 
 struct input {
@@ -48,13 +46,18 @@ struct options {
    correction adjust = correction::holm;
    std::map< std::string, threshold > thresholds;     // by attribute; "default" for the rest
    std::map< std::string, direction > directions;     // overrides of the table
-   std::vector< std::string > attributes;             // empty = all
+   // Attributes to compare; empty = solved, time and the solution's length and cost;
+   // "all" = every attribute. A name no side has is a usage error.
+   std::vector< std::string > attributes;
    std::vector< std::string > experiments;            // empty = all
    std::size_t min_runs = 10;                         // per side, for a verdict
    double power = 0.8;                                // for the minimum detectable change
    // Match the baseline planner (first) with the candidate planner (second) instead
    // of planners by name (--planners A,B).
    std::pair< std::string, std::string > planner_pair;
+   // Pool experiments that share a name but differ in time limit, memory limit,
+   // version, host or parameters (kept apart and labelled by default).
+   bool pool = false;
 };
 
 // The defaults: time 10 %, solved and other rates 5 pt, other attributes 10 %.
@@ -137,15 +140,28 @@ struct result {
    std::vector< std::string > unmatched;   // "experiment / planner: only in the baseline"
    std::size_t tests = 0;                   // in the family
    std::size_t regressions = 0, improvements = 0;
+   std::vector< std::string > warnings;    // wall-clock attributes across hosts or far apart in time
+   std::vector< std::string > notes;       // attributes left out by default, ...
+   // Why no test was made (empty when some were): a gate must not pass on nothing.
+   std::string nothing_compared;
    [[nodiscard]] bool regression() const { return regressions > 0; }
 };
+
+// One side's inputs as one SQLite database, for compare and report alike: the file
+// itself when `inputs` is one SQLite database, else the logs validated and merged
+// into a new database at `scratch` (the caller removes it). Returns its path.
+// Throws compare_error: io (missing file, a directory, database failure), invalid
+// (a log that fails validation: the message starts with its first diagnostic),
+// usage (a database among logs).
+std::string load_side( const std::vector< std::string >& inputs, const std::string& scratch );
+bool is_database( const std::string& path );   // an SQLite file
 
 // Reads both sides (the same file may serve both, with different selections) and
 // compares every matched experiment and planner. Throws compare_error.
 result compare( const input& baseline, const input& candidate, const options& o = {} );
 
 // Output. Text: an aligned table, ANSI colours when `colour`.
-void write_text( const result& r, std::ostream& out, bool colour, bool show_runs_needed );
+void write_text( const result& r, std::ostream& out, bool colour, bool show_runs_needed, bool wide = false );
 void write_markdown( const result& r, std::ostream& out, bool show_runs_needed );
 void write_json( const result& r, std::ostream& out );
 

@@ -32,6 +32,11 @@ struct report_options {
    // An experiments column (a benchmark parameter such as num_obstacles): the solve
    // time is also drawn in one panel per value, as Planner Arena's "all (separate)".
    std::string facet;
+   // Experiments that share a name but differ in time limit, memory limit, host or
+   // parameters are separate experiments ("Benchmark (timelimit 0.01 s)") unless
+   // pooled; versions of one experiment are shown as before (newest, and the
+   // regression view).
+   bool pool = false;
 };
 
 // Thrown by write_report. Nothing is written to the stream before the database
@@ -41,6 +46,7 @@ public:
    enum class kind {
       io,        // the file is missing or unreadable, or SQLite failed while reading
       invalid,   // not an SQLite database, not a benchmark database, or an unknown option value
+      usage,     // a comparison's selection, planner or attribute that no experiment has
    };
 
    report_error( kind k, const std::string& message )
