@@ -54,7 +54,7 @@ std::string load_side( const std::vector< std::string >& inputs, const std::stri
       for( const auto& log : summary.logs ) {
          if( log.outcome == storage::log_outcome::rejected ) {
             const diagnostic* d = log.first_error();
-            throw compare_error( compare_error::kind::invalid, ( d != nullptr ? format_text( *d ) : std::string() ) + log.file + ": cannot be read as a benchmark log" );
+            throw compare_error( compare_error::kind::invalid, ( d != nullptr ? format_text( *d ) : std::string() ) + log.file + ": cannot be read as a benchmark log (nor is it an SQLite database)" );
          }
       }
    }
