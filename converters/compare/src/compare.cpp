@@ -3,6 +3,7 @@
 #include "benchlog/compare.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -51,6 +52,13 @@ std::unique_ptr< database > open( const std::string& path )
    catch( const report::report_error& e ) {
       throw compare_error( e.error_kind() == report::report_error::kind::io ? compare_error::kind::io : compare_error::kind::invalid, e.what() );
    }
+}
+
+std::string number_text( double v )
+{
+   char buffer[ 32 ];
+   std::snprintf( buffer, sizeof buffer, "%g", v );
+   return buffer;
 }
 
 std::string listed( const std::set< std::string >& values, std::size_t most = 20 )
@@ -503,17 +511,29 @@ void compare_group( group_comparison& g, const side_runs& b, const side_runs& c,
    if( dbb.time_attribute && dbc.time_attribute && wanted( "time" ) ) {
       const auto tb = timed_runs( b );
       const auto tc = timed_runs( c );
+      // The experiments' limits (a run may overrun its limit: RRT* stops after it).
       std::set< double > limits;
-      for( const auto* side : { &tb, &tc } ) {
-         for( const auto& t : *side ) {
-            g.time_limit = std::max( g.time_limit, t.limit );
-            limits.insert( t.limit );
+      for( const side_runs* side : { &b, &c } ) {
+         for( std::size_t e : side->experiments ) {
+            if( const double l = side->db->experiments[ e ].time_limit; std::isfinite( l ) && l > 0 ) {
+               limits.insert( l );
+            }
          }
       }
-      g.attributes.push_back( compare_time( tb, tc, g.time_limit, o ) );
+      double horizon = 0;   // for the restricted mean: the longest run or limit
+      for( const auto* side : { &tb, &tc } ) {
+         for( const auto& t : *side ) {
+            horizon = std::max( horizon, t.limit );
+         }
+      }
+      g.time_limit = limits.empty() ? horizon : *limits.rbegin();
+      g.attributes.push_back( compare_time( tb, tc, horizon, o ) );
       if( limits.size() > 1 ) {
-         g.attributes.back().notes.push_back( "time limits differ (" + std::to_string( limits.size() ) + " values up to " + std::to_string( g.time_limit ) +
-                                              " s): each run is censored at its own experiment's limit" );
+         std::string list;
+         for( double l : limits ) {
+            list += ( list.empty() ? "" : ", " ) + number_text( l ) + " s";
+         }
+         g.attributes.back().notes.push_back( "time limits differ (" + list + "): each run is censored at its own experiment's limit" );
       }
       g.baseline_times = observations( tb );
       g.candidate_times = observations( tc );
