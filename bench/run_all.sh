@@ -26,6 +26,7 @@ benchmarks=(
   "merge_big_vs_reference.sh $build"
   "python_read_speed.sh $build"
   "compare_scaling.sh $build"
+  "compare_aa.sh $build"
 )
 
 load() { cut -d' ' -f1-3 /proc/loadavg; }
