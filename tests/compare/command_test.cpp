@@ -126,6 +126,28 @@ TEST( compare_command, usage_and_input_errors )
    EXPECT_EQ( value.code, 2 );
    EXPECT_NE( value.err.find( "no experiment has version=none (values of version: OMPL 1.5.2, OMPL 1.6.0)" ), std::string::npos ) << value.err;
    EXPECT_EQ( compare( dir, "--help" ).code, 0 );
+   // A typo'd attribute, planner or experiment is a usage error listing what exists.
+   const auto attribute = compare( dir, quote( db ) + " " + quote( db ) + " --attribute tme" );
+   EXPECT_EQ( attribute.code, 2 );
+   EXPECT_NE( attribute.err.find( "no attribute 'tme' (attributes: all, " ), std::string::npos ) << attribute.err;
+   EXPECT_NE( attribute.err.find( "solution_length, solved, time)" ), std::string::npos ) << attribute.err;
+   const auto planner = compare( dir, quote( db ) + " --planners Foo,RRT" );
+   EXPECT_EQ( planner.code, 2 );
+   EXPECT_NE( planner.err.find( "no planner 'Foo' (planners: RRT, RRTConnect)" ), std::string::npos ) << planner.err;
+   EXPECT_EQ( compare( dir, quote( db ) + " " + quote( db ) + " --experiment mazee" ).code, 2 );
+   // The stored name works as well as the short one.
+   EXPECT_EQ( compare( dir, quote( db ) + " --baseline 'version=OMPL 1.5.2' --candidate 'version=OMPL 1.5.2' --planners geometric_RRTConnect,geometric_RRT" ).code, 0 );
+   // Nothing in common, or nothing that can be tested: never a pass.
+   std::mt19937_64 rng( 3 );
+   write_database( dir / "other.db", { { "other", "OMPL 1.6.0", "geometric_PRM", 5, lognormal_runs( rng, 30, 0.6, 1.0, 5 ) } } );
+   const auto none = compare( dir, quote( db ) + " " + quote( dir / "other.db" ) );
+   EXPECT_EQ( none.code, 1 ) << none.out;
+   EXPECT_NE( none.err.find( "nothing tested: no experiment and planner in common" ), std::string::npos ) << none.err;
+   const auto few = compare( dir, quote( db ) + " " + quote( db ) + " --min-runs 1000 --format json" );
+   EXPECT_EQ( few.code, 1 );
+   EXPECT_NE( few.out.find( "\"verdict\": \"nothing tested\"" ), std::string::npos ) << few.out;
+   std::ofstream( dir / "few.json" ) << few.out;
+   EXPECT_TRUE( validate( dir / "few.json" ) ) << few.out;
 }
 
 #ifdef BENCHLOG_PRODUCE_EXE
@@ -161,6 +183,26 @@ TEST( compare_command, real_logs_of_benchlog_produce )
    EXPECT_EQ( same.code, 0 ) << same.out << same.err;
    std::ofstream( dir / "same.json" ) << same.out;
    EXPECT_TRUE( validate( dir / "same.json" ) );
+   // A planner whose parameters changed is paired by class, and said so; the runs
+   // were made one after the other, so wall-clock rows carry a warning (text, JSON).
+   ASSERT_EQ( run_shell( produce + " -p RRTConnect:range=0.05 -t 0.5 -n 20 -s 5 -q -o " + log( "ranged.log" ) + " 2>/dev/null" ), 0 );
+   const auto ranged = compare( dir, log( "seed5.log" ) + " " + log( "ranged.log" ) );
+   EXPECT_LE( ranged.code, 1 ) << ranged.err;
+   EXPECT_NE( ranged.out.find( "RRTConnect vs RRTConnect[range=0.05]: paired by class" ), std::string::npos ) << ranged.out;
+   EXPECT_NE( ranged.out.find( "warning: wall-clock attributes (time) compared across runs made at different times" ), std::string::npos ) << ranged.out;
+   const auto ranged_json = compare( dir, log( "seed5.log" ) + " " + log( "ranged.log" ) + " --format json" );
+   EXPECT_NE( ranged_json.out.find( "\"warnings\": [\n    \"wall-clock attributes (time)" ), std::string::npos ) << ranged_json.out;
+   // By default only solved, time and the solution length attributes are judged.
+   EXPECT_EQ( ranged.out.find( "simplification_time" ), std::string::npos ) << ranged.out;
+   EXPECT_NE( ranged.out.find( "other attributes not compared (--attribute all" ), std::string::npos ) << ranged.out;
+   // The report reads logs too, and draws panels by a planner parameter of a sweep.
+   ASSERT_EQ( run_shell( produce + " -p 'RRT:range=0.1|0.3' -t 0.5 -n 10 -s 5 -q -o " + log( "sweep.log" ) + " 2>/dev/null" ), 0 );
+   const auto page = dir / "sweep.html";
+   const auto report = run_shell( quote( benchlog_exe() ) + " report " + log( "sweep.log" ) + " --facet range -o " + quote( page ) + " >/dev/null" );
+   EXPECT_EQ( report, 0 );
+   const std::string html = slurp( page );
+   EXPECT_NE( html.find( "data-facet=\"range\"" ), std::string::npos );
+   EXPECT_NE( html.find( "data-value=\"0.3\"" ), std::string::npos );
    // Several logs a side.
    const auto several = compare( dir, log( "seed5.log" ) + " " + log( "long.log" ) + " vs " + log( "seed6.log" ) + " " + log( "short.log" ) + " --attribute time" );
    EXPECT_EQ( several.code, 1 ) << several.out << several.err;

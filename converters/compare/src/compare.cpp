@@ -29,10 +29,10 @@ using report::detail::experiment_set;
 constexpr double nan = std::numeric_limits< double >::quiet_NaN();
 constexpr double infinity = std::numeric_limits< double >::infinity();
 const double changes_needed[] = { 0.10, 0.25, 0.50 };
-// Runs of the two sides more than this apart get the wall-clock warning.
+// Runs of the two sides this far apart are said to be hours or days apart.
 constexpr double far_apart_seconds = 3600;
 // The A/A false-alarm rate measured by bench/compare_aa.sh (spec/compare.md).
-constexpr const char* aa_false_alarms = "AA_RATE";
+constexpr const char* aa_false_alarms = "26 of 90";
 
 struct side_runs {
    const database* db = nullptr;
@@ -181,28 +181,13 @@ std::map< group_key, side_runs > collect( const database& db, const std::vector<
    return out;
 }
 
-// "range = 0.1\n;goal_bias = 0.05\n;" -> {range: 0.1, goal_bias: 0.05}
 std::map< std::string, std::string > parse_settings( const std::set< std::string >& texts )
 {
    std::map< std::string, std::string > out;
    for( const auto& text : texts ) {
-      std::size_t start = 0;
-      while( start < text.size() ) {
-         std::size_t end = text.find( '\n', start );
-         if( end == std::string::npos ) {
-            end = text.size();
-         }
-         std::string line = text.substr( start, end - start );
-         if( !line.empty() && line.front() == ';' ) {
-            line.erase( 0, 1 );
-         }
-         const std::size_t eq = line.find( " = " );
-         if( eq != std::string::npos ) {
-            auto& v = out[ line.substr( 0, eq ) ];
-            const std::string value = line.substr( eq + 3 );
-            v = v.empty() || v == value ? value : v + "|" + value;
-         }
-         start = end + 1;
+      for( const auto& [ key, value ] : report::detail::planner_settings( text ) ) {
+         auto& v = out[ key ];
+         v = v.empty() || v == value ? value : v + "|" + value;
       }
    }
    return out;
@@ -617,14 +602,17 @@ void wall_clock_warnings( result& r, const database& db_b, const std::set< std::
    for( const auto& c : clocks ) {
       names += ( names.empty() ? "" : ", " ) + c;
    }
-   const std::string rate = "; in A/A tests on one host (the same benchlog-produce command twice, spec/compare.md) " + std::string( aa_false_alarms ) + " of wall-clock verdicts were false alarms";
    if( !ob.hosts.empty() && !oc.hosts.empty() && ob.hosts != oc.hosts ) {
-      r.warnings.push_back( "wall-clock attributes (" + names + ") compared across different hosts (" + listed( ob.hosts, 3 ) + " against " + listed( oc.hosts, 3 ) + "): a change may be the machine's" );
+      r.warnings.push_back( "wall-clock attributes (" + names + ") compared across different hosts (" + listed( ob.hosts, 3 ) + " against " + listed( oc.hosts, 3 ) +
+                            "): a change may be the machines'" );
    }
    else if( !std::isnan( ob.first_date ) && !std::isnan( oc.first_date ) ) {
-      const double apart = std::max( { 0.0, oc.first_date - ob.last_date, ob.first_date - oc.last_date } );
-      if( apart > far_apart_seconds ) {
-         r.warnings.push_back( "wall-clock attributes (" + names + ") compared across runs " + duration( apart ) + " apart" + rate );
+      // Runs of one side all before the other's: what else ran on the machine differs.
+      const double apart = std::max( oc.first_date - ob.last_end, ob.first_date - oc.last_end );
+      if( apart > -1 ) {   // dates have whole seconds: spans overlapping by less are one after the other
+         r.warnings.push_back( "wall-clock attributes (" + names + ") compared across runs made at different times (" + ( apart >= far_apart_seconds ? duration( apart ) + " apart" : std::string( "one after the other" ) ) +
+                               "): in an A/A test on a busy machine (the same benchlog-produce command twice, spec/compare.md) " + aa_false_alarms +
+                               " wall-clock verdicts were false alarms; interleave the runs, or raise the threshold (--threshold time=50%)" );
       }
    }
 }

@@ -4,6 +4,7 @@
 #include "builder.hpp"
 
 #include "benchlog/compare.hpp"
+#include "identity.hpp"
 #include "text.hpp"
 
 namespace benchlog::report::detail {
@@ -139,20 +140,55 @@ void report_builder::write_facets( const problem& p )
    if( m_options.facet.empty() || !m_db.time_attribute ) {
       return;
    }
+   // An experiments column (a benchmark parameter), or else a planner parameter
+   // (benchlog-produce's -p 'RRT:range=0.1|0.2' sweep): the value of each run.
    const auto column = std::find( m_db.experiment_columns.begin(), m_db.experiment_columns.end(), m_options.facet );
+   std::map< std::size_t, std::string > planner_value;   // planner index -> its value of the parameter
    if( column == m_db.experiment_columns.end() ) {
-      throw report_error( report_error::kind::invalid, m_db.path + ": no experiments column '" + m_options.facet + "' to draw panels by" );
+      std::set< std::string > parameters;
+      for( std::size_t i = 0; i < m_db.planners.size(); ++i ) {
+         std::string value;
+         for( const auto& text : m_db.planners[ i ].settings ) {
+            const auto settings = planner_settings( text );
+            for( const auto& [ key, v ] : settings ) {
+               parameters.insert( key );
+            }
+            if( const auto it = settings.find( m_options.facet ); it != settings.end() && value.find( it->second ) == std::string::npos ) {
+               value += ( value.empty() ? "" : "|" ) + it->second;
+            }
+         }
+         if( !value.empty() ) {
+            planner_value[ i ] = value;
+         }
+      }
+      if( planner_value.empty() ) {
+         std::string known;
+         for( const auto& c : m_db.experiment_columns ) {
+            known += ( known.empty() ? "" : ", " ) + c;
+         }
+         for( const auto& name : parameters ) {
+            known += ", " + name + " (planner)";
+         }
+         throw report_error( report_error::kind::invalid, m_db.path + ": no experiments column or planner parameter '" + m_options.facet + "' to draw panels by (" + known + ")" );
+      }
    }
    const auto c = static_cast< std::size_t >( column - m_db.experiment_columns.begin() );
+   const auto value_of_run = [ & ]( std::size_t planner, std::size_t r ) -> std::string {
+      if( column == m_db.experiment_columns.end() ) {
+         const auto it = planner_value.find( planner );
+         return it == planner_value.end() ? std::string( "(none)" ) : it->second;
+      }
+      const auto& cell = m_db.experiments[ m_db.run_experiment[ r ] ].cells[ c ];
+      return cell ? *cell : std::string( "(none)" );
+   };
    const auto& time = m_db.attributes[ *m_db.time_attribute ];
    const run_attribute* solved = m_db.solved_attribute ? &m_db.attributes[ *m_db.solved_attribute ] : nullptr;
    // value -> planner -> runs, over the shown version's runs.
    std::map< std::string, std::map< std::size_t, std::vector< compare::observation > > > panels;
    for( const auto& [ planner, runs ] : p.planner_runs ) {
       for( auto r : runs ) {
-         const auto& cell = m_db.experiments[ m_db.run_experiment[ r ] ].cells[ c ];
          const bool ok = solved == nullptr || ( is_usable( solved->values[ r ] ) && solved->values[ r ] != 0 );
-         auto& v = panels[ cell ? *cell : std::string( "(none)" ) ][ planner ];
+         auto& v = panels[ value_of_run( planner, r ) ][ planner ];
          v.push_back( { is_usable( time.values[ r ] ) ? time.values[ r ] : 0.0, ok && is_usable( time.values[ r ] ) } );
       }
    }

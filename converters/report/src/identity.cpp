@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <limits>
 #include <map>
@@ -173,16 +174,39 @@ std::vector< std::vector< std::string > > experiment_labels( const std::vector< 
    return labels;
 }
 
+std::map< std::string, std::string > planner_settings( const std::string& text )
+{
+   std::map< std::string, std::string > out;
+   std::size_t start = 0;
+   while( start < text.size() ) {
+      std::size_t end = text.find( '\n', start );
+      if( end == std::string::npos ) {
+         end = text.size();
+      }
+      std::string line = text.substr( start, end - start );
+      if( !line.empty() && line.front() == ';' ) {
+         line.erase( 0, 1 );
+      }
+      const std::size_t eq = line.find( " = " );
+      if( eq != std::string::npos ) {
+         out[ line.substr( 0, eq ) ] = line.substr( eq + 3 );
+      }
+      start = end + 1;
+   }
+   return out;
+}
+
 experiment_origin origin_of( const database& db, const std::vector< std::size_t >& experiments )
 {
    experiment_origin o;
-   o.first_date = o.last_date = std::numeric_limits< double >::quiet_NaN();
+   o.first_date = o.last_end = std::numeric_limits< double >::quiet_NaN();
    const auto column = [ & ]( const char* name ) {
       const auto it = std::find( db.experiment_columns.begin(), db.experiment_columns.end(), name );
       return it == db.experiment_columns.end() ? db.experiment_columns.size() : static_cast< std::size_t >( it - db.experiment_columns.begin() );
    };
    const std::size_t host = column( "hostname" );
    const std::size_t date = column( "date" );
+   const std::size_t total = column( "totaltime" );
    for( std::size_t e : experiments ) {
       const auto& cells = db.experiments[ e ].cells;
       if( host < cells.size() && cells[ host ] ) {
@@ -192,7 +216,12 @@ experiment_origin origin_of( const database& db, const std::vector< std::size_t 
          const double t = parse_date( *cells[ date ] );
          if( !std::isnan( t ) ) {
             o.first_date = std::isnan( o.first_date ) ? t : std::min( o.first_date, t );
-            o.last_date = std::isnan( o.last_date ) ? t : std::max( o.last_date, t );
+            double length = 0;
+            if( total < cells.size() && cells[ total ] ) {
+               length = std::strtod( cells[ total ]->c_str(), nullptr );
+               length = std::isfinite( length ) && length > 0 ? length : 0;
+            }
+            o.last_end = std::isnan( o.last_end ) ? t + length : std::max( o.last_end, t + length );
          }
       }
    }

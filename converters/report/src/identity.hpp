@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,13 +31,17 @@ std::vector< std::vector< std::string > > experiment_labels( const std::vector< 
 // the given experiments of one database differ: what a pooled group mixes.
 std::vector< std::string > differing_fields( const database& db, const std::vector< std::size_t >& experiments, const std::set< std::string >& excluded );
 
-// The hosts and the earliest and latest start (seconds since the epoch, NaN when no
-// date parses) of the given experiments.
+// The hosts of the given experiments, and the span of time they ran in (seconds since
+// the epoch: the earliest start, the latest start + totaltime; NaN when no date parses).
 struct experiment_origin {
    std::set< std::string > hosts;
    double first_date = 0;
-   double last_date = 0;
+   double last_end = 0;
 };
 experiment_origin origin_of( const database& db, const std::vector< std::size_t >& experiments );
+
+// A planner's settings text as the database stores it, "range = 0.1\n;goal_bias = 0.05\n;",
+// as key -> value.
+std::map< std::string, std::string > planner_settings( const std::string& text );
 
 }  // namespace benchlog::report::detail
