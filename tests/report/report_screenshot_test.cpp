@@ -59,5 +59,58 @@ TEST( ReportScreenshot, HeadlessChromiumRendersTheReport )
    }
 }
 
+TEST( ReportScreenshot, ComparisonTableFits1280PixelsWithItsVerdictColumn )
+{
+   // The comparison of two planners of the public corpus (long planner settings, cells
+   // with intervals): laid out by headless Chromium in a 1280 px window, the verdict
+   // cells end inside the window and no table scrolls. The report has no script; a
+   // copy gets one that measures the layout and writes it into the DOM.
+   const std::string browser = chromium();
+   if( browser.empty() ) {
+      GTEST_SKIP() << "chromium not installed (apt-get install chromium)";
+   }
+   if( !benchlog::test::have_shared_corpus() ) {
+      GTEST_SKIP() << "no shared corpus";
+   }
+   temporary_directory tmp;
+   const fs::path db = tmp / "corpus.db";
+   std::string logs;
+   for( const auto& log : benchlog::test::files_in( benchlog::test::shared_dir() / "corpus" / "public", ".log" ) ) {
+      logs += ' ' + shell_quote( log.string() );
+   }
+   const std::string exe = shell_quote( benchlog::test::benchlog_exe().string() );
+   ASSERT_EQ( run_command( exe + " merge -q -d " + shell_quote( db.string() ) + logs + " 2>&1" ), 0 );
+   std::string html;
+   ASSERT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " --planners RRT,Custom --experiment Benchmark -o - 2>/dev/null", &html ), 0 );
+   const std::string probe =
+      "<script>const cells = [...document.querySelectorAll('table.compare td:last-child')];"
+      "const right = Math.max(0, ...cells.map(e => e.getBoundingClientRect().right));"
+      "const scrolled = [...document.querySelectorAll('.scroll')].filter(e => e.scrollWidth > e.clientWidth + 1).length;"
+      "document.body.setAttribute('data-probe', right + ' ' + document.documentElement.clientWidth + ' ' + scrolled + ' ' + cells.length);</script></body>";
+   const auto body = html.rfind( "</body>" );
+   ASSERT_NE( body, std::string::npos );
+   html.replace( body, 7, probe );
+   const fs::path page = tmp / "probe.html";
+   write_file( page, html );
+   const fs::path profile = tmp / "profile";
+   fs::create_directories( profile );
+   std::string dom;
+   const int rc = run_command( "timeout 120 " + browser + " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update --disable-sync --no-first-run --user-data-dir=" +
+                                  shell_quote( profile.string() ) + " --window-size=1280,900 --dump-dom " + shell_quote( "file://" + page.string() ) + " 2>/dev/null",
+                               &dom );
+   ASSERT_EQ( rc, 0 );
+   const std::smatch m = [ & ] {
+      std::smatch found;
+      std::regex_search( dom, found, std::regex( "data-probe=\"([0-9.]+) ([0-9.]+) ([0-9]+) ([0-9]+)\"" ) );
+      return found;
+   }();
+   ASSERT_EQ( m.size(), 5u ) << dom.substr( 0, 400 );
+   const double right = std::stod( m[ 1 ] );
+   const double window = std::stod( m[ 2 ] );
+   EXPECT_GT( std::stoi( m[ 4 ] ), 4 ) << "verdict cells measured";
+   EXPECT_LE( right, window ) << "the verdict column ends at " << right << " px of " << window;
+   EXPECT_EQ( std::stoi( m[ 3 ] ), 0 ) << "tables that scroll";
+}
+
 }  // namespace
 }  // namespace benchlog::report::test

@@ -159,5 +159,49 @@ TEST( ReportPlots, PaletteIsFixed )
    EXPECT_STREQ( planner_colour( palette_size() ), planner_colour( 0 ) );
 }
 
+TEST( ReportPlots, AxisTickLabelsDoNotOverlap )
+{
+   // Small times on a linear axis ("5e-05 0.0001 0.00015" overlapped at 440 px) and
+   // a log axis of two decades with its 2s and 5s: adjacent labels leave room.
+   for( const auto& [ lo, hi ] : std::vector< std::pair< double, double > >{ { 5e-5, 1.6e-4 }, { 1e-3, 0.2 }, { 0.013, 0.0141 }, { 12345, 98765 } } ) {
+      line_series s;
+      s.label = "a";
+      for( double v : { lo, ( lo + hi ) / 2, hi } ) {
+         s.ecdf_values.push_back( v );
+      }
+      s.ecdf_total = 3;
+      line_chart_options o;
+      o.x_label = "time (s)";
+      o.y_label = "solved";
+      o.y_percent = true;
+      o.x_allow_log = true;
+      o.width = 440;
+      o.height = 240;
+      const std::string svg = line_chart( { s }, o );
+      // The x axis's labels: <text x="..." y="..." text-anchor="middle">label</text> in its group.
+      std::vector< std::pair< double, std::string > > labels;
+      const std::string axis = svg.substr( svg.find( "<g class=\"axis\">" ) );
+      std::size_t at = 0;
+      while( ( at = axis.find( "<text x=\"", at ) ) != std::string::npos && axis.compare( at, 6, "<text " ) == 0 ) {
+         const double x = std::strtod( axis.c_str() + at + 9, nullptr );
+         const std::size_t open = axis.find( '>', at ) + 1;
+         const std::size_t close = axis.find( "</text>", open );
+         const std::string text = axis.substr( open, close - open );
+         if( axis.find( "text-anchor=\"middle\"", at ) < open && axis.find( "axis-label", at ) > open ) {
+            labels.emplace_back( x, text );
+         }
+         at = close;
+         if( axis.compare( close + 7, 4, "</g>" ) == 0 ) {
+            break;
+         }
+      }
+      ASSERT_GE( labels.size(), 2u ) << svg;
+      for( std::size_t i = 1; i < labels.size(); ++i ) {
+         const double room = labels[ i ].first - labels[ i - 1 ].first;
+         EXPECT_GE( room, 3.5 * static_cast< double >( labels[ i ].second.size() + labels[ i - 1 ].second.size() ) ) << labels[ i - 1 ].second << " " << labels[ i ].second << " [" << lo << ", " << hi << "]";
+      }
+   }
+}
+
 }  // namespace
 }  // namespace benchlog::report::detail

@@ -101,7 +101,8 @@ void report_builder::write_comparison()
       for( const auto& n : g.notes ) {
          m_out += "<p class=\"note warn\">" + h( n ) + "</p>\n";
       }
-      m_out += "<div class=\"scroll\"><table class=\"compare\"><thead><tr>";
+      // Fixed column widths: the table fits its section (1280 px and less), cells wrap.
+      m_out += "<div class=\"scroll\"><table class=\"compare\"><colgroup><col class=\"attribute\"/><col class=\"n\"/><col class=\"value\"/><col class=\"value\"/><col class=\"change\"/><col class=\"p\"/><col class=\"verdict\"/></colgroup><thead><tr>";
       for( const auto& c : header ) {
          m_out += "<th>" + h( c ) + "</th>";
       }

@@ -142,11 +142,49 @@ std::string tick_label( double v, bool percent )
    return format_number( v, 3 );
 }
 
+// The ticks of a horizontal axis whose labels do not overlap: a log axis drops its 2s
+// and 5s first, then every other tick goes until the labels have room (11 px
+// DejaVu Sans: digits are 7 px wide at most).
+std::vector< double > spaced_ticks( const scale& x, bool percent )
+{
+   std::vector< double > ticks = x.ticks();
+   const auto overlap = [ & ]( const std::vector< double >& t ) {
+      for( std::size_t i = 1; i < t.size(); ++i ) {
+         const double room = std::abs( x( t[ i ] ) - x( t[ i - 1 ] ) );
+         const double need = 3.5 * static_cast< double >( tick_label( t[ i ], percent ).size() + tick_label( t[ i - 1 ], percent ).size() ) + 6;
+         if( room < need ) {
+            return true;
+         }
+      }
+      return false;
+   };
+   if( x.log && overlap( ticks ) ) {
+      std::vector< double > decades;
+      for( double t : ticks ) {
+         const double e = std::log10( t );
+         if( std::abs( e - std::round( e ) ) < 1e-9 ) {
+            decades.push_back( t );
+         }
+      }
+      if( decades.size() >= 2 ) {
+         ticks = decades;
+      }
+   }
+   const std::vector< double > all = ticks;
+   for( std::size_t every = 2; overlap( ticks ) && every < all.size(); ++every ) {
+      ticks.clear();
+      for( std::size_t i = 0; i < all.size(); i += every ) {
+         ticks.push_back( all[ i ] );
+      }
+   }
+   return ticks;
+}
+
 // Vertical grid lines and tick labels of a horizontal value axis.
 void x_axis( svg_writer& svg, const scale& x, double top, double bottom, const std::string& label, bool percent )
 {
    svg.open( "g", { { "class", "axis" } } );
-   for( double t : x.ticks() ) {
+   for( double t : spaced_ticks( x, percent ) ) {
       const double px = x( t );
       svg.element( "line", { { "x1", px }, { "x2", px }, { "y1", top }, { "y2", bottom }, { "stroke", grid_colour } } );
       svg.text( px, bottom + 15, tick_label( t, percent ), { { "text-anchor", "middle" } } );

@@ -175,6 +175,10 @@ figure.solve { max-width: 880px; }
 .verdict { font-weight: 600; padding: 6px 10px; border-radius: 6px; display: inline-block; }
 .verdict.bad { background: #fde7e1; color: #9c2a00; }
 .verdict.ok { background: #e3f4ea; color: #1d6b3a; }
+table.compare { width: 100%; table-layout: fixed; }
+table.compare td, table.compare td.num { white-space: normal; overflow-wrap: anywhere; }
+table.compare col.attribute { width: 15%; } table.compare col.n { width: 7%; } table.compare col.value { width: 15%; }
+table.compare col.change { width: 18%; } table.compare col.p { width: 11%; } table.compare col.verdict { width: 19%; }
 table.compare tr.bad td:last-child { color: #9c2a00; font-weight: 600; }
 table.compare tr.good td:last-child { color: #1d6b3a; font-weight: 600; }
 table.compare tr.few td:last-child { color: var(--warn); }
