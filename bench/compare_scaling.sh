@@ -69,7 +69,7 @@ for n in "${sizes[@]}"; do
     label=$([[ $tied == 1 ]] && echo ties || echo none)
     printf '%8d  %-6s  %8s  %8s  %8s\n' "$n" "$label" "$wall" "$cpu" "$mb"
     if [[ $n == 20000 || $n == 100000 ]]; then
-      echo "TABLE|compare two ${n}-run planners (ties: $label, 5 attributes)|${wall} s, ${mb} MB|-|-"
+      echo "TABLE|compare two ${n}-run planners, 5 attributes, ties: $label, CPU (wall, peak memory)|${cpu} s (${wall} s, ${mb} MB)|-|-"
     fi
     rm -f "$work/a.db" "$work/b.db"
   done
