@@ -49,7 +49,7 @@ db.commit()
 PY
 }
 
-echo "benchlog compare, two databases of N runs a side, --attribute all (5 attributes); load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "benchlog compare, two databases of N runs a side, --attribute all (6 rows: solved, time and 4 other attributes); load $(cut -d' ' -f1-3 /proc/loadavg)"
 printf '%8s  %-6s  %8s  %8s  %8s\n' N ties wall_s cpu_s peak_MB
 for n in "${sizes[@]}"; do
   for tied in 0 1; do
@@ -69,7 +69,7 @@ for n in "${sizes[@]}"; do
     label=$([[ $tied == 1 ]] && echo ties || echo none)
     printf '%8d  %-6s  %8s  %8s  %8s\n' "$n" "$label" "$wall" "$cpu" "$mb"
     if [[ $n == 20000 || $n == 100000 ]]; then
-      echo "TABLE|compare two ${n}-run planners, 5 attributes, ties: $label, CPU (wall, peak memory)|${cpu} s (${wall} s, ${mb} MB)|-|-"
+      echo "TABLE|compare two ${n}-run planners, 6 attributes, ties: $label, CPU (wall, peak memory)|${cpu} s (${wall} s, ${mb} MB)|-|-"
     fi
     rm -f "$work/a.db" "$work/b.db"
   done
