@@ -246,7 +246,9 @@ TEST( ReportCli, ExitCodesAndOutput )
    EXPECT_NE( output.find( "no such file" ), std::string::npos ) << output;
    write_file( tmp / "text.db", "this is not a database, it is a text file of some length\n" );
    EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o - 2>&1", &output ), 1 ) << output;
-   EXPECT_NE( output.find( "not an SQLite database" ), std::string::npos ) << output;
+   // report takes logs too: a text file is read as one, and its first error shown.
+   EXPECT_NE( output.find( "cannot be read as a benchmark log (nor is it an SQLite database)" ), std::string::npos ) << output;
+   EXPECT_NE( output.find( "[E101]" ), std::string::npos ) << output;
    EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " --experiment nope -o - 2>&1", &output ), 1 ) << output;
    EXPECT_EQ( run_command( exe + " report 2>&1", &output ), 2 ) << output;
    EXPECT_EQ( run_command( exe + " report --help 2>&1", &output ), 0 ) << output;
