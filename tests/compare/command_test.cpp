@@ -34,6 +34,15 @@ outcome compare( const temp_dir& dir, const std::string& arguments )
    o.code = run_shell( "NO_COLOR= " + quote( benchlog_exe() ) + " compare " + arguments + " >" + quote( dir / "out.txt" ) + " 2>" + quote( dir / "err.txt" ) );
    o.out = slurp( dir / "out.txt" );
    o.err = slurp( dir / "err.txt" );
+   // Every text comparison of these tests fits 100 columns (--wide is the full table).
+   if( arguments.find( "--format" ) == std::string::npos && arguments.find( "--wide" ) == std::string::npos && arguments.find( "--help" ) == std::string::npos ) {
+      std::size_t start = 0;
+      while( start < o.out.size() ) {
+         const std::size_t end = std::min( o.out.find( '\n', start ), o.out.size() );
+         EXPECT_LE( end - start, 100u ) << o.out.substr( start, end - start );
+         start = end + 1;
+      }
+   }
    return o;
 }
 
