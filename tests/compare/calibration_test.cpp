@@ -181,3 +181,30 @@ TEST( compare_speed, two_100000_run_databases_in_under_a_second )
       EXPECT_LT( seconds, 1.0 );
    }
 }
+
+TEST( compare_speed, two_20000_run_planners_with_ties_in_under_2_seconds )
+{
+   // Rounded values: most of the 4e8 differences of Hodges-Lehmann are tied, which the
+   // bisection it replaced had to list (quadratic: 26.9 s for 4,000 runs a side).
+   temp_dir dir;
+   std::mt19937_64 rng( 8 );
+   auto rounded = [ & ]( double factor ) {
+      auto runs = lognormal_runs( rng, 20000, 0.6, factor, 5 );
+      for( auto& r : runs ) {
+         r.time = std::round( r.time * 100 ) / 100;
+         r.length = std::round( r.length * 2 ) / 2;
+      }
+      return runs;
+   };
+   write_database( dir / "a.db", { { "maze", "A", "geometric_RRTConnect", 5, rounded( 1.0 ) } } );
+   write_database( dir / "b.db", { { "maze", "B", "geometric_RRTConnect", 5, rounded( 1.02 ) } } );
+   const std::clock_t start = std::clock();
+   const bc::result r = bc::compare( { ( dir / "a.db" ).string(), {}, "a" }, { ( dir / "b.db" ).string(), {}, "b" } );
+   const double seconds = static_cast< double >( std::clock() - start ) / CLOCKS_PER_SEC;
+   std::printf( "compare two 20,000-run planners with ties: %.3f s CPU\n", seconds );
+   ASSERT_EQ( r.groups.size(), 1u );
+   EXPECT_EQ( r.tests, 3u );
+   if( !under_address_sanitizer ) {
+      EXPECT_LT( seconds, 2.0 );
+   }
+}
