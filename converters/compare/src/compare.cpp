@@ -181,13 +181,19 @@ std::map< group_key, side_runs > collect( const database& db, const std::vector<
    return out;
 }
 
+// Each setting's distinct values over the planner's configurations: "0.05|0.2".
 std::map< std::string, std::string > parse_settings( const std::set< std::string >& texts )
 {
-   std::map< std::string, std::string > out;
+   std::map< std::string, std::set< std::string > > values;
    for( const auto& text : texts ) {
       for( const auto& [ key, value ] : report::detail::planner_settings( text ) ) {
-         auto& v = out[ key ];
-         v = v.empty() || v == value ? value : v + "|" + value;
+         values[ key ].insert( value );
+      }
+   }
+   std::map< std::string, std::string > out;
+   for( const auto& [ key, set ] : values ) {
+      for( const auto& v : set ) {
+         out[ key ] += ( out[ key ].empty() ? "" : "|" ) + v;
       }
    }
    return out;
