@@ -118,22 +118,33 @@ std::vector< std::vector< std::string > > experiment_labels( const std::vector< 
       }
       // The shortest subset (in the fields' order) that keeps every set's distinct
       // identities apart; subsets of up to three fields are tried, else all.
+      // Each set's distinct identities over those fields (few, however many experiments).
+      std::vector< std::set< std::vector< std::string > > > identities( sets.size() );
+      for( std::size_t s = 0; s < sets.size(); ++s ) {
+         for( std::size_t e : per_set[ s ] ) {
+            std::vector< std::string > full;
+            for( const auto& f : fields ) {
+               full.push_back( cell( *sets[ s ].db, e, f ) );
+            }
+            identities[ s ].insert( std::move( full ) );
+         }
+      }
       const auto separates = [ & ]( const std::vector< std::string >& subset ) {
-         for( std::size_t s = 0; s < sets.size(); ++s ) {
-            std::map< std::vector< std::string >, std::vector< std::string > > seen;   // projection -> full identity
-            for( std::size_t e : per_set[ s ] ) {
-               std::vector< std::string > full;
+         std::vector< std::size_t > index;
+         for( const auto& f : subset ) {
+            index.push_back( static_cast< std::size_t >( std::find( fields.begin(), fields.end(), f ) - fields.begin() ) );
+         }
+         for( const auto& distinct : identities ) {
+            std::set< std::vector< std::string > > projected;
+            for( const auto& full : distinct ) {
                std::vector< std::string > part;
-               for( const auto& f : fields ) {
-                  full.push_back( cell( *sets[ s ].db, e, f ) );
+               for( std::size_t i : index ) {
+                  part.push_back( full[ i ] );
                }
-               for( const auto& f : subset ) {
-                  part.push_back( cell( *sets[ s ].db, e, f ) );
-               }
-               const auto [ it, inserted ] = seen.emplace( part, full );
-               if( !inserted && it->second != full ) {
-                  return false;
-               }
+               projected.insert( std::move( part ) );
+            }
+            if( projected.size() != distinct.size() ) {
+               return false;
             }
          }
          return true;
