@@ -206,7 +206,7 @@ const char* correction_name( correction c )
 
 std::string summary_text( const result& r )
 {
-   std::string s = r.regression() ? "REGRESSION: " : "No regression: ";
+   std::string s = r.regression() ? "REGRESSION: " : r.nothing_compared.empty() ? "No regression: " : "NOTHING TESTED: ";
    s += std::to_string( r.regressions ) + " regression" + ( r.regressions == 1 ? "" : "s" ) + ", " + std::to_string( r.improvements ) + " improvement" + ( r.improvements == 1 ? "" : "s" ) + " in " +
         std::to_string( r.tests ) + " tests (" + correction_name( r.used.adjust ) + ", alpha " + number( r.used.alpha ) + ")";
    return s;

@@ -91,9 +91,16 @@ void report_builder::write_comparison()
       const auto k = e.error_kind();
       throw report_error( k == compare::compare_error::kind::io ? report_error::kind::io : k == compare::compare_error::kind::usage ? report_error::kind::usage : report_error::kind::invalid, e.what() );
    }
-   m_out += "<section class=\"experiment comparison\" id=\"comparison\" data-verdict=\"" + std::string( r.regression() ? "regression" : "no regression" ) + "\">\n";
+   const bool nothing = !r.nothing_compared.empty();
+   m_out += "<section class=\"experiment comparison\" id=\"comparison\" data-verdict=\"" + std::string( r.regression() ? "regression" : nothing ? "nothing tested" : "no regression" ) + "\">\n";
    m_out += "<h2>Comparison: " + h( r.baseline_label ) + " → " + h( r.candidate_label ) + "</h2>\n";
-   m_out += "<p class=\"verdict " + std::string( r.regression() ? "bad" : "ok" ) + "\">" + h( compare::summary_text( r ) ) + "</p>\n";
+   m_out += "<p class=\"verdict " + std::string( r.regression() || nothing ? "bad" : "ok" ) + "\">" + h( compare::summary_text( r ) ) + "</p>\n";
+   if( nothing ) {
+      m_out += "<p class=\"note warn\">Nothing tested: " + h( r.nothing_compared ) + "</p>\n";
+   }
+   for( const auto& w : r.warnings ) {
+      m_out += "<p class=\"note warn\">Warning: " + h( w ) + "</p>\n";
+   }
    m_out += "<p class=\"note\">Rates: Wilson intervals, Newcombe's difference, Fisher's exact test. Time to solve, censored at the time limit: Kaplan–Meier medians (Brookmeyer–Crowley intervals), log-rank test, Peto hazard ratio. Other attributes: medians, Hodges–Lehmann shift, Cliff's delta, Mann–Whitney U. Holm's correction over the tests; a regression is significant, in the bad direction and beyond the threshold (time 10 %, rates 5 pt, others 10 %). Same as <code>benchlog compare</code> (spec/compare.md).</p>\n";
    const auto& header = compare::table_header();
    for( const auto& g : r.groups ) {
