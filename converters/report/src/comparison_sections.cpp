@@ -4,6 +4,7 @@
 #include "builder.hpp"
 
 #include "benchlog/compare.hpp"
+#include "identity.hpp"
 #include "text.hpp"
 
 namespace benchlog::report::detail {
@@ -62,16 +63,24 @@ void report_builder::write_comparison()
    if( m_options.baseline.empty() && m_options.candidate.empty() && m_options.planners.first.empty() ) {
       return;
    }
-   compare::input baseline{ m_db.path, { m_options.baseline, {} }, selection_label( m_options.baseline, m_options.planners.first ) };
-   compare::input candidate{ m_db.path, { m_options.candidate, {} }, selection_label( m_options.candidate, m_options.planners.second ) };
+   compare::input baseline{ m_db.path, { m_options.baseline }, selection_label( m_options.baseline, m_options.planners.first ) };
+   compare::input candidate{ m_db.path, { m_options.candidate }, selection_label( m_options.candidate, m_options.planners.second ) };
    compare::options o;
    o.planner_pair = m_options.planners;
+   o.pool = m_options.pool;
    o.experiments = m_options.experiments;
    // --attribute limits the comparison too; success and time are always compared.
    if( !m_options.attributes.empty() ) {
-      o.attributes = { "solved", "time" };
+      if( m_db.solved_attribute ) {
+         o.attributes.push_back( "solved" );
+      }
+      if( m_db.time_attribute ) {
+         o.attributes.push_back( "time" );
+      }
       for( const auto& a : m_options.attributes ) {
-         o.attributes.push_back( normalised( a ) );
+         if( m_db.find_attribute( normalised( a ) ) != nullptr ) {   // progress columns are not compared
+            o.attributes.push_back( normalised( a ) );
+         }
       }
    }
    compare::result r;
@@ -79,11 +88,19 @@ void report_builder::write_comparison()
       r = compare::compare( baseline, candidate, o );
    }
    catch( const compare::compare_error& e ) {
-      throw report_error( e.error_kind() == compare::compare_error::kind::io ? report_error::kind::io : report_error::kind::invalid, e.what() );
+      const auto k = e.error_kind();
+      throw report_error( k == compare::compare_error::kind::io ? report_error::kind::io : k == compare::compare_error::kind::usage ? report_error::kind::usage : report_error::kind::invalid, e.what() );
    }
-   m_out += "<section class=\"experiment comparison\" id=\"comparison\" data-verdict=\"" + std::string( r.regression() ? "regression" : "no regression" ) + "\">\n";
+   const bool nothing = !r.nothing_compared.empty();
+   m_out += "<section class=\"experiment comparison\" id=\"comparison\" data-verdict=\"" + std::string( r.regression() ? "regression" : nothing ? "nothing tested" : "no regression" ) + "\">\n";
    m_out += "<h2>Comparison: " + h( r.baseline_label ) + " → " + h( r.candidate_label ) + "</h2>\n";
-   m_out += "<p class=\"verdict " + std::string( r.regression() ? "bad" : "ok" ) + "\">" + h( compare::summary_text( r ) ) + "</p>\n";
+   m_out += "<p class=\"verdict " + std::string( r.regression() || nothing ? "bad" : "ok" ) + "\">" + h( compare::summary_text( r ) ) + "</p>\n";
+   if( nothing ) {
+      m_out += "<p class=\"note warn\">Nothing tested: " + h( r.nothing_compared ) + "</p>\n";
+   }
+   for( const auto& w : r.warnings ) {
+      m_out += "<p class=\"note warn\">Warning: " + h( w ) + "</p>\n";
+   }
    m_out += "<p class=\"note\">Rates: Wilson intervals, Newcombe's difference, Fisher's exact test. Time to solve, censored at the time limit: Kaplan–Meier medians (Brookmeyer–Crowley intervals), log-rank test, Peto hazard ratio. Other attributes: medians, Hodges–Lehmann shift, Cliff's delta, Mann–Whitney U. Holm's correction over the tests; a regression is significant, in the bad direction and beyond the threshold (time 10 %, rates 5 pt, others 10 %). Same as <code>benchlog compare</code> (spec/compare.md).</p>\n";
    const auto& header = compare::table_header();
    for( const auto& g : r.groups ) {
@@ -91,7 +108,8 @@ void report_builder::write_comparison()
       for( const auto& n : g.notes ) {
          m_out += "<p class=\"note warn\">" + h( n ) + "</p>\n";
       }
-      m_out += "<div class=\"scroll\"><table class=\"compare\"><thead><tr>";
+      // Fixed column widths: the table fits its section (1280 px and less), cells wrap.
+      m_out += "<div class=\"scroll\"><table class=\"compare\"><colgroup><col class=\"attribute\"/><col class=\"n\"/><col class=\"value\"/><col class=\"value\"/><col class=\"change\"/><col class=\"p\"/><col class=\"verdict\"/></colgroup><thead><tr>";
       for( const auto& c : header ) {
          m_out += "<th>" + h( c ) + "</th>";
       }
@@ -130,20 +148,55 @@ void report_builder::write_facets( const problem& p )
    if( m_options.facet.empty() || !m_db.time_attribute ) {
       return;
    }
+   // An experiments column (a benchmark parameter), or else a planner parameter
+   // (benchlog-produce's -p 'RRT:range=0.1|0.2' sweep): the value of each run.
    const auto column = std::find( m_db.experiment_columns.begin(), m_db.experiment_columns.end(), m_options.facet );
+   std::map< std::size_t, std::string > planner_value;   // planner index -> its value of the parameter
    if( column == m_db.experiment_columns.end() ) {
-      throw report_error( report_error::kind::invalid, m_db.path + ": no experiments column '" + m_options.facet + "' to draw panels by" );
+      std::set< std::string > parameters;
+      for( std::size_t i = 0; i < m_db.planners.size(); ++i ) {
+         std::string value;
+         for( const auto& text : m_db.planners[ i ].settings ) {
+            const auto settings = planner_settings( text );
+            for( const auto& [ key, v ] : settings ) {
+               parameters.insert( key );
+            }
+            if( const auto it = settings.find( m_options.facet ); it != settings.end() && value.find( it->second ) == std::string::npos ) {
+               value += ( value.empty() ? "" : "|" ) + it->second;
+            }
+         }
+         if( !value.empty() ) {
+            planner_value[ i ] = value;
+         }
+      }
+      if( planner_value.empty() ) {
+         std::string known;
+         for( const auto& c : m_db.experiment_columns ) {
+            known += ( known.empty() ? "" : ", " ) + c;
+         }
+         for( const auto& name : parameters ) {
+            known += ", " + name + " (planner)";
+         }
+         throw report_error( report_error::kind::invalid, m_db.path + ": no experiments column or planner parameter '" + m_options.facet + "' to draw panels by (" + known + ")" );
+      }
    }
    const auto c = static_cast< std::size_t >( column - m_db.experiment_columns.begin() );
+   const auto value_of_run = [ & ]( std::size_t planner, std::size_t r ) -> std::string {
+      if( column == m_db.experiment_columns.end() ) {
+         const auto it = planner_value.find( planner );
+         return it == planner_value.end() ? std::string( "(none)" ) : it->second;
+      }
+      const auto& cell = m_db.experiments[ m_db.run_experiment[ r ] ].cells[ c ];
+      return cell ? *cell : std::string( "(none)" );
+   };
    const auto& time = m_db.attributes[ *m_db.time_attribute ];
    const run_attribute* solved = m_db.solved_attribute ? &m_db.attributes[ *m_db.solved_attribute ] : nullptr;
    // value -> planner -> runs, over the shown version's runs.
    std::map< std::string, std::map< std::size_t, std::vector< compare::observation > > > panels;
    for( const auto& [ planner, runs ] : p.planner_runs ) {
       for( auto r : runs ) {
-         const auto& cell = m_db.experiments[ m_db.run_experiment[ r ] ].cells[ c ];
          const bool ok = solved == nullptr || ( is_usable( solved->values[ r ] ) && solved->values[ r ] != 0 );
-         auto& v = panels[ cell ? *cell : std::string( "(none)" ) ][ planner ];
+         auto& v = panels[ value_of_run( planner, r ) ][ planner ];
          v.push_back( { is_usable( time.values[ r ] ) ? time.values[ r ] : 0.0, ok && is_usable( time.values[ r ] ) } );
       }
    }
