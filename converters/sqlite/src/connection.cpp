@@ -43,6 +43,13 @@ void configure( sqlite3* db, const open_options& options )
    if( options.foreign_keys ) {
       exec( db, "PRAGMA foreign_keys = ON" );
    }
+   if( !options.read_only ) {
+      // EXTRA, not FULL: in DELETE journal mode a commit ends with the journal's
+      // unlink, which FULL does not sync; a power cut soon after could bring the
+      // journal back and the next open roll the committed logs back (tests/durability,
+      // spec/database.md "Durable once committed").
+      exec( db, "PRAGMA synchronous = EXTRA" );
+   }
 }
 
 }  // namespace
