@@ -7,6 +7,7 @@ add_library(benchlog_format
   src/diagnostic.cpp
   src/dialect.cpp
   src/input_files.cpp
+  src/inputs.cpp
   src/document.cpp
   src/parser.cpp
   src/parser_input.cpp

@@ -1,6 +1,8 @@
 #include "benchlog/diagnostic.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,6 +18,7 @@ using i = impact;
 const std::vector< code_info > table = {
    { code::io_error, "E001", s::error, i::invalid, "the input cannot be read", "check the path and permissions" },
    { code::empty_input, "E002", s::error, i::invalid, "the input is empty", "write the log completely before reading it" },
+   { code::binary_input, "E003", s::error, i::invalid, "the input is not a text log but binary data (an SQLite database, a compressed file, ...)", "give the log itself: `benchlog info` describes a database, a compressed log must be decompressed first" },
 
    { code::expected_experiment, "E101", s::error, i::invalid, "the 'Experiment <name>' line is missing", "start the log with 'Experiment <name>' (after an optional version line)" },
    { code::expected_hostname, "E102", s::error, i::invalid, "the 'Running on <host>' line is missing", "write 'Running on <host>' after the experiment properties" },
@@ -51,6 +54,7 @@ const std::vector< code_info > table = {
    { code::duplicate_enum, "E215", s::error, i::invalid, "an enum is declared twice", "declare each enum once" },
    { code::column_name_collision, "E216", s::error, i::invalid, "two properties map to the same database column", "rename one of them: spaces become '_' in run columns and vanish in experiment columns" },
    { code::nul_in_name, "E217", s::error, i::invalid, "a property name contains a NUL byte", "remove the NUL byte: a column name cannot contain one (SQLite stops reading the statement there)" },
+   { code::duplicate_planner, "E218", s::error, i::invalid, "two planners of one experiment have the same name", "give each planner of an experiment its own name: a database, CSV and compare would pool the runs of both as one planner" },
 
    { code::not_real, "E301", s::error, i::invalid, "a REAL value is not a number", "write REAL values as decimal numbers, 'nan' or 'inf'; leave the cell empty when missing" },
    { code::not_integer, "E302", s::error, i::invalid, "an INTEGER value is not an integer", "write INTEGER values as decimal integers; leave the cell empty when missing" },
@@ -165,15 +169,29 @@ std::string format_text( const diagnostic& d )
    out += fmt::format( ": {}: {} [{}]\n", severity_word( d.level ), d.message, code_text( d.id ) );
    if( d.pos.line > 0 ) {
       std::string shown;
+      std::vector< std::size_t > starts;   // where each byte's escaped text starts in `shown`
       std::size_t caret = 0;
       for( std::size_t k = 0; k < d.source_line.size(); ++k ) {
          if( k + 1 == d.pos.column ) {
             caret = shown.size();
          }
+         starts.push_back( shown.size() );
          escape_into( shown, d.source_line[ k ] );
       }
       if( d.pos.column > d.source_line.size() ) {
          caret = shown.size() + ( d.pos.column - 1 - d.source_line.size() );
+      }
+      // A long line (a binary file's NUL bytes, a row of 500 values) is shown as the
+      // 200 characters around the caret, "... " and " ..." marking what is cut.
+      constexpr std::size_t window = 200;
+      if( shown.size() > window ) {
+         const std::size_t want = caret > window / 2 ? std::min( caret - window / 2, shown.size() - window / 2 ) : 0;
+         const std::size_t begin = *std::prev( std::upper_bound( starts.begin(), starts.end(), want ) );
+         auto end_it = std::upper_bound( starts.begin(), starts.end(), begin + window );
+         const std::size_t end = end_it == starts.end() ? shown.size() : *std::prev( end_it );
+         std::string cut = ( begin > 0 ? "... " : "" ) + shown.substr( begin, end - begin ) + ( end < shown.size() ? " ..." : "" );
+         caret = caret - begin + ( begin > 0 ? 4 : 0 );
+         shown = std::move( cut );
       }
       out += shown;
       out += '\n';

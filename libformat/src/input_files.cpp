@@ -25,11 +25,26 @@ mapped_file::mapped_file( const std::string& path )
    if( fd < 0 ) {
       fail( errno, "open " + path );
    }
+   try {
+      map( fd, path );
+   }
+   catch( ... ) {
+      ::close( fd );
+      throw;
+   }
+   ::close( fd );
+}
+
+mapped_file::mapped_file( int fd, const std::string& name )
+{
+   map( fd, name );
+}
+
+void mapped_file::map( int fd, const std::string& path )
+{
    struct stat st{};
    if( ::fstat( fd, &st ) != 0 ) {
-      const int error = errno;
-      ::close( fd );
-      fail( error, "fstat " + path );
+      fail( errno, "fstat " + path );
    }
    m_size = std::size_t( st.st_size );
    if( m_size > 0 ) {
@@ -41,13 +56,10 @@ mapped_file::mapped_file( const std::string& path )
       const int flags = MAP_PRIVATE | ( m_size <= populate_limit ? MAP_POPULATE : 0 );
       void* p = ::mmap( nullptr, m_size, PROT_READ, flags, fd, 0 );
       if( p == MAP_FAILED ) {
-         const int error = errno;
-         ::close( fd );
-         fail( error, "mmap " + path );
+         fail( errno, "mmap " + path );
       }
       m_data = static_cast< const char* >( p );
    }
-   ::close( fd );
 }
 
 mapped_file::~mapped_file()
@@ -62,13 +74,15 @@ temp_file::temp_file( const char* stem )
    const char* tmpdir = std::getenv( "TMPDIR" );
    path = std::string( tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp" ) + "/" + stem + "-XXXXXX";
    fd = ::mkstemp( path.data() );
+   if( fd >= 0 ) {
+      ::unlink( path.c_str() );
+   }
 }
 
 temp_file::~temp_file()
 {
    if( fd >= 0 ) {
       ::close( fd );
-      ::unlink( path.c_str() );
    }
 }
 

@@ -14,6 +14,8 @@ namespace benchlog::detail {
 class mapped_file {
 public:
    explicit mapped_file( const std::string& path );
+   // The file open as `fd` (not closed here), e.g. a temp_file's.
+   explicit mapped_file( int fd, const std::string& name );
    ~mapped_file();
    mapped_file( const mapped_file& ) = delete;
    mapped_file& operator=( const mapped_file& ) = delete;
@@ -21,12 +23,14 @@ public:
    std::string_view text() const noexcept { return { m_data, m_size }; }
 
 private:
+   void map( int fd, const std::string& name );
    const char* m_data = nullptr;
    std::size_t m_size = 0;
 };
 
-// An unlinked-on-destruction temporary file in $TMPDIR (or /tmp); fd < 0 when
-// it could not be created (errno says why).
+// A temporary file in $TMPDIR (or /tmp), unlinked as soon as it is created so
+// that no interrupt (SIGINT, SIGKILL) can leave it behind: it lives as long as
+// its descriptor. fd < 0 when it could not be created (errno says why).
 struct temp_file {
    explicit temp_file( const char* stem );
    ~temp_file();
@@ -35,7 +39,7 @@ struct temp_file {
 
    bool write( const char* data, std::size_t size );
 
-   std::string path;
+   std::string path;   // the name it had, for messages only
    int fd = -1;
 };
 

@@ -317,6 +317,7 @@ planner_recorder log_writer::add_planner( std::string name, const property_vecto
    if( name == "." ) {
       reject( "the planner name '.' would end the planner block" );
    }
+   check_new_planner_name( name, m->planners );
    auto data = std::make_unique< detail::planner_data >();
    data->name = std::move( name );
    data->run_properties.of = property_set::table::runs;

@@ -107,6 +107,9 @@ bool is_control( char c ) noexcept;
 bool has_control( const std::string& s ) noexcept;
 bool has_space( const std::string& s ) noexcept;
 void check_line( const std::string& s, const char* what );
+// A planner name the experiment does not have yet (E218: the runs of two planners of
+// one name are pooled by a database, CSV and compare).
+void check_new_planner_name( const std::string& name, const std::vector< std::unique_ptr< planner_data > >& planners );
 std::string to_lower( std::string s );
 std::string column_of( const std::string& name, property_set::table of );
 const char* table_name( property_set::table of ) noexcept;

@@ -61,6 +61,15 @@ void check_line( const std::string& s, const char* what )
    }
 }
 
+void check_new_planner_name( const std::string& name, const std::vector< std::unique_ptr< planner_data > >& planners )
+{
+   for( const auto& p : planners ) {
+      if( p->name == name ) {
+         reject( "planner '" + name + "' is already in the experiment (E218): give each planner its own name" );
+      }
+   }
+}
+
 std::string to_lower( std::string s )
 {
    for( char& c : s ) {

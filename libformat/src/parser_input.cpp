@@ -6,17 +6,20 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <istream>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 #include <sys/stat.h>
 
 #include <fmt/format.h>
 
+#include "benchlog/inputs.hpp"
 #include "input_files.hpp"
 #include "parser_run.hpp"
 
@@ -28,6 +31,20 @@ parse_result io_failure( const std::string& name, const std::string& why )
 {
    parse_result r;
    r.diagnostics.push_back( detail::make_diagnostic( code::io_error, why, name, {}, {} ) );
+   return r;
+}
+
+// An SQLite database, a compressed log or other binary data given as a log: one
+// error that says what it is (E003), instead of the syntax error its first bytes
+// would give and a source line of NUL bytes.
+std::optional< parse_result > binary_failure( std::string_view whole, const std::string& name )
+{
+   const auto b = detect_binary( whole.substr( 0, 4096 ) );
+   if( !b ) {
+      return std::nullopt;
+   }
+   parse_result r;
+   r.diagnostics.push_back( detail::make_diagnostic( code::binary_input, describe( *b ), name, {}, {} ) );
    return r;
 }
 
@@ -62,7 +79,7 @@ parse_result parse_cr_copy( std::string_view whole, const std::string& name, han
       }
    }
    try {
-      const detail::mapped_file mapped( copy.path );
+      const detail::mapped_file mapped( copy.fd, copy.path );
       return detail::run_parser( mapped.text(), name, h, options, true );
    }
    catch( const std::system_error& e ) {
@@ -70,12 +87,23 @@ parse_result parse_cr_copy( std::string_view whole, const std::string& name, han
    }
 }
 
-// A regular file, mapped and parsed under the given name.
-parse_result parse_mapped( const std::string& path, const std::string& name, handler& h, const parse_options& options )
+// A regular file (a path, or the descriptor of a temp_file), mapped and parsed under the given name.
+template< typename File >
+parse_result parse_mapped( const File& file, const std::string& name, handler& h, const parse_options& options )
 {
    try {
-      const detail::mapped_file mapped( path );
+      const detail::mapped_file mapped = [ & ] {
+         if constexpr( std::is_same_v< File, detail::temp_file > ) {
+            return detail::mapped_file( file.fd, file.path );
+         }
+         else {
+            return detail::mapped_file( file );
+         }
+      }();
       const std::string_view whole = mapped.text();
+      if( auto binary = binary_failure( whole, name ) ) {
+         return std::move( *binary );
+      }
       if( cr_line_ends( whole ) ) {
          return parse_cr_copy( whole, name, h, options );
       }
@@ -102,6 +130,9 @@ parse_result parse_string( std::string_view text, const std::string& name, handl
    }
    if( text.size() > options.max.max_input_size ) {
       return io_failure( name, fmt::format( "input of {} bytes exceeds the limit of {} bytes", text.size(), options.max.max_input_size ) );
+   }
+   if( auto binary = binary_failure( text, name ) ) {
+      return std::move( *binary );
    }
    if( cr_line_ends( text ) ) {
       return parse_cr_copy( text, name, h, options );
@@ -162,7 +193,7 @@ parse_result parse_stream( std::istream& stream, const std::string& name, handle
    if( total == 0 ) {
       return empty_input( name );
    }
-   return parse_mapped( spooled.path, name, h, options );
+   return parse_mapped( spooled, name, h, options );
 }
 
 }  // namespace benchlog

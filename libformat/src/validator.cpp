@@ -50,6 +50,21 @@ std::string readable_message( std::string_view text )
 void validator::impl::add( code id, const position& pos, std::string message )
 {
    const code_info& ci = info( id );
+   if( notes_under ) {
+      if( report.diagnostics.size() >= options.max_diagnostics ) {
+         return;   // a note is not counted, nor missed
+      }
+      diagnostic d;
+      d.level = severity::note;
+      d.id = id;
+      d.message = readable_message( message );
+      d.file = report.file;
+      d.pos = pos;
+      d.source_line = std::string( line_at( input, pos.byte ) );
+      report.diagnostics.push_back( std::move( d ) );
+      order_bytes.push_back( *notes_under );
+      return;
+   }
    if( ci.level == severity::error ) {
       ++report.errors;
    }
@@ -70,10 +85,15 @@ void validator::impl::add( code id, const position& pos, std::string message )
       d.source_line = std::string( line_at( input, pos.byte ) );
    }
    report.diagnostics.push_back( std::move( d ) );
+   order_bytes.push_back( pos.byte );
 }
 
 void validator::impl::add_once_per_column( std::size_t column, code id, const position& pos, std::string message )
 {
+   if( notes_under ) {
+      add( id, pos, std::move( message ) );
+      return;
+   }
    const auto key = std::make_pair( column, id );
    const auto it = repeats.find( key );
    if( it != repeats.end() ) {
@@ -161,9 +181,20 @@ validation_report validator::finish( const parse_result& parsed )
       ++r.errors;
    }
    r.detected = parsed.detected;
-   // File order; diagnostics without a position (I/O) first.
-   const auto key = []( const diagnostic& d ) { return std::make_pair( d.pos.line != 0, d.pos.byte ); };
-   std::stable_sort( r.diagnostics.begin(), r.diagnostics.end(), [ & ]( const diagnostic& a, const diagnostic& b ) { return key( a ) < key( b ); } );
+   // File order; diagnostics without a position (I/O) first, notes after their error.
+   std::vector< std::pair< std::pair< bool, std::size_t >, std::size_t > > keys;
+   keys.reserve( r.diagnostics.size() );
+   for( std::size_t k = 0; k < r.diagnostics.size(); ++k ) {
+      const diagnostic& d = r.diagnostics[ k ];
+      keys.push_back( { { d.pos.line != 0, k < m->order_bytes.size() ? m->order_bytes[ k ] : d.pos.byte }, k } );
+   }
+   std::stable_sort( keys.begin(), keys.end(), []( const auto& a, const auto& b ) { return a.first < b.first; } );
+   std::vector< diagnostic > sorted;
+   sorted.reserve( keys.size() );
+   for( const auto& key : keys ) {
+      sorted.push_back( std::move( r.diagnostics[ key.second ] ) );
+   }
+   r.diagnostics = std::move( sorted );
    if( m->options.strict ) {
       for( auto& d : r.diagnostics ) {
          if( d.level == severity::warning ) {

@@ -306,6 +306,9 @@ void validator::impl::on_planner_begin( const planner_header& h )
    if( has_control( h.name.value ) ) {
       add( code::control_character, h.name.pos, "the planner name contains control characters" );
    }
+   if( const auto [ first, fresh ] = planner_lines.emplace( h.name.value, h.name.pos.line ); !fresh ) {
+      add( code::duplicate_planner, h.name.pos, fmt::format( "planner '{}' appears twice in the experiment (first at line {}): its runs would be pooled with the first's", h.name.value, first->second ) );
+   }
    if( const auto n = count_of( h.common_count ) ) {
       if( *n > h.common.size() ) {
          add( code::common_count_mismatch, h.property_count.pos, fmt::format( "expected {} common properties, found {}", *n, h.common.size() ) );

@@ -62,7 +62,15 @@ struct validator::impl {
    };
    std::map< std::pair< std::size_t, code >, repeat > repeats;
 
-   // Diagnostics (validator.cpp).
+   // Diagnostics (validator.cpp). Each one's place in file order: its byte, or for a
+   // note the byte of the error it explains (notes follow their error).
+   std::vector< std::size_t > order_bytes;
+   // While set, what add() is given is a note under the error at this byte: the
+   // cells of a row with the wrong number of values (E207), which are in the wrong
+   // columns and would otherwise each be an error of their own.
+   std::optional< std::size_t > notes_under;
+   // Planner names of the log so far, with the line of the first (E218).
+   std::map< std::string, std::size_t > planner_lines;
    void add( code id, const position& pos, std::string message );
    void add_once_per_column( std::size_t column, code id, const position& pos, std::string message );
    void close_repeats();

@@ -100,6 +100,8 @@ void validator::impl::check_run_cells( const run_view& row, const std::vector< s
    if( cells.size() != kinds.size() ) {
       const position at = cells.size() > kinds.size() ? shifted( row.pos, std::size_t( cells[ kinds.size() ].data() - row.line.data() ) ) : shifted( row.pos, row.line.size() );
       add( code::cell_count_mismatch, at, fmt::format( "the row has {} values, expected {} (one per run property)", cells.size(), kinds.size() ) );
+      // What the cells then show is in the wrong columns after the missing or extra value: notes.
+      notes_under = at.byte;
    }
    const std::size_t n = std::min( cells.size(), kinds.size() );
    for( std::size_t k = 0; k < n; ++k ) {
@@ -112,6 +114,7 @@ void validator::impl::check_run_cells( const run_view& row, const std::vector< s
          cell_problem( k, cell, row, outcome );
       }
    }
+   notes_under.reset();
 }
 
 void validator::impl::runs_ended( const position& where )

@@ -21,3 +21,24 @@ add_test(NAME emit_log_install
     -DLINKER_FLAGS=${emit_log_linker_flags}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(emit_log_install PROPERTIES TIMEOUT 1200 LABELS "install" RUN_SERIAL TRUE)
+
+# Every command against every class of bad input (missing, directory, unreadable,
+# not a log, not a benchmark database, binary, bad and mistyped options), run as
+# processes; directories as inputs; temporary files after SIGINT.
+benchlog_add_test(errors_test SOURCES errors_test.cpp LABELS cli TIMEOUT 300)
+if(TARGET benchlog-produce)
+  target_compile_definitions(errors_test PRIVATE BENCHLOG_PRODUCE_EXE="$<TARGET_FILE:benchlog-produce>")
+  add_dependencies(errors_test benchlog-produce)
+else()
+  target_compile_definitions(errors_test PRIVATE BENCHLOG_PRODUCE_EXE="")
+endif()
+
+# Experiment identity in CSV and JSON Lines: the public corpus merged, exported,
+# every row joined to exactly one experiment (spec/csv.md). Needs ../shared.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME csv_identity
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/csv_identity.py $<TARGET_FILE:benchlog>
+      ${BENCHLOG_SHARED_DIR}/corpus/public ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(csv_identity PROPERTIES LABELS "cli;convert" TIMEOUT 120)
+endif()

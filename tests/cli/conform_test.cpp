@@ -304,7 +304,7 @@ TEST( conform, text_report )
    const fs::path good = fixtures_dir() / "conform" / "clean_base.log";
    const outcome q = conform( { "-q", good.string(), good.string() } );
    EXPECT_EQ( q.status, 0 );
-   EXPECT_NE( q.out.find( good.string() + ": PASS; ompl, 1 planners, 2 runs" ), std::string::npos ) << q.out;
+   EXPECT_NE( q.out.find( good.string() + ": PASS; ompl, 1 planner, 2 runs" ), std::string::npos ) << q.out;
    EXPECT_NE( q.out.find( "2 logs: 2 pass, 0 fail" ), std::string::npos ) << q.out;
 }
 

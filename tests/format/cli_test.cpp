@@ -34,13 +34,16 @@ TEST( cli_validate, exit_codes )
    EXPECT_EQ( validate( "--dialect klingon " + fixture( "valid/moveit2.log" ), dir ).status, 2 );
    EXPECT_EQ( run_shell( shell_quote( benchlog_exe().string() ) + " no-such-command", dir ).status, 2 );
    EXPECT_EQ( validate( "--help", dir ).status, 0 );
-   // An unreadable input is an invalid log (E001), not a crash.
-   const auto missing = validate( shell_quote( ( dir / "missing.log" ).string() ), dir );
-   EXPECT_EQ( missing.status, 1 );
+   // An input that cannot be read is I/O (E001, exit 3), not a crash; the other logs are still checked.
+   const auto missing = validate( shell_quote( ( dir / "missing.log" ).string() ) + " " + fixture( "invalid/count-runs-high.log" ), dir );
+   EXPECT_EQ( missing.status, 3 );
    EXPECT_NE( missing.err.find( "[E001]" ), std::string::npos ) << missing.err;
-   const auto directory = validate( shell_quote( dir.path().string() ), dir );
-   EXPECT_EQ( directory.status, 1 );
-   EXPECT_NE( directory.err.find( "[E001]" ), std::string::npos ) << directory.err;
+   EXPECT_NE( missing.out.find( "count-runs-high.log: invalid" ), std::string::npos ) << missing.out;
+   // A directory stands for its *.log files; one without any is I/O too.
+   fs::create_directories( dir / "no-logs" );
+   const auto directory = validate( shell_quote( ( dir / "no-logs" ).string() ), dir );
+   EXPECT_EQ( directory.status, 3 );
+   EXPECT_NE( directory.err.find( "is a directory without a *.log file" ), std::string::npos ) << directory.err;
 }
 
 // Every fixture through the executable: valid ones exit 0, each invalid one is
@@ -212,7 +215,7 @@ TEST( cli_validate, several_logs_and_quiet )
    scratch_dir dir( "cli-several" );
    const auto r = validate( fixture( "valid/moveit2.log" ) + " " + fixture( "invalid/count-runs-low.log" ), dir );
    EXPECT_EQ( r.status, 1 );
-   EXPECT_NE( r.out.find( "2 logs: 1 valid, 1 invalid; 1 errors, 5 warnings\n" ), std::string::npos ) << r.out;
+   EXPECT_NE( r.out.find( "2 logs: 1 valid, 1 invalid; 1 error, 5 warnings\n" ), std::string::npos ) << r.out;
    const auto q = validate( "--quiet " + fixture( "valid/moveit2.log" ) + " " + fixture( "invalid/count-runs-low.log" ), dir );
    EXPECT_EQ( q.status, 1 );
    EXPECT_TRUE( q.out.empty() ) << q.out;

@@ -284,7 +284,9 @@ TEST( fixtures, degenerate_inputs )
 {
    EXPECT_EQ( validate_string( "", "empty" ).diagnostics.at( 0 ).id, code::empty_input );
    EXPECT_EQ( validate_string( "\n", "newline" ).diagnostics.at( 0 ).id, code::expected_experiment );
-   EXPECT_EQ( validate_string( std::string( 1000, '\0' ), "nul" ).diagnostics.at( 0 ).id, code::expected_experiment );
+   EXPECT_EQ( validate_string( std::string( 1000, '\0' ), "nul" ).diagnostics.at( 0 ).id, code::binary_input );
+   // One stray NUL in a log is not binary data (E217 says where it is).
+   EXPECT_NE( validate_string( "Experiment x\nRunning on host\nStarting at 2026-12-22 08:00:00\n" + std::string( 1, '\0' ) + "\n", "one nul" ).diagnostics.at( 0 ).id, code::binary_input );
    EXPECT_EQ( validate_string( "Experiment", "one word" ).diagnostics.at( 0 ).id, code::expected_hostname );
    EXPECT_EQ( validate_string( "\xef\xbb\xbf" "Experiment x\n", "bom" ).diagnostics.at( 0 ).id, code::expected_experiment );
 }

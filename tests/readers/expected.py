@@ -79,8 +79,9 @@ def runs_and_progress(db):
         index = index + 1 if block == (eid, pid) else 0
         block = (eid, pid)
         index_of_run[rid] = (exp_name.get(eid), planner_name.get(pid), index)
-        runs.append([exp_name.get(eid), planner_name.get(pid)] + [_value(v, k) for v, k in zip(row[3:], kinds)])
-    run_table = table([("experiment", "text"), ("planner", "text")] + [(n, k) for (n, _), k in zip(props, kinds)], runs)
+        runs.append([exp_name.get(eid), planner_name.get(pid), index] + [_value(v, k) for v, k in zip(row[3:], kinds)])
+    # experimentid is checked by tests/cli/csv_identity.py (a log's JSON Lines number it from 1).
+    run_table = table([("experiment", "text"), ("planner", "text"), ("run", "integer")] + [(n, k) for (n, _), k in zip(props, kinds)], runs)
 
     prog_cols = _columns(db, "progress")
     pkinds = [kind_of_declared(t) for _, t in prog_cols[1:]]
@@ -94,9 +95,9 @@ def runs_and_progress(db):
 
 
 def experiments(db):
-    cols = _columns(db, "experiments")[1:]
+    cols = _columns(db, "experiments")
     kinds = [kind_of_declared(t) for _, t in cols]
-    rows = [[_value(v, k) for v, k in zip(row[1:], kinds)] for row in db.execute("SELECT * FROM experiments ORDER BY id")]
+    rows = [[_value(v, k) for v, k in zip(row, kinds)] for row in db.execute("SELECT * FROM experiments ORDER BY id")]
     return table([(n, k) for (n, _), k in zip(cols, kinds)], rows)
 
 

@@ -2,14 +2,19 @@
 # registers itself, so the object library keeps them all (a static library would
 # let the linker drop them).
 file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_library(benchlog_cli OBJECT command.cpp output.cpp progress_bar.cpp ${benchlog_command_sources})
+# What benchlog-produce shares with benchlog: temporary files removed on SIGINT
+# (output.cpp) and the words of errors (cli_text.cpp).
+add_library(benchlog_cli_base STATIC output.cpp cli_text.cpp)
+target_include_directories(benchlog_cli_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(benchlog_cli_base PUBLIC CLI11::CLI11 PRIVATE benchlog_warnings)
+add_library(benchlog_cli OBJECT command.cpp progress_bar.cpp ${benchlog_command_sources})
 target_include_directories(benchlog_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # CLI11 is header-only: each file that includes it compiled all of its inline code
 # again (20-30 s a file under the sanitizers). Two unity batches, one per core,
 # compile it twice.
 set_target_properties(benchlog_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
+target_link_libraries(benchlog_cli PUBLIC benchlog_cli_base benchlog::format CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
   PRIVATE benchlog_warnings)
 # Libraries of converters/ that exist are linked in; a command uses only what it needs.
 foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::postgres benchlog::json benchlog::csv benchlog::migrate benchlog::report benchlog::compare)

@@ -2,8 +2,16 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <iostream>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include "benchlog/inputs.hpp"
+#include "benchlog/migrate.hpp"
+#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -69,8 +77,18 @@ int run( const std::vector< std::string >& args, std::ostream& out, std::ostream
    }
    const command* c = find_command( name );
    if( c == nullptr ) {
-      err << "benchlog: error: unknown command '" << name << "'\n";
-      print_usage( err );
+      std::vector< std::string > names;
+      for( const auto& known : commands() ) {
+         names.push_back( known.name );
+      }
+      const std::string guess = closest( name, names );
+      err << "benchlog: error: unknown command '" << name << "'" << ( guess.empty() ? "" : "; did you mean '" + guess + "'?" ) << "\n";
+      if( guess.empty() ) {
+         print_usage( err );
+      }
+      else {
+         err << "Run 'benchlog --help' for the commands.\n";
+      }
       return exit_usage;
    }
    return c->run( std::vector< std::string >( args.begin() + 1, args.end() ), out, err );
@@ -92,9 +110,96 @@ int parse_arguments( CLI::App& app, const std::vector< std::string >& args, std:
       return exit_ok;
    }
    catch( const CLI::ParseError& e ) {
-      err << app.get_name() << ": error: " << e.what() << '\n'
+      err << app.get_name() << ": error: " << parse_error_message( app, e ) << '\n'
           << "Run '" << app.get_name() << " --help' for usage.\n";
       return exit_usage;
+   }
+   return -1;
+}
+
+int exit_code_for( failure f ) noexcept
+{
+   switch( f ) {
+      case failure::usage:
+         return exit_usage;
+      case failure::missing:
+      case failure::unreadable:
+      case failure::directory:
+      case failure::io:
+         return exit_io;
+      case failure::not_a_log:
+      case failure::not_a_database:
+      case failure::binary:
+      case failure::invalid:
+         break;
+   }
+   return exit_invalid;
+}
+
+failure failure_of( const diagnostic& d ) noexcept
+{
+   switch( d.id ) {
+      case code::io_error:
+         // The JSON reader reports its syntax errors as E001 too, with a position.
+         return d.pos.line == 0 ? failure::io : failure::invalid;
+      case code::binary_input:
+         return failure::binary;
+      default:
+         return failure::invalid;
+   }
+}
+
+int exit_code_for( const diagnostic& d ) noexcept
+{
+   return exit_code_for( failure_of( d ) );
+}
+
+int check_input( const std::string& path, input_kind kind, const char* program, std::ostream& err )
+{
+   if( path == "-" || postgres_target( path ) ) {
+      return -1;
+   }
+   const auto fail = [ & ]( failure f, const std::string& why ) {
+      err << program << ": error: " << path << ": " << why << '\n';
+      return exit_code_for( f );
+   };
+   struct stat st {};
+   if( ::stat( path.c_str(), &st ) != 0 ) {
+      const int error = errno;
+      return fail( error == ENOENT ? failure::missing : failure::unreadable, std::strerror( error ) );
+   }
+   if( S_ISDIR( st.st_mode ) ) {
+      return fail( failure::directory, kind == input_kind::log ? "is a directory (give its logs: DIR/*.log)" : "is a directory, not a database file" );
+   }
+   if( const int fd = ::open( path.c_str(), O_RDONLY | O_CLOEXEC ); fd >= 0 ) {
+      ::close( fd );
+   }
+   else {
+      return fail( failure::unreadable, std::strerror( errno ) );
+   }
+   if( !S_ISREG( st.st_mode ) ) {
+      return -1;   // a pipe or a device: read as it comes
+   }
+   const bool sqlite = benchlog::migrate::is_sqlite_file( path );
+   if( kind == input_kind::database && !sqlite ) {
+      const auto binary = detect_binary_file( path );
+      return fail( failure::not_a_database, "not an SQLite database" + ( binary ? " but " + binary->what : st.st_size == 0 ? std::string( " but an empty file" ) : std::string( " (a log? `benchlog merge -d DB LOG` makes a database of logs)" ) ) );
+   }
+   if( sqlite && kind != input_kind::log ) {
+      try {
+         const auto layout = benchlog::migrate::detect_file( path );
+         if( layout.kind == benchlog::migrate::layout::unknown ) {
+            std::string why = "an SQLite database, but not a benchmark database";
+            for( const auto& n : layout.notes ) {
+               why += "; " + n;
+            }
+            return fail( failure::not_a_database, why );
+         }
+      }
+      catch( const benchlog::migrate::error& e ) {
+         err << program << ": error: " << e.what() << '\n';
+         return benchlog::migrate::exit_code( e.error_kind() );
+      }
    }
    return -1;
 }

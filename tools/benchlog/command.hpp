@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "benchlog/diagnostic.hpp"
+#include "cli_text.hpp"
+
 namespace CLI {
 class App;
 }
@@ -19,6 +22,41 @@ enum exit_code : int {
    exit_usage = 2,      // bad command line
    exit_io = 3,         // cannot read or write a file or database (read-only, disk full, corrupt)
 };
+
+// The one rule from what went wrong to the exit code, for every command (README,
+// "Commands"; spec/errors.md, "Exit codes"):
+//   a bad command line (unknown command or option, a bad option value)        -> 2
+//   an input that is missing, unreadable, or a directory where a file is read,
+//   or an output or database that cannot be written                            -> 3
+//   an input that is read but is not what the command takes (not a log, not a
+//   benchmark database, binary data), an invalid or rejected log, a regression -> 1
+enum class failure {
+   usage,                // 2
+   missing,              // 3
+   unreadable,           // 3
+   directory,            // 3 (where the command reads a file)
+   io,                   // 3: a read or write that failed midway, a database failure
+   not_a_log,            // 1
+   not_a_database,       // 1: not SQLite, or SQLite without the benchmark tables
+   binary,               // 1: binary data where text is read (E003)
+   invalid,              // 1: an invalid or rejected log, a regression, a check that found changes
+};
+int exit_code_for( failure f ) noexcept;
+
+// A log's worst diagnostic as a failure: E001 (cannot be read) is I/O, E003 binary,
+// any other error invalid input.
+failure failure_of( const diagnostic& d ) noexcept;
+int exit_code_for( const diagnostic& d ) noexcept;
+
+// What a command reads from an input path.
+enum class input_kind { log, database, log_or_database };
+
+// Checks an input before a command reads it, by the rule above: a path that is
+// missing, unreadable or a directory; for a database, a file that is not SQLite
+// or an SQLite file without the benchmark tables (its layout is unknown); for a
+// log, binary data. Prints "PROGRAM: error: PATH: why" and returns the exit code,
+// or -1 when the command may read it ("-" and PostgreSQL URLs always may).
+int check_input( const std::string& path, input_kind kind, const char* program, std::ostream& err );
 
 using run_function = int ( * )( const std::vector< std::string >& args, std::ostream& out, std::ostream& err );
 

@@ -6,5 +6,5 @@ target_link_libraries(benchlog_produce_core PUBLIC benchlog::ompl PRIVATE benchl
 
 add_executable(benchlog-produce main.cpp)
 target_compile_definitions(benchlog-produce PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(benchlog-produce PRIVATE benchlog_produce_core CLI11::CLI11 benchlog_warnings)
+target_link_libraries(benchlog-produce PRIVATE benchlog_produce_core benchlog_cli_base CLI11::CLI11 benchlog_warnings)
 install(TARGETS benchlog-produce EXPORT benchlog-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,6 +4,9 @@
 #include "problems.hpp"
 #include "spec.hpp"
 
+#include "cli_text.hpp"
+#include "output.hpp"
+
 #include <CLI/CLI.hpp>
 #include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -310,6 +313,9 @@ private:
    fs::path temporary_;
    std::ofstream out_;
    bool committed_ = false;
+   // The temporary file is removed on SIGINT, SIGTERM and SIGHUP too (output.hpp);
+   // declared after temporary_, which it names.
+   benchlog::cli::removed_on_interrupt interrupt_guard_{ temporary_.string() };
 };
 
 int produce( const options& o )
@@ -454,7 +460,7 @@ int run( int argc, char** argv )
       return exit_ok;
    }
    catch( const CLI::ParseError& e ) {
-      std::cerr << program << ": error: " << e.what() << "\nRun '" << program << " --help' for usage.\n";
+      std::cerr << program << ": error: " << benchlog::cli::parse_error_message( app, e ) << "\nRun '" << program << " --help' for usage.\n";
       return exit_usage;
    }
 

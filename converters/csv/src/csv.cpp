@@ -2,6 +2,7 @@
 #include "benchlog/csv.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <ostream>
@@ -226,7 +227,12 @@ struct writer::impl {
    std::vector< std::string > columns;
    std::unordered_map< std::string, std::size_t > index;
 
-   // The log being written.
+   // The log being written: its experiment's id (the 1-based index of its preamble
+   // among the writer's, or set_experiment_id's) and the run's index in its planner.
+   std::int64_t experiment_id = 0;
+   std::optional< std::int64_t > next_experiment_id;
+   std::string experiment_id_text;
+   std::size_t run_index = 0;
    std::string experiment;
    std::string planner;
    std::size_t fixed = 0;                      // leading columns that are not properties
@@ -265,23 +271,31 @@ struct writer::impl {
       index.clear();
       switch( which ) {
          case table::runs:
+            add_column( "experimentid" );
+            add_column( "experiment" );
+            add_column( "planner" );
+            add_column( "run" );
+            break;
          case table::planners:
+            add_column( "experimentid" );
             add_column( "experiment" );
             add_column( "planner" );
             break;
          case table::progress:
+            add_column( "experimentid" );
             add_column( "experiment" );
             add_column( "planner" );
             add_column( "run" );
             add_column( "time" );   // second column of the progress table, as in the database
             break;
          case table::experiments:
+            add_column( "id" );
             for( const char* c : fixed_experiment_columns ) {
                add_column( c );
             }
             break;
       }
-      fixed = which == table::progress ? 3 : columns.size();   // "time" is a property column
+      fixed = which == table::progress ? 4 : columns.size();   // "time" is a property column
    }
 
    void add_planners( const std::vector< planner_columns >& planners )
@@ -398,8 +412,16 @@ void writer::on_begin( std::string_view /*name*/, std::string_view input )
    m->input = input;
 }
 
+void writer::set_experiment_id( std::int64_t id )
+{
+   m->next_experiment_id = id;
+}
+
 void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 {
+   m->experiment_id = m->next_experiment_id.value_or( m->experiment_id + 1 );
+   m->next_experiment_id.reset();
+   m->experiment_id_text = std::to_string( m->experiment_id );
    m->experiment = pre.experiment.value;
    if( !m->planned ) {
       m->start_columns();
@@ -433,6 +455,7 @@ void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
          m->row_kinds[ k ] = kind;
       };
       const std::string version = reference_version( pre );
+      set( "id", m->experiment_id_text, value_kind::integer );
       for_each_experiment_cell( pre, version, set );
       for( const auto& p : pre.experiment_properties ) {
          const auto it = m->index.find( experiment_column_name( p.name ) );
@@ -448,21 +471,27 @@ void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 void writer::on_planner_begin( const planner_header& header )
 {
    m->planner = header.name.value;
+   m->run_index = 0;
    if( m->which == table::runs ) {
       m->map_properties( header.properties );
       std::ostringstream prefix;
       {
          output_buffer b( prefix, 256 );
+         b.put( m->experiment_id_text );
+         b.put( ',' );
          write_text( b, m->experiment );
          b.put( ',' );
          write_text( b, m->planner );
+         b.put( ',' );
       }
-      m->row_prefix = prefix.str();
+      m->row_prefix = prefix.str();   // the run index follows
    }
    else if( m->which == table::planners ) {
       m->clear_row();
-      m->row[ 0 ] = m->experiment;
-      m->row[ 1 ] = m->planner;
+      m->row[ 0 ] = m->experiment_id_text;
+      m->row_kinds[ 0 ] = value_kind::integer;
+      m->row[ 1 ] = m->experiment;
+      m->row[ 2 ] = m->planner;
       for( const auto& c : header.common ) {
          if( const auto it = m->index.find( c.name ); it != m->index.end() ) {
             m->row[ it->second ] = c.value;
@@ -486,9 +515,11 @@ void writer::on_run( const run_view& row )
    benchlog::detail::cells_of_run( row, cells, m->masks, text_size, readable );
    const std::size_t n = m->columns.size();
    const std::size_t used = std::min( cells.size(), m->column_of.size() );
+   const std::size_t run = m->run_index++;
    if( m->repeated_column ) {
       // Cells go to their columns in order, a later one of the same name winning.
       out.put( m->row_prefix );
+      out.put( std::to_string( run ) );
       auto& slots = m->row;
       auto& kinds = m->row_kinds;
       slots.assign( n, std::string_view() );
@@ -509,7 +540,7 @@ void writer::on_run( const run_view& row )
    }
    // Room for what this loop copies without checks: the prefix, each cell with
    // ",", ".0", the line end, and the 16 bytes a move may write past a cell.
-   const std::size_t room = m->row_prefix.size() + text_size + 3 * n + 1 + 16;
+   const std::size_t room = m->row_prefix.size() + 20 + text_size + 3 * n + 1 + 16;
    out.reserve( room );
    // Plain pointers: the stores through w could alias a vector's own.
    const auto* const cell_at = cells.data();
@@ -517,6 +548,7 @@ void writer::on_run( const run_view& row )
    const auto* const plan_end = plan_begin + m->plan.size();
    const auto loop = [ & ]( auto whole_moves ) {
       char* w = benchlog::detail::copy_piece( out.cursor(), m->row_prefix );
+      w = std::to_chars( w, w + 20, run ).ptr;
       for( const auto* column_at = plan_begin; column_at != plan_end; ++column_at ) {
          const auto& column = *column_at;
          *w++ = ',';
@@ -561,6 +593,8 @@ void writer::on_progress_run( const progress_run_view& row )
       benchlog::detail::scan_progress_row( row.line, m->samples );
    }
    for( const auto& sample : row.samples != nullptr ? *row.samples : m->samples ) {
+      out.put( m->experiment_id_text );
+      out.put( ',' );
       write_text( out, m->experiment );
       out.put( ',' );
       write_text( out, m->planner );

@@ -1,5 +1,7 @@
 // JSON Lines: one object per run (spec/json.md, "JSON Lines").
 #include <algorithm>
+#include <charconv>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -17,9 +19,12 @@ struct lines_writer::impl {
 
    output_buffer out;
    nonfinite_form form;
+   std::int64_t experiment_id = 0;      // the 1-based index of the preamble, or set_experiment_id's
+   std::optional< std::int64_t > next_experiment_id;
+   std::size_t run_index = 0;           // of the run in its planner block, from 0
    std::string experiment;
    std::string_view input;              // as on_begin gave it
-   std::string prefix;                  // {"experiment":"..","planner":".."
+   std::string prefix;                  // {"experimentid":1,"experiment":"..","planner":"..","run":
    benchlog::detail::padded_texts keys; // ,"column":
    std::size_t keys_size = 0;           // their bytes
    std::vector< value_kind > kinds;
@@ -36,8 +41,15 @@ void lines_writer::on_begin( std::string_view /*name*/, std::string_view input )
    m->input = input;
 }
 
+void lines_writer::set_experiment_id( std::int64_t id )
+{
+   m->next_experiment_id = id;
+}
+
 void lines_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 {
+   m->experiment_id = m->next_experiment_id.value_or( m->experiment_id + 1 );
+   m->next_experiment_id.reset();
    m->experiment = pre.experiment.value;
 }
 
@@ -47,12 +59,16 @@ void lines_writer::on_planner_begin( const planner_header& header )
    std::ostringstream text;
    {
       output_buffer b( text );
-      b.put( "{\"experiment\":" );
+      b.put( "{\"experimentid\":" );
+      b.put( std::to_string( m->experiment_id ) );
+      b.put( ",\"experiment\":" );
       detail::write_string( b, m->experiment );
       b.put( ",\"planner\":" );
       detail::write_string( b, header.name.value );
+      b.put( ",\"run\":" );
    }
-   m->prefix = text.str();
+   m->prefix = text.str();   // the run index follows
+   m->run_index = 0;
    m->keys.clear();
    m->keys_size = 0;
    m->kinds.clear();
@@ -91,7 +107,8 @@ void lines_writer::on_run( const run_view& row )
    const std::size_t n = std::min( cells.size(), m->keys.size() );
    // Room for what the loop copies without checks: prefix, keys, cells, ".0"
    // or "false", and the 16 bytes a move may write past a piece.
-   const std::size_t room = m->prefix.size() + m->keys_size + 5 * n + 2 + text_size + 16;
+   const std::size_t room = m->prefix.size() + 20 + m->keys_size + 5 * n + 2 + text_size + 16;
+   const std::size_t run = m->run_index++;
    out.reserve( room );
    // Plain pointers: the stores through w could alias a vector's own.
    const char* const key_bytes = m->keys.bytes();
@@ -101,6 +118,7 @@ void lines_writer::on_run( const run_view& row )
    const unsigned* const copied = m->copied.data();
    const auto loop = [ & ]( auto whole_moves ) {
       char* w = benchlog::detail::copy_piece( out.cursor(), m->prefix );
+      w = std::to_chars( w, w + 20, run ).ptr;
       for( std::size_t k = 0; k < n; ++k ) {
          w = benchlog::detail::copy_over( w, key_bytes + key_spans[ k ].first, key_spans[ k ].second );
          const auto& cell = cell_at[ k ];

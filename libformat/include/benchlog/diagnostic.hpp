@@ -96,6 +96,9 @@ enum class code {
    zero_runs,                 // W423
    seed_not_integer,          // W424
    cr_line_ends,              // W425
+   // Appended later (the numeric part of the code says where each belongs).
+   binary_input,              // E003
+   duplicate_planner,         // E218
 };
 
 struct code_info {

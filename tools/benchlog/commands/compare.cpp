@@ -84,12 +84,15 @@ std::string side_database( const std::vector< std::string >& items, const std::s
 #endif
    }
    if( items.size() == 1 && benchlog::migrate::is_sqlite_file( items.front() ) ) {
+      if( const int status = check_input( items.front(), input_kind::database, "benchlog compare", err ); status >= 0 ) {
+         throw input_failure{ status, "" };
+      }
       return items.front();
    }
    for( const auto& item : items ) {
-      std::error_code ec;
-      if( item != "-" && !fs::is_regular_file( item, ec ) ) {
-         throw input_failure{ exit_io, item + ": no such file" };
+      // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
+      if( const int status = check_input( item, input_kind::log_or_database, "benchlog compare", err ); status >= 0 ) {
+         throw input_failure{ status, "" };
       }
       if( benchlog::migrate::is_sqlite_file( item ) ) {
          throw input_failure{ exit_usage, item + ": a database must be the only input of its side (merge logs into it, or give logs only)" };
@@ -113,7 +116,7 @@ std::string side_database( const std::vector< std::string >& items, const std::s
             if( const diagnostic* d = log.first_error() ) {
                err << format_text( *d );
             }
-            throw input_failure{ exit_io, log.file + ": cannot be read as a benchmark log" };
+            throw input_failure{ log.first_error() != nullptr ? exit_code_for( *log.first_error() ) : int( exit_invalid ), log.file + ": not a valid benchmark log" };
          }
       }
    }

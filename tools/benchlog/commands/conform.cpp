@@ -142,14 +142,14 @@ void print_text( const verdict& v, bool quiet, std::ostream& out )
              << "  fix: " << info( d->id ).fix << '\n';
       }
       if( r.dropped > 0 ) {
-         out << r.file << ": note: " << r.dropped << " more diagnostics not shown and not graded\n";
+         out << r.file << ": note: " << count( r.dropped, "more diagnostic", "more diagnostics" ) << " not shown and not graded\n";
       }
    }
    out << r.file << ": " << ( v.pass ? "PASS" : "FAIL" );
    if( v.worst ) {
       out << ( v.pass ? " with warnings" : "" ) << " (worst: " << impact_name( *v.worst ) << ", " << impact_meaning( *v.worst ) << ')';
    }
-   out << "; " << to_string( r.detected ) << ", " << r.planners << " planners, " << r.runs << " runs; " << counts_text( v ) << '\n';
+   out << "; " << to_string( r.detected ) << ", " << count( r.planners, "planner", "planners" ) << ", " << count( r.runs, "run", "runs" ) << "; " << counts_text( v ) << '\n';
 }
 
 nlohmann::ordered_json to_json( const verdict& v )
@@ -228,7 +228,7 @@ int run_conform( const std::vector< std::string >& args, std::ostream& out, std:
       out << result.dump( -1, ' ', false, nlohmann::json::error_handler_t::replace ) << '\n';
    }
    else if( files.size() > 1 ) {
-      out << files.size() << " logs: " << files.size() - failed << " pass, " << failed << " fail (failing on " << impact_name( *threshold ) << " or worse)\n";
+      out << count( files.size(), "log", "logs" ) << ": " << files.size() - failed << " pass, " << failed << " fail (failing on " << impact_name( *threshold ) << " or worse)\n";
    }
    if( io_failure ) {
       return exit_io;

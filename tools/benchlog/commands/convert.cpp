@@ -57,6 +57,7 @@ public:
       }
       ::close( fd );
       m_spool = pattern;
+      m_spool_guard = std::make_unique< removed_on_interrupt >( m_spool );
       m_file = std::make_unique< atomic_output >( m_spool, standard_output );
    }
    ~whole_output()
@@ -95,6 +96,7 @@ private:
    std::ostream* m_stdout;
    std::unique_ptr< atomic_output > m_file;
    std::string m_spool;
+   std::unique_ptr< removed_on_interrupt > m_spool_guard;   // SIGINT removes the spool too
    std::string m_error;
 };
 
@@ -138,13 +140,23 @@ int run_convert( const std::vector< std::string >& args, std::ostream& out, std:
       }
    };
 
+   // The exit code of a rejected input: 3 when it cannot be read (E001), else 1.
+   const auto status_of = []( const std::vector< diagnostic >& diagnostics ) {
+      for( const auto& d : diagnostics ) {
+         if( d.is_error() ) {
+            return exit_code_for( d );
+         }
+      }
+      return int( exit_invalid );
+   };
+
    // A whole document in memory: from JSON, or a log written back as a log.
    std::optional< document > doc;
    if( from_json ) {
       json::read_result read = json::read_document_file( input );
       print_errors( read.diagnostics );
       if( !read.ok() ) {
-         return exit_invalid;
+         return status_of( read.diagnostics );
       }
       doc = std::move( read.doc );
    }
@@ -152,7 +164,7 @@ int run_convert( const std::vector< std::string >& args, std::ostream& out, std:
       read_result read = read_file( input );
       print_errors( read.report.diagnostics );
       if( !read.report.valid() ) {
-         return exit_invalid;
+         return status_of( read.report.diagnostics );
       }
       doc = std::move( read.doc );
    }
@@ -198,7 +210,7 @@ int run_convert( const std::vector< std::string >& args, std::ostream& out, std:
       const validation_report report = check.finish( parsed );
       print_errors( report.diagnostics );
       if( !report.valid() ) {
-         return exit_invalid;
+         return status_of( report.diagnostics );
       }
    }
    if( !file.commit() ) {

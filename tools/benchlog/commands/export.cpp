@@ -565,6 +565,10 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
    if( postgres_target( path ) || target == "sqlite" ) {
       return export_postgres( path, target, directory, only, out, err );
    }
+   // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
+   if( const int status = check_input( path, input_kind::database, "benchlog export", err ); status >= 0 ) {
+      return status;
+   }
    std::vector< exported > experiments;
    try {
       database db( path );
@@ -607,6 +611,7 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
             w.plan( docs );
             w.write_header();
             for( const auto& e : experiments ) {
+               w.set_experiment_id( e.id );   // experimentid and experiments.csv's id: the database's
                replay( e.doc, w, path );
             }
             w.on_end( layout{} );

@@ -80,13 +80,14 @@ private:
    }
 };
 
-std::string joined( const std::vector< std::string >& items )
+// "  HEAD: a, b, c" wrapped to the terminal's width ($COLUMNS, default 100),
+// continuation lines indented under the list.
+std::string listed( const std::string& head, const std::vector< std::string >& items )
 {
-   std::string out;
-   for( const auto& i : items ) {
-      out += ( out.empty() ? "" : ", " ) + i;
+   if( items.empty() ) {
+      return "  " + head + ": (none)\n";
    }
-   return out.empty() ? "(none)" : out;
+   return wrapped( "  " + head + ": ", items, terminal_width(), 4 );
 }
 
 std::vector< std::string > column_texts( const std::vector< benchlog::migrate::column >& columns )
@@ -127,21 +128,21 @@ int describe_log( const std::string& file, bool as_json, std::ostream& out, std:
           << '\n';
    }
    else {
-      out << file << ": log, dialect " << to_string( report.detected ) << ", " << ( report.valid() ? "valid" : "invalid" ) << " (" << report.errors << " errors, " << report.warnings << " warnings)\n";
+      out << file << ": log, dialect " << to_string( report.detected ) << ", " << ( report.valid() ? "valid" : "invalid" ) << " (" << count( report.errors, "error", "errors" ) << ", " << count( report.warnings, "warning", "warnings" ) << ")\n";
       if( const diagnostic* first = report.first_error() ) {
          out << "  first error: " << format_text( *first );
       }
       out << "  experiment: " << collected.experiment << '\n'
           << "  version: " << ( collected.version.empty() ? "(no version line)" : collected.version ) << '\n'
           << "  host: " << collected.hostname << ", date: " << collected.date << '\n'
-          << "  experiment properties: " << joined( collected.experiment_properties ) << '\n'
+          << listed( "experiment properties", collected.experiment_properties )
           << "  planners: " << collected.planners.size() << '\n';
       for( const auto& p : collected.planners ) {
-         out << "    " << p.name << ": " << p.runs << " runs" << ( p.progress_runs > 0 ? ", progress for " + std::to_string( p.progress_runs ) + " runs" : "" ) << '\n';
+         out << "    " << p.name << ": " << count( p.runs, "run", "runs" ) << ( p.progress_runs > 0 ? ", progress for " + count( p.progress_runs, "run", "runs" ) : "" ) << '\n';
       }
       out << "  runs: " << runs << '\n'
-          << "  run properties (" << collected.run_properties.size() << "): " << joined( collected.run_properties ) << '\n'
-          << "  progress properties: " << joined( collected.progress_properties ) << '\n';
+          << listed( "run properties (" + std::to_string( collected.run_properties.size() ) + ")", collected.run_properties )
+          << listed( "progress properties", collected.progress_properties );
    }
    return report.valid() ? exit_ok : exit_invalid;
 }
@@ -193,22 +194,22 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
       out << "  note: " << n << '\n';
    }
    if( !known ) {
-      out << "  tables: " << joined( s.tables ) << '\n';
+      out << listed( "tables", s.tables );
       return exit_invalid;
    }
    out << "  experiments: " << s.experiments.size() << '\n';
    for( const auto& e : s.experiments ) {
-      out << "    " << e.id << " " << e.name << " (" << ( e.version.empty() ? "no version" : e.version ) << ", " << e.date << "): " << e.runs << " runs\n";
+      out << "    " << e.id << " " << e.name << " (" << ( e.version.empty() ? "no version" : e.version ) << ", " << e.date << "): " << count( std::size_t( e.runs ), "run", "runs" ) << '\n';
    }
    out << "  planners: " << s.planners.size() << '\n';
    for( const auto& p : s.planners ) {
-      out << "    " << p.id << " " << p.name << ": " << p.runs << " runs\n";
+      out << "    " << p.id << " " << p.name << ": " << count( std::size_t( p.runs ), "run", "runs" ) << '\n';
    }
    out << "  runs: " << s.runs << ", progress rows: " << s.progress << '\n'
-       << "  experiment properties: " << joined( column_texts( s.experiment_properties ) ) << '\n'
-       << "  run properties (" << s.run_properties.size() << "): " << joined( column_texts( s.run_properties ) ) << '\n'
-       << "  progress properties: " << joined( column_texts( s.progress_properties ) ) << '\n'
-       << "  enums: " << joined( s.enums ) << '\n';
+       << listed( "experiment properties", column_texts( s.experiment_properties ) )
+       << listed( "run properties (" + std::to_string( s.run_properties.size() ) + ")", column_texts( s.run_properties ) )
+       << listed( "progress properties", column_texts( s.progress_properties ) )
+       << listed( "enums", s.enums );
    if( !s.migrations.empty() ) {
       out << "  migrations applied:\n";
       for( const auto& a : s.migrations ) {

@@ -197,6 +197,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    }
 
    storage::merge_summary summary;
+   int rejected_status = exit_ok;   // command.hpp's rule: 3 for a log that cannot be read, 1 for an invalid one
    int database_status = exit_ok;   // benchlog::migrate
    try {
       std::unique_ptr< sqlite::connection > connection;
@@ -256,6 +257,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
                if( const diagnostic* d = r.first_error() ) {
                   err << format_text( *d );
                }
+               rejected_status = std::max( rejected_status, r.first_error() != nullptr ? exit_code_for( *r.first_error() ) : int( exit_invalid ) );
                err << r.file << ": error: log rejected, nothing of it was added\n";
                break;
             case storage::log_outcome::not_merged:
@@ -288,7 +290,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    if( replace ) {
       if( summary.rejected > 0 || database_status != exit_ok ) {
          err << "benchlog merge: error: " << database << " left as it was (--replace needs every log to merge)\n";
-         return exit_invalid;
+         return std::max( { int( exit_invalid ), rejected_status, database_status } );
       }
       std::string error;
       if( !durable_rename( work, database, error ) ) {
@@ -307,7 +309,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       }
       out << '\n';
    }
-   return std::max( database_status, summary.rejected > 0 ? int( exit_invalid ) : int( exit_ok ) );
+   return std::max( database_status, rejected_status );
 }
 
 }  // namespace

@@ -47,6 +47,11 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
          status = std::max( status, migrate_postgres( db, check, quiet, out, err ) );
          continue;
       }
+      // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
+      if( const int checked = check_input( db, input_kind::database, "benchlog migrate", err ); checked >= 0 ) {
+         status = std::max( status, checked );
+         continue;
+      }
       m::options options;
       options.keep_all_experiments = keep;
       try {

@@ -1,9 +1,11 @@
 // benchlog validate [--strict] [--format text|json] [--dialect NAME] [-j N] LOG...
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "benchlog/inputs.hpp"
 #include "benchlog/validator.hpp"
 #include "command.hpp"
 #include "parallel.hpp"
@@ -21,13 +23,13 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
    bool quiet = false;
    std::string format = "text";
    std::string dialect_name;
-   app.add_option( "LOG", files, "log files ('-' for standard input)" )->required();
+   app.add_option( "LOG", files, "log files ('-' for standard input); a directory stands for its *.log files, sorted by name" )->required();
    app.add_flag( "--strict", strict, "treat warnings as errors" );
    app.add_option( "--format", format, "output format" )->check( CLI::IsMember( { "text", "json" } ) );
    app.add_option( "--dialect", dialect_name, "skip detection: ompl, moveit-legacy-setup, moveit-legacy, moveit-legacy-start, moveit, moveit2, robowflex, moveit-benchmark-suite" );
    app.add_flag( "-q,--quiet", quiet, "print errors only, no warnings and no summary" );
    std::size_t jobs = default_jobs();
-   app.add_option( "-j,--jobs", jobs, "logs validated at once (default: the number of cores); the output is in the order of the arguments" )->check( CLI::PositiveNumber );
+   app.add_option( "-j,--jobs", jobs, "logs validated at once (default: the number of cores); the output is in the order of the arguments" )->check( CLI::Range( std::size_t( 1 ), std::numeric_limits< std::size_t >::max() ) );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
    }
@@ -40,6 +42,17 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
          return exit_usage;
       }
    }
+
+   // Directories: their *.log files (benchlog/inputs.hpp), said on stderr.
+   const expanded_inputs inputs = input_files( files );
+   for( const auto& note : inputs.notes ) {
+      err << note << '\n';
+   }
+   for( const auto& e : inputs.errors ) {
+      err << "benchlog validate: error: " << e << '\n';
+   }
+   files = inputs.files;
+   int status = inputs.errors.empty() ? exit_ok : exit_io;
 
    std::size_t invalid = 0;
    std::size_t errors = 0;
@@ -55,6 +68,12 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
          bar.clear();
       }
       invalid += report.valid() ? 0 : 1;
+      if( const diagnostic* first = report.first_error() ) {
+         status = std::max( status, exit_code_for( *first ) );   // E001 (cannot be read) is I/O: 3
+      }
+      else if( !report.valid() ) {
+         status = std::max( status, int( exit_invalid ) );
+      }
       errors += report.errors;
       warnings += report.warnings;
       if( format == "json" ) {
@@ -72,10 +91,10 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
          }
       }
       if( report.dropped > 0 ) {
-         err << report.file << ": note: " << report.dropped << " more diagnostics not shown\n";
+         err << report.file << ": note: " << count( report.dropped, "more diagnostic", "more diagnostics" ) << " not shown\n";
       }
       if( !quiet ) {
-         out << report.file << ": " << ( report.valid() ? "valid" : "invalid" ) << " (" << to_string( report.detected ) << ", " << report.planners << " planners, " << report.runs << " runs, " << report.errors << " errors, " << report.warnings << " warnings)\n";
+         out << report.file << ": " << ( report.valid() ? "valid" : "invalid" ) << " (" << to_string( report.detected ) << ", " << count( report.planners, "planner", "planners" ) << ", " << count( report.runs, "run", "runs" ) << ", " << count( report.errors, "error", "errors" ) << ", " << count( report.warnings, "warning", "warnings" ) << ")\n";
       }
       bar.advance( i + 1 );
    };
@@ -85,9 +104,9 @@ int run_validate( const std::vector< std::string >& args, std::ostream& out, std
       out << "{\"valid\":" << ( invalid == 0 ? "true" : "false" ) << ",\"files\":" << json_files.dump() << ",\"diagnostics\":[" << json_diagnostics << "]}\n";
    }
    else if( !quiet && files.size() > 1 ) {
-      out << files.size() << " logs: " << files.size() - invalid << " valid, " << invalid << " invalid; " << errors << " errors, " << warnings << " warnings\n";
+      out << count( files.size(), "log", "logs" ) << ": " << files.size() - invalid << " valid, " << invalid << " invalid; " << count( errors, "error", "errors" ) << ", " << count( warnings, "warning", "warnings" ) << '\n';
    }
-   return invalid == 0 ? exit_ok : exit_invalid;
+   return status;
 }
 
 }  // namespace

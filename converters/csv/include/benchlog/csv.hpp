@@ -3,6 +3,7 @@
 // that ompl_benchmark_statistics builds. Streams in bounded memory.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -38,6 +39,9 @@ public:
    void plan( const std::vector< const document* >& docs );
    // The header row alone (a table without rows); done by the first preamble otherwise.
    void write_header();
+   // The `experimentid` (experiments: `id`) of the next experiment, e.g. a database's
+   // experiments.id; by default the experiments are numbered 1, 2, ... in order.
+   void set_experiment_id( std::int64_t id );
 
    // The writer splits the rows itself (benchlog/detail/row_scan.hpp).
    bool wants_cells() const override { return false; }

@@ -3,6 +3,7 @@
 // one object per run for streaming tools.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -46,7 +47,7 @@ private:
    std::unique_ptr< impl > m;
 };
 
-// JSON Lines: one object per run, {"experiment", "planner", <run columns>},
+// JSON Lines: one object per run, {"experimentid", "experiment", "planner", "run", <run columns>},
 // named as the database columns; bounded memory. NaN and +-infinity are null by
 // default (`form`, benchlog/value.hpp: polars reads no other spelling as a number).
 class lines_writer : public handler {
@@ -55,6 +56,10 @@ public:
    ~lines_writer() override;
    lines_writer( const lines_writer& ) = delete;
    lines_writer& operator=( const lines_writer& ) = delete;
+
+   // The `experimentid` of the next experiment (a database's experiments.id); by
+   // default the experiments are numbered 1, 2, ... in order.
+   void set_experiment_id( std::int64_t id );
 
    bool wants_cells() const override { return false; }
    void on_begin( std::string_view name, std::string_view input ) override;
