@@ -54,7 +54,7 @@ const std::vector< code_info > table = {
    { code::duplicate_enum, "E215", s::error, i::invalid, "an enum is declared twice", "declare each enum once" },
    { code::column_name_collision, "E216", s::error, i::invalid, "two properties map to the same database column", "rename one of them: spaces become '_' in run columns and vanish in experiment columns" },
    { code::nul_in_name, "E217", s::error, i::invalid, "a property name contains a NUL byte", "remove the NUL byte: a column name cannot contain one (SQLite stops reading the statement there)" },
-   { code::duplicate_planner, "E218", s::error, i::invalid, "two planners of one experiment have the same name", "give each planner of an experiment its own name: a database, CSV and compare would pool the runs of both as one planner" },
+   { code::duplicate_planner, "E218", s::error, i::invalid, "two planners of one experiment have the same name but other parameters", "give each planner of an experiment its own name: a database, CSV and compare would pool the runs of both as one planner" },
 
    { code::not_real, "E301", s::error, i::invalid, "a REAL value is not a number", "write REAL values as decimal numbers, 'nan' or 'inf'; leave the cell empty when missing" },
    { code::not_integer, "E302", s::error, i::invalid, "an INTEGER value is not an integer", "write INTEGER values as decimal integers; leave the cell empty when missing" },

@@ -306,8 +306,16 @@ void validator::impl::on_planner_begin( const planner_header& h )
    if( has_control( h.name.value ) ) {
       add( code::control_character, h.name.pos, "the planner name contains control characters" );
    }
-   if( const auto [ first, fresh ] = planner_lines.emplace( h.name.value, h.name.pos.line ); !fresh ) {
-      add( code::duplicate_planner, h.name.pos, fmt::format( "planner '{}' appears twice in the experiment (first at line {}): its runs would be pooled with the first's", h.name.value, first->second ) );
+   // Two blocks of one name and the same parameters are one planner whose runs were
+   // written in two blocks (an export of a database whose runs interleave); with other
+   // parameters they are two planners that every reader would pool.
+   seen_planner here{ h.name.pos.line, {} };
+   for( const auto& c : h.common ) {
+      here.parameters.emplace_back( c.name, c.value );
+   }
+   std::sort( here.parameters.begin(), here.parameters.end() );
+   if( const auto [ first, fresh ] = planners_seen.emplace( h.name.value, here ); !fresh && first->second.parameters != here.parameters ) {
+      add( code::duplicate_planner, h.name.pos, fmt::format( "planner '{}' appears twice in the experiment with other parameters (first at line {}): the runs of both would be pooled as one planner", h.name.value, first->second.line ) );
    }
    if( const auto n = count_of( h.common_count ) ) {
       if( *n > h.common.size() ) {

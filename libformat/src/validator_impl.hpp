@@ -69,8 +69,13 @@ struct validator::impl {
    // cells of a row with the wrong number of values (E207), which are in the wrong
    // columns and would otherwise each be an error of their own.
    std::optional< std::size_t > notes_under;
-   // Planner names of the log so far, with the line of the first (E218).
-   std::map< std::string, std::size_t > planner_lines;
+   // Planner names of the log so far: the line of the first block of that name
+   // and its parameters, sorted (E218).
+   struct seen_planner {
+      std::size_t line;
+      std::vector< std::pair< std::string, std::string > > parameters;
+   };
+   std::map< std::string, seen_planner > planners_seen;
    void add( code id, const position& pos, std::string message );
    void add_once_per_column( std::size_t column, code id, const position& pos, std::string message );
    void close_repeats();

@@ -93,6 +93,20 @@ for k, log in enumerate(logs, start=1):
     check(len(objects) == per_experiment.get(str(k), 0), f"{log}: {len(objects)} JSON Lines, runs.csv has {per_experiment.get(str(k), 0)} runs of experiment {k}")
 print(f"JSON Lines of the {len(logs)} logs: {jsonl_rows} runs, each named by (experimentid, planner, run)")
 
+# A planner whose runs are in two blocks (as an export writes interleaved runs) numbers
+# its runs on across the blocks, and planners.csv has it once.
+fixture = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "fixtures", "valid", "ompl-1.6-two-planners.log")
+lines = open(fixture, encoding="utf-8").read().split("\n")
+split = os.path.join(work, "split.log")
+with open(split, "w", encoding="utf-8") as f:
+    f.write("\n".join(lines[:36] + lines[22:36]) + "\n")
+split_runs = list(csv.DictReader(run("convert", split, "--to", "csv").stdout.splitlines()))
+check([r["run"] for r in split_runs] == ["0", "1", "2", "3"], f"runs of one planner in two blocks: {[r['run'] for r in split_runs]}")
+split_jsonl = [json.loads(line)["run"] for line in run("convert", split, "--to", "jsonl").stdout.splitlines()]
+check(split_jsonl == [0, 1, 2, 3], f"JSON Lines runs of one planner in two blocks: {split_jsonl}")
+split_planners = list(csv.DictReader(run("convert", split, "--to", "csv", "--table", "planners").stdout.splitlines()))
+check(len(split_planners) == 1, f"planners.csv of one planner in two blocks: {len(split_planners)} rows")
+
 for f in failures:
     print("FAIL:", f)
 print(f"{1 if failures else 0} failed" if failures else "csv identity: all checks passed")

@@ -274,6 +274,9 @@ TEST( cli_errors, produce_follows_the_rule )
    if( produce_exe().empty() ) {
       GTEST_SKIP() << "benchlog-produce is not built (no OMPL)";
    }
+   if( under_address_sanitizer ) {
+      GTEST_SKIP() << "benchlog-produce is tested without the sanitizers (OMPL is not instrumented; CI excludes the produce label there)";
+   }
    const auto& in = shared_inputs();
    const std::string produce = quote( produce_exe() );
    const result t = run_in( in.path(), produce + " -t 0" );
@@ -414,6 +417,9 @@ TEST( cli_signals, produce_removes_its_temporary_log_on_sigint )
 {
    if( produce_exe().empty() ) {
       GTEST_SKIP() << "benchlog-produce is not built (no OMPL)";
+   }
+   if( under_address_sanitizer ) {
+      GTEST_SKIP() << "benchlog-produce is tested without the sanitizers (OMPL is not instrumented; CI excludes the produce label there)";
    }
    temporary_folder dir( "benchlog-sigint" );
    // 200 runs of up to 1 s: interrupted long before it ends.

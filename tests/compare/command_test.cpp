@@ -116,9 +116,9 @@ TEST( compare_command, usage_and_input_errors )
    EXPECT_NE( missing.err.find( "missing.db" ), std::string::npos );
    std::ofstream( dir / "bad.log" ) << "this is not a benchmark log\n";
    const auto bad = compare( dir, quote( dir / "bad.log" ) + " " + quote( db ) );
-   EXPECT_EQ( bad.code, 3 );
+   EXPECT_EQ( bad.code, 1 );   // read, but not a log: invalid input (README, "Commands")
    EXPECT_NE( bad.err.find( "bad.log:" ), std::string::npos ) << bad.err;
-   EXPECT_EQ( compare( dir, quote( db ) + " --baseline version=none --candidate 'version=OMPL 1.6.0'" ).code, 3 );
+   EXPECT_EQ( compare( dir, quote( db ) + " --baseline version=none --candidate 'version=OMPL 1.6.0'" ).code, 1 );
    EXPECT_EQ( compare( dir, "--help" ).code, 0 );
 }
 

@@ -33,11 +33,11 @@ def compare(db, table, csv_path, key_columns):
         # The reference keeps the first sample of a run at a given time.
         seen, kept, current, keep = set(), [], None, []
         for row in body:
-            if tuple(row[:3]) != current:
-                current, seen = tuple(row[:3]), set()
-            keep.append(row[3] not in seen)
+            if tuple(row[:4]) != current:
+                current, seen = tuple(row[:4]), set()
+            keep.append(row[4] not in seen)
             if keep[-1]:
-                seen.add(row[3])
+                seen.add(row[4])
                 kept.append(row)
         body = kept
     cursor = db.execute(f"SELECT * FROM {table} ORDER BY rowid")
@@ -51,6 +51,8 @@ def compare(db, table, csv_path, key_columns):
         problems.append(f"{table}: {len(body)} rows != {len(values)} in the database")
         return
     for r, (row, value) in enumerate(zip(body, values)):
+        if table == "runs" and row[0] != str(value[1]):
+            problems.append(f"runs row {r}: experimentid {row[0]!r} != the database's {value[1]!r}")
         for c, name in enumerate(columns[skip:]):
             if not same(value[skip + c], row[key_columns + c]):
                 problems.append(f"{table} row {r} {name}: csv {row[key_columns + c]!r} != db {value[skip + c]!r}")
@@ -78,8 +80,9 @@ arguments = sys.argv[1:]
 for k in range(0, len(arguments), 3):
     db = sqlite3.connect(arguments[k])
     before = len(problems)
-    compare(db, "runs", arguments[k + 1], 2)
-    compare(db, "progress", arguments[k + 2], 3)
+    # experimentid, experiment, planner, run before the properties (spec/csv.md).
+    compare(db, "runs", arguments[k + 1], 4)
+    compare(db, "progress", arguments[k + 2], 4)
     if len(problems) > before:
         problems.insert(before, f"in {arguments[k]} vs {arguments[k + 1]}:")
 for p in problems[:40]:

@@ -493,30 +493,30 @@ TEST( Csv, ValuesAndQuoting )
    spit( dir / "odd.log", odd_values_log );
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv -o " + quote( dir / "runs.csv" ) ), 0 );
    EXPECT_EQ( slurp( dir / "runs.csv" ),
-              "experiment,planner,flag,count,label,status,time,value\n"
-              "values,geometric_X,1,5,a b,2,1.94679,0.10000000000000001\n"
-              "values,geometric_X,1,7,,0,NaN,inf\n"
-              "values,geometric_X,0,0,\"x,y\"\"z\",1,inf,-inf\n" );
+              "experimentid,experiment,planner,run,flag,count,label,status,time,value\n"
+              "1,values,geometric_X,0,1,5,a b,2,1.94679,0.10000000000000001\n"
+              "1,values,geometric_X,1,1,7,,0,NaN,inf\n"
+              "1,values,geometric_X,2,0,0,\"x,y\"\"z\",1,inf,-inf\n" );
    // DuckDB's form (spec/csv.md): infinity as 1e999; --nonfinite is for csv and jsonl only.
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --nonfinite overflow -o " + quote( dir / "overflow.csv" ) ), 0 );
-   EXPECT_NE( slurp( dir / "overflow.csv" ).find( "\nvalues,geometric_X,0,0,\"x,y\"\"z\",1,1e999,-1e999\n" ), std::string::npos );
+   EXPECT_NE( slurp( dir / "overflow.csv" ).find( "\n1,values,geometric_X,2,0,0,\"x,y\"\"z\",1,1e999,-1e999\n" ), std::string::npos );
    EXPECT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to json --nonfinite null >/dev/null 2>&1" ), 2 );
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table progress -o " + quote( dir / "progress.csv" ) ), 0 );
    EXPECT_EQ( slurp( dir / "progress.csv" ),
-              "experiment,planner,run,time,best_cost\n"
-              "values,geometric_X,0,0.1,1.5\n"
-              "values,geometric_X,0,0.2,NaN\n"
-              "values,geometric_X,2,0.05,2.000000\n" );
+              "experimentid,experiment,planner,run,time,best_cost\n"
+              "1,values,geometric_X,0,0.1,1.5\n"
+              "1,values,geometric_X,0,0.2,NaN\n"
+              "1,values,geometric_X,2,0.05,2.000000\n" );
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table planners -o " + quote( dir / "planners.csv" ) ), 0 );
-   EXPECT_EQ( slurp( dir / "planners.csv" ), "experiment,planner,range\nvalues,geometric_X,0\n" );
+   EXPECT_EQ( slurp( dir / "planners.csv" ), "experimentid,experiment,planner,range\n1,values,geometric_X,0\n" );
    ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table experiments -o " + quote( dir / "experiments.csv" ) ), 0 );
    EXPECT_EQ( slurp( dir / "experiments.csv" ),
-              "name,totaltime,timelimit,memorylimit,runcount,version,hostname,cpuinfo,date,seed,setup,long,robot\n"
-              "values,0.5,1.50,1000.0,3,OMPL 1.6.0,host,,2026-01-01 00:00:00,18439175917001470142,\"setup \"\"quoted\"\" \\ and\ttab\n\",0.10000000000000001,panda arm\n" );
+              "id,name,totaltime,timelimit,memorylimit,runcount,version,hostname,cpuinfo,date,seed,setup,long,robot\n"
+              "1,values,0.5,1.50,1000.0,3,OMPL 1.6.0,host,,2026-01-01 00:00:00,18439175917001470142,\"setup \"\"quoted\"\" \\ and\ttab\n\",0.10000000000000001,panda arm\n" );
    if( python_has( "csv" ) ) {
       // Python's csv module reads back every field.
       const std::string script = "import csv,sys; rows=list(csv.reader(open(sys.argv[1],newline=''))); "
-                                 "assert rows[3][4]=='x,y\"z', rows; assert len(rows)==4 and all(len(r)==8 for r in rows), rows";
+                                 "assert rows[3][6]=='x,y\"z', rows; assert len(rows)==4 and all(len(r)==10 for r in rows), rows";
       EXPECT_EQ( shell( std::string( python ) + " -c " + quote( script ) + ' ' + quote( dir / "runs.csv" ) ), 0 );
    }
    if( python_has( "pandas" ) ) {
@@ -573,9 +573,11 @@ TEST( JsonLines, OneObjectPerRun )
          }
          ASSERT_LT( planner, read.doc.planners.size() );
          const auto j = nlohmann::json::parse( line );
+         EXPECT_EQ( j[ "experimentid" ], 1 );
          EXPECT_EQ( j[ "experiment" ], read.doc.pre.experiment.value );
          EXPECT_EQ( j[ "planner" ], read.doc.planners[ planner ].header.name.value );
-         EXPECT_EQ( j.size(), 2 + read.doc.planners[ planner ].header.properties.size() );
+         EXPECT_EQ( j[ "run" ], in_planner );
+         EXPECT_EQ( j.size(), 4 + read.doc.planners[ planner ].header.properties.size() );
          ++in_planner;
          ++lines;
       }
@@ -749,6 +751,7 @@ TEST( Export, Errors )
    const fs::path dir = scratch( "export-errors" );
    EXPECT_EQ( shell( exe() + " export " + quote( dir / "missing.db" ) + " -o " + quote( dir / "out" ) + " 2>/dev/null" ), 3 );
    spit( dir / "junk.db", "not a database at all, not even close to one........................................" );
-   EXPECT_EQ( shell( exe() + " export " + quote( dir / "junk.db" ) + " -o " + quote( dir / "out" ) + " 2>/dev/null" ), 3 );
+   // Read but not a database: invalid input (1), not I/O (README, "Commands").
+   EXPECT_EQ( shell( exe() + " export " + quote( dir / "junk.db" ) + " -o " + quote( dir / "out" ) + " 2>/dev/null" ), 1 );
    EXPECT_EQ( shell( exe() + " export " + quote( dir / "junk.db" ) + " 2>/dev/null" ), 2 ) << "-o is required";
 }

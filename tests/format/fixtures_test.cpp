@@ -3,6 +3,8 @@
 // valid ones, the limits, and the dialect each hand-written sample is detected as.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -278,6 +280,33 @@ TEST( fixtures, an_unclosed_block_never_hangs )
    EXPECT_EQ( report.diagnostics[ 0 ].id, code::unterminated_block );
    EXPECT_EQ( report.diagnostics[ 0 ].pos.line, 5u );
    EXPECT_EQ( report.diagnostics[ 0 ].pos.column, 1u );
+}
+
+// A planner whose runs are in two blocks (an export of a database whose runs of two
+// planners interleave) is one planner: E218 is for a name repeated with other parameters.
+TEST( fixtures, one_planner_in_two_blocks_is_not_a_duplicate )
+{
+   std::istringstream lines( slurp( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ) );
+   std::vector< std::string > kept;
+   for( std::string line; std::getline( lines, line ); ) {
+      kept.push_back( line );
+   }
+   ASSERT_GE( kept.size(), 56u );
+   // Lines 37-56 (the second planner) become a copy of lines 23-36 (the first).
+   std::string text;
+   for( std::size_t k = 0; k < 36; ++k ) {
+      text += kept[ k ] + "\n";
+   }
+   for( std::size_t k = 22; k < 36; ++k ) {
+      text += kept[ k ] + "\n";
+   }
+   const auto split = validate_string( text, "split" );
+   EXPECT_EQ( split.errors, 0u ) << joined( positions_and_codes( split ) );
+   // The same name with another parameter value is two planners.
+   const std::string other = text.substr( 0, text.rfind( "range = 0" ) ) + "range = 0.5" + text.substr( text.rfind( "range = 0" ) + 9 );
+   const auto twice = validate_string( other, "twice" );
+   ASSERT_EQ( twice.errors, 1u ) << joined( positions_and_codes( twice ) );
+   EXPECT_EQ( twice.diagnostics.front().id, code::duplicate_planner );
 }
 
 TEST( fixtures, degenerate_inputs )

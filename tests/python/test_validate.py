@@ -57,5 +57,5 @@ def test_unreadable_and_unknown_dialect(tmp):
 def test_keyword_names_are_the_issues(tmp):
     assert benchlog.validate(path=VALID[0], dialect=None, strict=False).valid
     assert benchlog.read(path=VALID[0]).runs() is not None
-    assert benchlog.convert(path=VALID[0], to="csv", table="planners", output=None).startswith("experiment,planner")
+    assert benchlog.convert(path=VALID[0], to="csv", table="planners", output=None).startswith("experimentid,experiment,planner")
     assert benchlog.merge(database=tmp / "k.db", paths=[VALID[0]], replace=False).merged == 1

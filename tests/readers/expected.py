@@ -71,13 +71,14 @@ def runs_and_progress(db):
     kinds = [kind_of_declared(t) for _, t in props]
     runs = []
     index_of_run = {}
-    block = (None, None)
-    index = 0
+    runs_of = {}
     for row in db.execute("SELECT * FROM runs ORDER BY experimentid, id"):
         rid, eid, pid = row[0], row[1], row[2]
-        # A planner block is the consecutive runs of one config (spec/json.md).
-        index = index + 1 if block == (eid, pid) else 0
-        block = (eid, pid)
+        # `run` numbers the runs of a planner in its experiment, across the blocks of
+        # consecutive runs that an export writes (spec/csv.md).
+        planner = (eid, planner_name.get(pid))
+        index = runs_of.get(planner, 0)
+        runs_of[planner] = index + 1
         index_of_run[rid] = (exp_name.get(eid), planner_name.get(pid), index)
         runs.append([exp_name.get(eid), planner_name.get(pid), index] + [_value(v, k) for v, k in zip(row[3:], kinds)])
     # experimentid is checked by tests/cli/csv_identity.py (a log's JSON Lines number it from 1).

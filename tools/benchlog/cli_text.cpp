@@ -175,4 +175,33 @@ std::string wrapped( std::string_view head, const std::vector< std::string >& it
    return out;
 }
 
+std::string wrapped_words( std::string_view head, std::string_view text, std::size_t width, std::size_t indent )
+{
+   std::string out( head );
+   std::size_t line = head.size();
+   bool fresh = true;
+   while( !text.empty() ) {
+      const std::size_t space = text.find( ' ' );
+      const std::string_view word = text.substr( 0, space );
+      text = space == std::string_view::npos ? std::string_view() : text.substr( space + 1 );
+      if( word.empty() ) {
+         continue;
+      }
+      if( !fresh && line + 1 + word.size() > width ) {
+         out += '\n';
+         out += std::string( indent, ' ' );
+         line = indent;
+      }
+      else if( !fresh ) {
+         out += ' ';
+         ++line;
+      }
+      out += word;
+      line += word.size();
+      fresh = false;
+   }
+   out += '\n';
+   return out;
+}
+
 }  // namespace benchlog::cli

@@ -34,4 +34,8 @@ std::size_t terminal_width();
 // columns; continuation lines start with `indent` spaces. Every line ends with '\n'.
 std::string wrapped( std::string_view head, const std::vector< std::string >& items, std::size_t width, std::size_t indent );
 
+// `text` after `head`, broken between words into lines of at most `width` columns
+// (a word longer than a line stays whole); continuation lines start with `indent` spaces.
+std::string wrapped_words( std::string_view head, std::string_view text, std::size_t width, std::size_t indent );
+
 }  // namespace benchlog::cli

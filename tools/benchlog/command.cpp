@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <iostream>
+#include <sqlite3.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -186,19 +187,20 @@ int check_input( const std::string& path, input_kind kind, const char* program, 
       return fail( failure::not_a_database, "not an SQLite database" + ( binary ? " but " + binary->what : st.st_size == 0 ? std::string( " but an empty file" ) : std::string( " (a log? `benchlog merge -d DB LOG` makes a database of logs)" ) ) );
    }
    if( sqlite && kind != input_kind::log ) {
-      try {
-         const auto layout = benchlog::migrate::detect_file( path );
-         if( layout.kind == benchlog::migrate::layout::unknown ) {
-            std::string why = "an SQLite database, but not a benchmark database";
-            for( const auto& n : layout.notes ) {
-               why += "; " + n;
-            }
-            return fail( failure::not_a_database, why );
+      // The two tables every reader of a benchmark database needs; the rest (enums,
+      // progress, the layout's details) is for the command to judge.
+      sqlite3* db = nullptr;
+      int tables = -1;
+      if( sqlite3_open_v2( path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr ) == SQLITE_OK ) {
+         sqlite3_stmt* statement = nullptr;
+         if( sqlite3_prepare_v2( db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('experiments', 'runs')", -1, &statement, nullptr ) == SQLITE_OK && sqlite3_step( statement ) == SQLITE_ROW ) {
+            tables = sqlite3_column_int( statement, 0 );
          }
+         sqlite3_finalize( statement );
       }
-      catch( const benchlog::migrate::error& e ) {
-         err << program << ": error: " << e.what() << '\n';
-         return benchlog::migrate::exit_code( e.error_kind() );
+      sqlite3_close( db );
+      if( tables >= 0 && tables < 2 ) {   // -1: unreadable or locked, for the command to report
+         return fail( failure::not_a_database, "an SQLite database, but not a benchmark database layout that benchlog knows (no table experiments and runs)" );
       }
    }
    return -1;

@@ -233,6 +233,13 @@ struct writer::impl {
    std::optional< std::int64_t > next_experiment_id;
    std::string experiment_id_text;
    std::size_t run_index = 0;
+   // Runs of each planner name so far in this experiment: a planner whose runs are in
+   // two blocks (spec/errors.md, E218) numbers them on, so that (experimentid, planner,
+   // run) names one run; `block_base` is the first index of the current block.
+   std::unordered_map< std::string, std::size_t > runs_of_planner;
+   std::size_t* planner_runs = nullptr;
+   std::size_t block_base = 0;
+   bool planner_seen_before = false;
    std::string experiment;
    std::string planner;
    std::size_t fixed = 0;                      // leading columns that are not properties
@@ -422,6 +429,8 @@ void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
    m->experiment_id = m->next_experiment_id.value_or( m->experiment_id + 1 );
    m->next_experiment_id.reset();
    m->experiment_id_text = std::to_string( m->experiment_id );
+   m->runs_of_planner.clear();
+   m->planner_runs = nullptr;
    m->experiment = pre.experiment.value;
    if( !m->planned ) {
       m->start_columns();
@@ -471,7 +480,11 @@ void writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 void writer::on_planner_begin( const planner_header& header )
 {
    m->planner = header.name.value;
-   m->run_index = 0;
+   const auto [ at, fresh ] = m->runs_of_planner.emplace( m->planner, 0 );
+   m->planner_seen_before = !fresh;
+   m->planner_runs = &at->second;
+   m->block_base = at->second;
+   m->run_index = at->second;
    if( m->which == table::runs ) {
       m->map_properties( header.properties );
       std::ostringstream prefix;
@@ -486,7 +499,7 @@ void writer::on_planner_begin( const planner_header& header )
       }
       m->row_prefix = prefix.str();   // the run index follows
    }
-   else if( m->which == table::planners ) {
+   else if( m->which == table::planners && !m->planner_seen_before ) {   // one row per planner
       m->clear_row();
       m->row[ 0 ] = m->experiment_id_text;
       m->row_kinds[ 0 ] = value_kind::integer;
@@ -504,6 +517,9 @@ void writer::on_planner_begin( const planner_header& header )
 void writer::on_run( const run_view& row )
 {
    using benchlog::detail::number_class;
+   if( m->planner_runs != nullptr ) {
+      ++*m->planner_runs;
+   }
    if( m->which != table::runs ) {
       return;
    }
@@ -587,7 +603,7 @@ void writer::on_progress_run( const progress_run_view& row )
       return;
    }
    auto& out = m->out;
-   const std::string run = std::to_string( row.index );
+   const std::string run = std::to_string( m->block_base + row.index );
    const std::size_t n = m->columns.size();
    if( row.samples == nullptr ) {
       benchlog::detail::scan_progress_row( row.line, m->samples );

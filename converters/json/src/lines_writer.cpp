@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
@@ -21,8 +22,11 @@ struct lines_writer::impl {
    nonfinite_form form;
    std::int64_t experiment_id = 0;      // the 1-based index of the preamble, or set_experiment_id's
    std::optional< std::int64_t > next_experiment_id;
-   std::size_t run_index = 0;           // of the run in its planner block, from 0
+   std::size_t run_index = 0;           // of the run among its planner's in the experiment, from 0
+   // Runs of each planner name so far in the experiment: a planner in two blocks numbers on.
+   std::unordered_map< std::string, std::size_t > runs_of_planner;
    std::string experiment;
+   std::size_t* planner_runs = nullptr;
    std::string_view input;              // as on_begin gave it
    std::string prefix;                  // {"experimentid":1,"experiment":"..","planner":"..","run":
    benchlog::detail::padded_texts keys; // ,"column":
@@ -50,6 +54,8 @@ void lines_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 {
    m->experiment_id = m->next_experiment_id.value_or( m->experiment_id + 1 );
    m->next_experiment_id.reset();
+   m->runs_of_planner.clear();
+   m->planner_runs = nullptr;
    m->experiment = pre.experiment.value;
 }
 
@@ -68,7 +74,7 @@ void lines_writer::on_planner_begin( const planner_header& header )
       b.put( ",\"run\":" );
    }
    m->prefix = text.str();   // the run index follows
-   m->run_index = 0;
+   m->planner_runs = &m->runs_of_planner[ header.name.value ];   // stable across rehashing
    m->keys.clear();
    m->keys_size = 0;
    m->kinds.clear();
@@ -108,7 +114,7 @@ void lines_writer::on_run( const run_view& row )
    // Room for what the loop copies without checks: prefix, keys, cells, ".0"
    // or "false", and the 16 bytes a move may write past a piece.
    const std::size_t room = m->prefix.size() + 20 + m->keys_size + 5 * n + 2 + text_size + 16;
-   const std::size_t run = m->run_index++;
+   const std::size_t run = m->planner_runs != nullptr ? ( *m->planner_runs )++ : m->run_index++;
    out.reserve( room );
    // Plain pointers: the stores through w could alias a vector's own.
    const char* const key_bytes = m->keys.bytes();

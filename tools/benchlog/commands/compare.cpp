@@ -84,10 +84,7 @@ std::string side_database( const std::vector< std::string >& items, const std::s
 #endif
    }
    if( items.size() == 1 && benchlog::migrate::is_sqlite_file( items.front() ) ) {
-      if( const int status = check_input( items.front(), input_kind::database, "benchlog compare", err ); status >= 0 ) {
-         throw input_failure{ status, "" };
-      }
-      return items.front();
+      return items.front();   // compare::run says what a database lacks (invalid input, 1)
    }
    for( const auto& item : items ) {
       // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
@@ -264,7 +261,8 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
    }
    catch( const compare::compare_error& e ) {
       err << "benchlog compare: error: " << e.what() << '\n';
-      return e.error_kind() == compare::compare_error::kind::usage ? exit_usage : exit_io;
+      // command.hpp's rule: a database that is not a benchmark database is invalid input (1).
+      return e.error_kind() == compare::compare_error::kind::usage ? exit_usage : e.error_kind() == compare::compare_error::kind::invalid ? exit_invalid : exit_io;
    }
    catch( const std::bad_alloc& ) {
       err << "benchlog compare: error: out of memory\n";

@@ -189,9 +189,9 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
       return known ? exit_ok : exit_invalid;
    }
    out << file << ": SQLite database, layout " << m::to_string( s.layout.kind ) << ( s.layout.partially_migrated ? " (partially migrated)" : "" ) << ", user_version " << s.layout.user_version << '\n'
-       << "  " << m::describe( s.layout.kind ) << '\n';
+       << wrapped_words( "  ", m::describe( s.layout.kind ), terminal_width(), 2 );
    for( const auto& n : s.layout.notes ) {
-      out << "  note: " << n << '\n';
+      out << wrapped_words( "  note: ", n, terminal_width(), 4 );
    }
    if( !known ) {
       out << listed( "tables", s.tables );
@@ -232,7 +232,7 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
       }
    }
    for( const auto& n : s.plan.notes ) {
-      out << "  note: " << n << '\n';
+      out << wrapped_words( "  note: ", n, terminal_width(), 4 );
    }
    return exit_ok;
 }
