@@ -274,6 +274,13 @@ TEST( log_writer, rejects_what_would_break_the_log )
    EXPECT_THROW( log.add_planner( "." ), IA );
    EXPECT_THROW( log.add_planner( "p\n" ), IA );
    EXPECT_THROW( log.add_planner( "p", { { "a = b", 1 } } ), IA );
+   {
+      // Two planners of one name would be pooled by every reader (E218).
+      log_writer twice = fixed_header();
+      twice.add_planner( "geometric_RRT", { { "range", 0.1 } } );
+      EXPECT_THROW( twice.add_planner( "geometric_RRT", { { "range", 0.2 } } ), IA );
+      EXPECT_EQ( twice.planner_count(), 1u );
+   }
    EXPECT_THROW( log.add_planner( "p", { { "a", "multi\nline" } } ), IA );
 
    auto p = log.add_planner( "p" );
