@@ -309,6 +309,27 @@ TEST( fixtures, one_planner_in_two_blocks_is_not_a_duplicate )
    EXPECT_EQ( twice.diagnostics.front().id, code::duplicate_planner );
 }
 
+// A long source line is shown as the 200 characters around the caret (spec/errors.md, "Output").
+TEST( fixtures, long_source_lines_are_cut_around_the_caret )
+{
+   diagnostic d;
+   d.file = "long.log";
+   d.pos = position{ 3, 4001, 0 };
+   d.source_line = std::string( 4000, 'x' ) + "BAD" + std::string( 20, '\0' ) + std::string( 3000, 'y' );
+   const std::string text = format_text( d );
+   std::istringstream lines( text );
+   std::string head, shown, caret;
+   std::getline( lines, head );
+   std::getline( lines, shown );
+   std::getline( lines, caret );
+   EXPECT_LE( shown.size(), 210u ) << shown;
+   EXPECT_EQ( shown.substr( 0, 4 ), "... " );
+   EXPECT_EQ( shown.substr( shown.size() - 4 ), " ..." );
+   ASSERT_EQ( caret.size(), caret.find( '^' ) + 1 );
+   EXPECT_EQ( shown.substr( caret.size() - 1, 3 ), "BAD" ) << shown << "\n" << caret;
+   EXPECT_NE( shown.find( "\\x00" ), std::string::npos ) << "control bytes escaped";
+}
+
 TEST( fixtures, degenerate_inputs )
 {
    EXPECT_EQ( validate_string( "", "empty" ).diagnostics.at( 0 ).id, code::empty_input );
