@@ -227,7 +227,7 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
       for( const auto& step : s.plan.steps ) {
          out << "    step " << step.number << " (" << step.name << ")\n";
          for( const auto& c : step.changes ) {
-            out << "      " << c << '\n';
+            out << wrapped_words( "      ", c, terminal_width(), 8 );
          }
       }
    }
