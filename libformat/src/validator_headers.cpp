@@ -306,6 +306,17 @@ void validator::impl::on_planner_begin( const planner_header& h )
    if( has_control( h.name.value ) ) {
       add( code::control_character, h.name.pos, "the planner name contains control characters" );
    }
+   // Two blocks of one name and the same parameters are one planner whose runs were
+   // written in two blocks (an export of a database whose runs interleave); with other
+   // parameters they are two planners that every reader would pool.
+   seen_planner here{ h.name.pos.line, {} };
+   for( const auto& c : h.common ) {
+      here.parameters.emplace_back( c.name, c.value );
+   }
+   std::sort( here.parameters.begin(), here.parameters.end() );
+   if( const auto [ first, fresh ] = planners_seen.emplace( h.name.value, here ); !fresh && first->second.parameters != here.parameters ) {
+      add( code::duplicate_planner, h.name.pos, fmt::format( "planner '{}' appears twice in the experiment with other parameters (first at line {}): the runs of both would be pooled as one planner", h.name.value, first->second.line ) );
+   }
    if( const auto n = count_of( h.common_count ) ) {
       if( *n > h.common.size() ) {
          add( code::common_count_mismatch, h.property_count.pos, fmt::format( "expected {} common properties, found {}", *n, h.common.size() ) );
