@@ -1,8 +1,11 @@
 // JSON Lines: one object per run (spec/json.md, "JSON Lines").
 #include <algorithm>
+#include <charconv>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/json.hpp"
@@ -17,9 +20,15 @@ struct lines_writer::impl {
 
    output_buffer out;
    nonfinite_form form;
+   std::int64_t experiment_id = 0;      // the 1-based index of the preamble, or set_experiment_id's
+   std::optional< std::int64_t > next_experiment_id;
+   std::size_t run_index = 0;           // of the run among its planner's in the experiment, from 0
+   // Runs of each planner name so far in the experiment: a planner in two blocks numbers on.
+   std::unordered_map< std::string, std::size_t > runs_of_planner;
    std::string experiment;
+   std::size_t* planner_runs = nullptr;
    std::string_view input;              // as on_begin gave it
-   std::string prefix;                  // {"experiment":"..","planner":".."
+   std::string prefix;                  // {"experimentid":1,"experiment":"..","planner":"..","run":
    benchlog::detail::padded_texts keys; // ,"column":
    std::size_t keys_size = 0;           // their bytes
    std::vector< value_kind > kinds;
@@ -36,8 +45,17 @@ void lines_writer::on_begin( std::string_view /*name*/, std::string_view input )
    m->input = input;
 }
 
+void lines_writer::set_experiment_id( std::int64_t id )
+{
+   m->next_experiment_id = id;
+}
+
 void lines_writer::on_preamble( const preamble& pre, dialect /*detected*/ )
 {
+   m->experiment_id = m->next_experiment_id.value_or( m->experiment_id + 1 );
+   m->next_experiment_id.reset();
+   m->runs_of_planner.clear();
+   m->planner_runs = nullptr;
    m->experiment = pre.experiment.value;
 }
 
@@ -47,12 +65,16 @@ void lines_writer::on_planner_begin( const planner_header& header )
    std::ostringstream text;
    {
       output_buffer b( text );
-      b.put( "{\"experiment\":" );
+      b.put( "{\"experimentid\":" );
+      b.put( std::to_string( m->experiment_id ) );
+      b.put( ",\"experiment\":" );
       detail::write_string( b, m->experiment );
       b.put( ",\"planner\":" );
       detail::write_string( b, header.name.value );
+      b.put( ",\"run\":" );
    }
-   m->prefix = text.str();
+   m->prefix = text.str();   // the run index follows
+   m->planner_runs = &m->runs_of_planner[ header.name.value ];   // stable across rehashing
    m->keys.clear();
    m->keys_size = 0;
    m->kinds.clear();
@@ -91,7 +113,8 @@ void lines_writer::on_run( const run_view& row )
    const std::size_t n = std::min( cells.size(), m->keys.size() );
    // Room for what the loop copies without checks: prefix, keys, cells, ".0"
    // or "false", and the 16 bytes a move may write past a piece.
-   const std::size_t room = m->prefix.size() + m->keys_size + 5 * n + 2 + text_size + 16;
+   const std::size_t room = m->prefix.size() + 20 + m->keys_size + 5 * n + 2 + text_size + 16;
+   const std::size_t run = m->planner_runs != nullptr ? ( *m->planner_runs )++ : m->run_index++;
    out.reserve( room );
    // Plain pointers: the stores through w could alias a vector's own.
    const char* const key_bytes = m->keys.bytes();
@@ -101,6 +124,7 @@ void lines_writer::on_run( const run_view& row )
    const unsigned* const copied = m->copied.data();
    const auto loop = [ & ]( auto whole_moves ) {
       char* w = benchlog::detail::copy_piece( out.cursor(), m->prefix );
+      w = std::to_chars( w, w + 20, run ).ptr;
       for( std::size_t k = 0; k < n; ++k ) {
          w = benchlog::detail::copy_over( w, key_bytes + key_spans[ k ].first, key_spans[ k ].second );
          const auto& cell = cell_at[ k ];

@@ -85,6 +85,9 @@ int write_tables( const sqlite::document_reader& reader, const std::string& path
    headers.clear();
    tee_handler all( targets );
    for( std::size_t k = 0; k < reader.experiments().size(); ++k ) {
+      for( auto& w : writers ) {
+         w->set_experiment_id( reader.experiments()[ k ].id );   // experimentid and experiments.csv's id: the database's
+      }
       reader.read( k, all, path );
    }
    for( std::size_t i = 0; i < files.size(); ++i ) {
@@ -108,6 +111,7 @@ int write_files( const sqlite::document_reader& reader, const std::string& path,
       const bool ok = write_file( dir / "runs.jsonl", out, err, [ & ]( std::ostream& os ) {
          json::lines_writer w( os, form.value_or( nonfinite_form::null ) );
          for( std::size_t k = 0; k < experiments.size(); ++k ) {
+            w.set_experiment_id( experiments[ k ].id );   // as in runs.csv
             reader.read( k, w, path );
          }
       } );
@@ -160,6 +164,10 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
    // PostgreSQL to SQLite (--to sqlite -o FILE): postgres_cli.hpp.
    if( postgres_target( path ) || target == "sqlite" ) {
       return export_postgres( path, target, directory, only, out, err );
+   }
+   // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
+   if( const int status = check_input( path, input_kind::database, "benchlog export", err ); status >= 0 ) {
+      return status;
    }
    std::unique_ptr< sqlite::document_reader > reader;
    try {

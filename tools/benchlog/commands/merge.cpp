@@ -196,6 +196,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    }
 
    storage::merge_summary summary;
+   int rejected_status = exit_ok;   // command.hpp's rule: 3 for a log that cannot be read, 1 for an invalid one
    int database_status = exit_ok;   // benchlog::migrate
    try {
       const std::unique_ptr< storage::backend > backend = storage::open_backend( postgres ? database : work );
@@ -247,6 +248,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
                if( const diagnostic* d = r.first_error() ) {
                   err << format_text( *d );
                }
+               rejected_status = std::max( rejected_status, r.first_error() != nullptr ? exit_code_for( *r.first_error() ) : int( exit_invalid ) );
                err << r.file << ": error: log rejected, nothing of it was added\n";
                break;
             case storage::log_outcome::not_merged:
@@ -279,7 +281,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
    if( replace ) {
       if( summary.rejected > 0 || database_status != exit_ok ) {
          err << "benchlog merge: error: " << database << " left as it was (--replace needs every log to merge)\n";
-         return exit_invalid;
+         return std::max( { int( exit_invalid ), rejected_status, database_status } );
       }
       std::string error;
       if( !durable_rename( work, database, error ) ) {
@@ -298,7 +300,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       }
       out << '\n';
    }
-   return std::max( database_status, summary.rejected > 0 ? int( exit_invalid ) : int( exit_ok ) );
+   return std::max( database_status, rejected_status );
 }
 
 }  // namespace
