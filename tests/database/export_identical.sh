@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # benchlog export's outputs, byte for byte, against a manifest of SHA-256 sums written by the
-# export of main before it streamed (commit 5bd39ee, the whole database read into documents):
+# export of main before it streamed (commit 40a4c39, cli merged; the whole database read into
+# documents):
 # fixtures/db (SQL dumps), ../shared/corpus/public-db and the public corpus merged, each to
 # log, json, csv, csv --nonfinite overflow and log --experiment <first>, plus exit codes and
 # messages of broken inputs. --to jsonl (new) must equal `convert --to jsonl` of the logs.
