@@ -1,7 +1,9 @@
 // The numbers of the report's summary tables against SQL queries on the same
 // database, and well-formed HTML, for real databases: built at test time from the
 // public logs by Debian's ompl_benchmark_statistics, and the public databases.
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "report_support.hpp"
@@ -89,9 +91,11 @@ TEST_P( ReportNumbers, SummaryMatchesSqlAndHtmlIsWellFormed )
    expect_well_formed( html, tmp.path() );
 
    connection db( db_path, true );
+   // ?1 is the section's experiment ids ("3,5"): experiments that share a name but not
+   // their identity (time limit, host, ...) are sections of their own.
    const std::string filter =
       "FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid JOIN experiments e ON e.id = r.experimentid "
-      "WHERE IFNULL(e.name, '') = ?1 AND IFNULL(e.version, '') = ?2 "
+      "WHERE instr(',' || ?1 || ',', ',' || e.id || ',') > 0 AND IFNULL(e.version, '') = ?2 "
       "AND (p.name = ?3 OR (substr(p.name, 1, 10) = 'geometric_' AND substr(p.name, 11) = ?3) OR (substr(p.name, 1, 8) = 'control_' AND substr(p.name, 9) = ?3))";
    const bool has_length = db.scalar( "SELECT COUNT(*) FROM pragma_table_info('runs') WHERE name = 'solution_length'" ) == std::optional< std::string >( "1" );
    const bool has_simplified = db.scalar( "SELECT COUNT(*) FROM pragma_table_info('runs') WHERE name = 'simplified_solution_length'" ) == std::optional< std::string >( "1" );
@@ -103,7 +107,7 @@ TEST_P( ReportNumbers, SummaryMatchesSqlAndHtmlIsWellFormed )
       const std::string& planner = row.data.at( "planner" );
       SCOPED_TRACE( row.experiment + " / " + planner );
       reported.emplace( row.experiment, planner );
-      const std::vector< std::string > parameters = { row.experiment, row.version, planner };
+      const std::vector< std::string > parameters = { row.experiment_ids, row.version, planner };
       const auto runs = db.scalar( "SELECT COUNT(*) " + filter, parameters );
       ASSERT_TRUE( runs );
       EXPECT_EQ( row.data.at( "runs" ), *runs );
@@ -131,24 +135,39 @@ TEST_P( ReportNumbers, SummaryMatchesSqlAndHtmlIsWellFormed )
          }
       }
    }
-   // Every (experiment, planner) with runs in the newest version has a row, and no other.
+   // Every (section, planner) with runs in the newest version has a row, and no other.
    std::set< std::pair< std::string, std::string > > expected;
-   std::set< std::string > experiments;
+   std::map< std::string, std::string > sections;   // ids -> version
    for( const auto& row : rows ) {
-      experiments.insert( row.experiment + '\n' + row.version );
+      sections.emplace( row.experiment_ids, row.version );
    }
-   for( const auto& e : experiments ) {
-      const std::string name = e.substr( 0, e.find( '\n' ) );
-      const std::string version = e.substr( e.find( '\n' ) + 1 );
+   for( const auto& [ ids, version ] : sections ) {
       for( const auto& r : db.query( "SELECT DISTINCT CASE WHEN substr(p.name, 1, 10) = 'geometric_' AND length(p.name) > 10 THEN substr(p.name, 11) WHEN substr(p.name, 1, 8) = 'control_' AND length(p.name) > 8 THEN substr(p.name, 9) ELSE p.name END "
-                                     "FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid JOIN experiments e ON e.id = r.experimentid WHERE IFNULL(e.name, '') = ?1 AND IFNULL(e.version, '') = ?2",
-                                     { name, version } ) ) {
-         expected.emplace( name, *r[ 0 ] );
+                                     "FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid JOIN experiments e ON e.id = r.experimentid WHERE instr(',' || ?1 || ',', ',' || e.id || ',') > 0 AND IFNULL(e.version, '') = ?2",
+                                     { ids, version } ) ) {
+         const auto label = std::find_if( rows.begin(), rows.end(), [ & ]( const summary_row& x ) { return x.experiment_ids == ids; } )->experiment;
+         expected.emplace( label, *r[ 0 ] );
       }
    }
    EXPECT_EQ( reported, expected );
-   const auto names = db.query( "SELECT DISTINCT IFNULL(name, '') FROM experiments e WHERE EXISTS (SELECT 1 FROM runs r WHERE r.experimentid = e.id)" );
-   EXPECT_EQ( experiments.size(), names.size() ) << "one section per experiment name with runs";
+   // The sections partition the experiments with runs: each in one section, and a
+   // section's experiments all of one name.
+   std::map< std::string, int > sections_of;
+   for( const auto& section : sections ) {
+      std::set< std::string > names;
+      std::string ids = section.first;
+      for( std::size_t at = 0; at <= ids.size(); ) {
+         const std::size_t end = std::min( ids.find( ',', at ), ids.size() );
+         const std::string id = ids.substr( at, end - at );
+         ++sections_of[ id ];
+         names.insert( db.scalar( "SELECT IFNULL(name, '') FROM experiments WHERE id = ?1", { id } ).value_or( "?" ) );
+         at = end + 1;
+      }
+      EXPECT_EQ( names.size(), 1u ) << "section of experiments " << ids;
+   }
+   for( const auto& r : db.query( "SELECT e.id FROM experiments e WHERE EXISTS (SELECT 1 FROM runs r WHERE r.experimentid = e.id)" ) ) {
+      EXPECT_EQ( sections_of[ *r[ 0 ] ], 1 ) << "experiment " << *r[ 0 ] << " in one section";
+   }
 }
 
 INSTANTIATE_TEST_SUITE_P( Corpus, ReportNumbers,

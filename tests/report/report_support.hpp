@@ -222,26 +222,32 @@ inline std::string unescape( const std::string& s )
 struct summary_row {
    std::string experiment;
    std::string version;
+   std::string experiment_ids;                 // "3,5": the experiments rows of its section
    std::map< std::string, std::string > data;  // without the "data-" prefix, unescaped
 };
 
 inline std::vector< summary_row > summary_rows( const std::string& html )
 {
    std::vector< summary_row > rows;
-   const std::regex section( R"re(<section class="experiment" id="[^"]*" data-experiment="([^"]*)" data-version="([^"]*)")re" );
+   const std::regex section( R"re(<section class="experiment" id="[^"]*" data-experiment="([^"]*)" data-version="([^"]*)" data-experiment-ids="([0-9,]*)")re" );
    const std::regex row( R"re(<tr( data-planner="[^"]*"[^>]*)>)re" );
    const std::regex attribute( R"re( data-([a-z0-9-]+)="([^"]*)")re" );
-   std::vector< std::pair< std::size_t, std::pair< std::string, std::string > > > sections;
+   struct section_start {
+      std::size_t position;
+      std::string experiment, version, ids;
+   };
+   std::vector< section_start > sections;
    for( auto it = std::sregex_iterator( html.begin(), html.end(), section ); it != std::sregex_iterator(); ++it ) {
-      sections.push_back( { static_cast< std::size_t >( it->position() ), { unescape( ( *it )[ 1 ] ), unescape( ( *it )[ 2 ] ) } } );
+      sections.push_back( { static_cast< std::size_t >( it->position() ), unescape( ( *it )[ 1 ] ), unescape( ( *it )[ 2 ] ), ( *it )[ 3 ] } );
    }
    for( auto it = std::sregex_iterator( html.begin(), html.end(), row ); it != std::sregex_iterator(); ++it ) {
       summary_row r;
       const auto position = static_cast< std::size_t >( it->position() );
       for( const auto& s : sections ) {
-         if( s.first < position ) {
-            r.experiment = s.second.first;
-            r.version = s.second.second;
+         if( s.position < position ) {
+            r.experiment = s.experiment;
+            r.version = s.version;
+            r.experiment_ids = s.ids;
          }
       }
       const std::string attributes = ( *it )[ 1 ];

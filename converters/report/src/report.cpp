@@ -227,7 +227,13 @@ void report_builder::write_head()
 
 void report_builder::write_problem( std::size_t index, const problem& p )
 {
-   m_out += "<section class=\"experiment\" id=\"experiment-" + std::to_string( index + 1 ) + "\" data-experiment=\"" + h( p.name ) + "\" data-version=\"" + h( p.shown_version ) + "\">\n";
+   // The ids of the experiments rows the section stands for, so that a reader (and the
+   // tests) can tell experiments that share a name apart.
+   std::string ids;
+   for( auto e : p.experiments ) {
+      ids += ( ids.empty() ? "" : "," ) + std::to_string( m_db.experiments[ e ].id );
+   }
+   m_out += "<section class=\"experiment\" id=\"experiment-" + std::to_string( index + 1 ) + "\" data-experiment=\"" + h( p.name ) + "\" data-version=\"" + h( p.shown_version ) + "\" data-experiment-ids=\"" + ids + "\">\n";
    m_out += "<h2>Experiment “" + h( p.name.empty() ? "(no name)" : p.name ) + "”</h2>\n";
    // One line of facts; details are in the setup table at the end.
    std::set< std::string > hosts;
