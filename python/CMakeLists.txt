@@ -16,7 +16,7 @@ target_compile_definitions(benchlog_python PRIVATE BENCHLOG_VERSION="${PROJECT_V
 target_include_directories(benchlog_python PRIVATE src)
 # benchlog::backends opens SQLite or PostgreSQL targets (whichever this build has).
 target_link_libraries(benchlog_python PRIVATE benchlog::format benchlog::json benchlog::csv benchlog::storage benchlog::sqlite
-  benchlog::backends benchlog::migrate nlohmann_json::nlohmann_json benchlog_warnings)
+  benchlog::backends benchlog::convert benchlog::migrate nlohmann_json::nlohmann_json benchlog_warnings)
 
 set(package_files __init__.py __init__.pyi py.typed _frames.py)
 set(copied "")

@@ -1,19 +1,12 @@
-// benchlog.merge(): the storage writer of `benchlog merge` (storage::merge_logs)
-// over the same back ends, with the CLI's checks of the target and its --replace.
+// benchlog.merge(): `benchlog merge` through the same library call (storage::merge_into:
+// the checks of the target, --replace, the file mode, the clean-up of an interrupted merge).
 #include <pybind11/stl.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
-#include <memory>
-#include <unistd.h>
+#include <atomic>
+#include <chrono>
+#include <functional>
 
-#include "benchlog/backends.hpp"
-#include "benchlog/migrate.hpp"
-#include "benchlog/sqlite.hpp"
-#include "benchlog/storage.hpp"
+#include "benchlog/merge_into.hpp"
 #include "bindings.hpp"
 
 namespace benchlog::python {
@@ -59,100 +52,71 @@ const char* outcome_word( storage::log_outcome o ) noexcept
    return "rejected";
 }
 
-void remove_database_files( const std::string& path )
-{
-   for( const char* suffix : { "", "-journal", "-wal", "-shm" } ) {
-      ::unlink( ( path + suffix ).c_str() );
-   }
-}
+// The progress callback of a merge: the caller's `progress` (if any) and Python's
+// signal handlers (Ctrl-C: KeyboardInterrupt), run with the GIL at most every 50 ms.
+// An exception stays set in the thread and stops the merge, as SIGINT stops the
+// command: the whole logs are committed, the temporary files removed.
+struct python_progress {
+   py::object user;
+   std::atomic< bool > stop{ false };
+   std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
 
-// What `benchlog merge` refuses before it opens the target (commands/migrate.cpp,
-// check_merge_target): a database in a layout that merging would misstamp.
-std::string target_problem( const std::string& target )
-{
-   namespace mg = benchlog::migrate;
-   if( !mg::is_sqlite_file( target ) ) {
-      return {};
-   }
-   const mg::detected_layout d = mg::detect_file( target );
-   switch( d.kind ) {
-      case mg::layout::empty:
-      case mg::layout::ompl_reference:
-      case mg::layout::benchlog:
-         return {};
-      case mg::layout::unknown:
-         return target + ": not a benchmark database layout that benchlog knows; nothing merged";
-      case mg::layout::benchlog_newer:
-         return target + ": written by a newer benchlog; nothing merged";
-      default:
-         return target + " has the layout " + mg::to_string( d.kind ) + " (" + mg::describe( d.kind ) + "); run 'benchlog migrate " + target + "' first (it keeps every run); nothing merged";
-   }
-}
-
-struct merge_run {
-   storage::merge_summary summary;
-   std::string refused;   // the target's layout (nothing merged)
-   bool replaced = false;
-};
-
-merge_run run_merge( const std::string& database, const std::vector< std::string >& files, bool replace, const storage::merge_options& options )
-{
-   merge_run out;
-   const bool postgres = storage::is_postgres_target( database );
-   if( !postgres ) {
-      out.refused = target_problem( database );
-      if( !out.refused.empty() ) {
-         return out;
+   void operator()( std::size_t log, std::uint64_t done, std::uint64_t size )
+   {
+      const auto now = std::chrono::steady_clock::now();
+      if( stop.load() || ( user.is_none() && now - last < std::chrono::milliseconds( 50 ) ) ) {
+         return;
       }
-   }
-   std::string work = database;
-   if( replace ) {
-      const std::filesystem::path p( database );
-      const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path( "." );
-      work = ( dir / ( "." + p.filename().string() + ".benchlog-XXXXXX" ) ).string();
-      const int fd = ::mkstemp( work.data() );
-      if( fd < 0 ) {
-         throw std::runtime_error( "cannot create a file in " + dir.string() + ": " + std::strerror( errno ) );
+      last = now;
+      py::gil_scoped_acquire locked;
+      if( PyErr_CheckSignals() != 0 ) {
+         stop = true;   // the exception stays set
+         return;
       }
-      ::close( fd );
-   }
-   struct cleanup {
-      std::string path;
-      ~cleanup()
-      {
-         if( !path.empty() ) {
-            remove_database_files( path );
+      if( !user.is_none() ) {
+         try {
+            user( log, done, size );
+         }
+         catch( py::error_already_set& e ) {
+            e.restore();
+            stop = true;
          }
       }
-   } temporary{ replace ? work : std::string() };
+   }
+};
 
-   try {
-      const std::unique_ptr< storage::backend > backend = storage::open_backend( postgres ? database : work );
-      backend->begin();
-      backend->ensure_schema();
-      backend->commit();
-      out.summary = storage::merge_logs( *backend, files, options );
+py_log_result log_result_of( const storage::log_result& l )
+{
+   py_log_result p;
+   p.file = l.file;
+   p.outcome = outcome_word( l.outcome );
+   p.sha256 = l.sha256;
+   p.experiment_id = l.experiment_id;
+   p.runs = l.runs;
+   p.progress_rows = l.progress_rows;
+   p.progress_duplicates = l.progress_duplicates;
+   p.diagnostics = to_python( l.diagnostics );
+   p.warnings = l.warnings;
+   return p;
+}
+
+// A database input (benchlog::migrate) as a LogResult: merged, or rejected with why.
+py_log_result log_result_of( const storage::database_input_result& d )
+{
+   py_log_result p;
+   p.file = d.file;
+   p.outcome = d.failure == storage::merge_failure::none ? "merged" : "rejected";
+   p.runs = d.report.runs;
+   p.progress_rows = d.report.progress;
+   if( d.failure != storage::merge_failure::none ) {
+      diagnostic e;
+      e.level = severity::error;
+      e.id = code::io_error;   // no code of its own: the message says why
+      e.file = d.file;
+      e.message = d.error;
+      p.diagnostics = to_python( std::vector< diagnostic >{ e } );
    }
-   catch( const storage::database_error& e ) {
-      out.summary.database_failed = true;
-      out.summary.database_error = e.what();
-   }
-   if( replace && !out.summary.database_failed && out.summary.rejected == 0 ) {
-      if( std::rename( work.c_str(), database.c_str() ) != 0 ) {
-         out.summary.database_failed = true;
-         out.summary.database_error = "cannot replace " + database + ": " + std::strerror( errno );
-         return out;
-      }
-      const std::filesystem::path p( database );
-      const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path( "." );
-      if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
-         ::fsync( fd );
-         ::close( fd );
-      }
-      temporary.path.clear();
-      out.replaced = true;
-   }
-   return out;
+   return p;
 }
 
 }  // namespace
@@ -195,62 +159,68 @@ path, in the order given). replaced: replace=True and the new database is in pla
 
    m.def(
       "_merge",
-      []( const py::handle& database, const py::list& paths, bool replace, bool allow_duplicates, unsigned jobs, std::size_t commit_every ) -> py::tuple {
+      []( const py::handle& database, const py::list& paths, bool replace, bool allow_duplicates, unsigned jobs, std::size_t commit_every, const py::object& progress ) -> py::tuple {
          const std::string target = path_argument( database );
          std::vector< std::string > files;
          for( const auto& p : paths ) {
             files.push_back( path_argument( p ) );
          }
-         const bool postgres = storage::is_postgres_target( target );
-         if( postgres && !storage::postgres_available() ) {
-            throw py::value_error( storage::postgres_unavailable( target ).what() );
-         }
-         if( postgres && replace ) {
-            throw py::value_error( "replace=True is for SQLite files" );
-         }
-         for( const auto& f : files ) {
-            if( f != "-" && migrate::is_sqlite_file( f ) ) {
-               throw py::value_error( f + " is an SQLite database: merge databases with `benchlog merge`" );
-            }
-         }
-         storage::merge_options options;
-         options.allow_duplicates = allow_duplicates;
-         options.jobs = jobs;
          if( commit_every == 0 ) {
             throw py::value_error( "commit_every is at least 1" );
          }
-         options.commit_every = commit_every;
-         merge_run r;
+         storage::merge_into_options options;
+         options.replace = replace;
+         options.merge.allow_duplicates = allow_duplicates;
+         options.merge.jobs = jobs;
+         options.merge.commit_every = commit_every;
+         python_progress watch;
+         watch.user = progress;
+         options.merge.stop = &watch.stop;
+         storage::merge_into_result r;
          {
             py::gil_scoped_release unlocked;
-            r = run_merge( target, files, replace, options );
+            r = storage::merge_into( target, files, options, std::ref( watch ) );
+         }
+         if( PyErr_Occurred() != nullptr ) {
+            throw py::error_already_set();   // KeyboardInterrupt, or the progress callback's exception
+         }
+         std::string refused;
+         if( r.nothing_merged ) {
+            switch( r.failure ) {
+               case storage::merge_failure::usage:
+                  throw py::value_error( r.error );
+               case storage::merge_failure::io:
+                  PyErr_SetString( PyExc_OSError, r.error.c_str() );
+                  throw py::error_already_set();
+               default:
+                  refused = r.error;
+            }
          }
          py_merge_summary s;
-         s.database = postgres ? storage::shown_target( target ) : target;
+         s.database = r.target;
          for( const auto& l : r.summary.logs ) {
-            py_log_result p;
-            p.file = l.file;
-            p.outcome = outcome_word( l.outcome );
-            p.sha256 = l.sha256;
-            p.experiment_id = l.experiment_id;
-            p.runs = l.runs;
-            p.progress_rows = l.progress_rows;
-            p.progress_duplicates = l.progress_duplicates;
-            p.diagnostics = to_python( l.diagnostics );
-            p.warnings = l.warnings;
-            s.logs.append( py::cast( std::move( p ) ) );
+            s.logs.append( py::cast( log_result_of( l ) ) );
          }
-         s.merged = r.summary.merged;
+         for( const auto& d : r.databases ) {
+            s.logs.append( py::cast( log_result_of( d ) ) );
+            s.merged += d.failure == storage::merge_failure::none ? 1 : 0;
+            s.rejected += d.failure == storage::merge_failure::none ? 0 : 1;
+            s.runs += d.report.runs;
+         }
+         s.merged += r.summary.merged;
          s.skipped = r.summary.duplicates;
-         s.rejected = r.summary.rejected;
-         s.runs = r.summary.runs;
-         s.database_failed = r.summary.database_failed;
-         s.database_error = r.summary.database_error;
+         s.rejected += r.summary.rejected;
+         s.runs += r.summary.runs;
+         if( !r.nothing_merged && r.failure != storage::merge_failure::none ) {
+            s.database_failed = true;
+            s.database_error = r.summary.database_failed ? r.summary.database_error : r.error;
+         }
          s.replaced = r.replaced;
-         return py::make_tuple( s, r.refused );
+         return py::make_tuple( s, refused );
       },
       py::arg( "database" ), py::arg( "paths" ), py::arg( "replace" ) = false, py::arg( "allow_duplicates" ) = false, py::arg( "jobs" ) = 0u, py::arg( "commit_every" ) = storage::merge_options{}.commit_every,
-      "(MergeSummary, refusal): the merge behind benchlog.merge()." );
+      py::arg( "progress" ) = py::none(),
+      "(MergeSummary, refusal): storage::merge_into behind benchlog.merge(); progress(log, done, size) is called now and then." );
 }
 
 }  // namespace benchlog::python

@@ -49,7 +49,55 @@ void install_interrupt_handlers()
    (void)installed;
 }
 
+std::atomic< bool > stop_requested{ false };
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop( int signal_number )
+{
+   stop_requested.store( true );
+   stop_signal = signal_number;
+   // The next one does not wait for the work to stop.
+   struct sigaction action {};
+   action.sa_handler = remove_and_reraise;
+   sigemptyset( &action.sa_mask );
+   ::sigaction( signal_number, &action, nullptr );
+}
+
+void replace_handler( void ( *from )( int ), void ( *to )( int ) )
+{
+   for( const int signal_number : { SIGINT, SIGTERM, SIGHUP } ) {
+      struct sigaction current {};
+      if( ::sigaction( signal_number, nullptr, &current ) == 0 && current.sa_handler == from ) {
+         struct sigaction action {};
+         action.sa_handler = to;
+         sigemptyset( &action.sa_mask );
+         ::sigaction( signal_number, &action, nullptr );
+      }
+   }
+}
+
 }  // namespace
+
+stop_on_interrupt::stop_on_interrupt()
+{
+   install_interrupt_handlers();
+   replace_handler( remove_and_reraise, request_stop );
+}
+
+stop_on_interrupt::~stop_on_interrupt()
+{
+   replace_handler( request_stop, remove_and_reraise );
+}
+
+const std::atomic< bool >& stop_on_interrupt::flag() const noexcept
+{
+   return stop_requested;
+}
+
+int stop_on_interrupt::signal() const noexcept
+{
+   return int( stop_signal );
+}
 
 // mkstemp's 0600 would hide a CSV or a database from the group that reads the results.
 unsigned mode_for( const std::string& target )

@@ -2,6 +2,7 @@
 // beside the target and renamed over it on commit().
 #pragma once
 
+#include <atomic>
 #include <fstream>
 #include <iosfwd>
 #include <memory>
@@ -29,6 +30,20 @@ public:
 private:
    std::string m_paths[ 4 ];
    int m_slots[ 4 ] = { -1, -1, -1, -1 };
+};
+
+// While this object lives, the first SIGINT, SIGTERM or SIGHUP only sets flag() (the
+// work stops at its next step and says what it did); a second one ends the process
+// as removed_on_interrupt does. signal(): the first signal's number, 0 for none.
+class stop_on_interrupt {
+public:
+   stop_on_interrupt();
+   ~stop_on_interrupt();
+   stop_on_interrupt( const stop_on_interrupt& ) = delete;
+   stop_on_interrupt& operator=( const stop_on_interrupt& ) = delete;
+
+   const std::atomic< bool >& flag() const noexcept;
+   int signal() const noexcept;
 };
 
 class atomic_output {

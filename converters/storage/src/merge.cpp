@@ -2,6 +2,7 @@
 // writer (merge_writer.hpp) takes the logs in the order given.
 #include <algorithm>
 #include <condition_variable>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -83,6 +84,7 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
 
    detail::merge_writer w( db, options );
    std::size_t k = 0;
+   std::exception_ptr thrown;
    try {
       for( ; k < n; ++k ) {
          {
@@ -91,6 +93,10 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
          }
          moved.notify_all();
          summary.logs[ k ] = w.write( *channels[ k ], display( k ), k, progress );
+         if( w.stopped() ) {
+            summary.interrupted = true;
+            break;
+         }
       }
       w.flush();
    }
@@ -108,6 +114,12 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
       summary.database_failed = true;
       summary.database_error = e.what();
    }
+   catch( ... ) {
+      // The progress callback's (a KeyboardInterrupt in Python): nothing of the open
+      // transaction stays, and the parsers stop before it goes on.
+      w.abandon();
+      thrown = std::current_exception();
+   }
    {
       std::lock_guard< std::mutex > lock( schedule );
       stop = true;
@@ -120,6 +132,9 @@ merge_summary merge_logs( backend& db, const std::vector< std::string >& files, 
    }
    for( auto& t : workers ) {
       t.join();
+   }
+   if( thrown ) {
+      std::rethrow_exception( thrown );
    }
 
    for( const auto& r : summary.logs ) {

@@ -43,8 +43,9 @@ log_result merge_writer::write( channel& in, const std::string& file, std::size_
    m_index = index;
    m_size = 0;
    message m;
+   const auto stopping = [ this ] { return m_options.stop != nullptr && m_options.stop->load( std::memory_order_relaxed ); };
    try {
-      while( in.pop( m ) ) {
+      while( !stopping() && in.pop( m ) ) {
          if( auto* h = std::get_if< hash_message >( &m ) ) {
             // First (then nothing is parsed for a duplicate) or after the rows.
             r.sha256 = h->sha256;
@@ -109,6 +110,18 @@ log_result merge_writer::write( channel& in, const std::string& file, std::size_
       r.runs = 0;
       r.progress_rows = 0;
       r.diagnostics.insert( r.diagnostics.begin(), database_diagnostic( file, e.what() ) );
+   }
+   if( stopping() ) {
+      // Interrupted: this log adds nothing, the whole ones before it stay.
+      in.cancel();
+      while( in.pop( m ) ) {
+      }
+      abandon_log();
+      r = log_result{};
+      r.file = file;
+      r.outcome = log_outcome::not_merged;
+      m_stopped = true;
+      return r;
    }
    if( m_in_transaction && due() ) {
       commit_batch();

@@ -36,6 +36,8 @@ public:
 
    // The views could not be recreated in the transactions of the logs.
    bool views_after_merge() const noexcept { return m_views_after_merge; }
+   // merge_options::stop was seen: the last write() rolled its log back.
+   bool stopped() const noexcept { return m_stopped; }
 
 private:
    // A log starts: the transaction of its batch (opened for the first log), then
@@ -65,6 +67,7 @@ private:
    bool m_in_log = false;          // the current log's savepoint (or transaction) is open
    bool m_in_transaction = false;
    bool m_views_after_merge = false;
+   bool m_stopped = false;
    std::size_t m_lost_from = std::numeric_limits< std::size_t >::max();
    std::size_t m_index = 0;        // of the current log
    std::size_t m_batch_first = 0;  // the first log of the open transaction

@@ -7,35 +7,18 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <unistd.h>
 
-#include "benchlog/csv.hpp"
-#include "benchlog/document.hpp"
-#include "benchlog/json.hpp"
-#include "benchlog/validator.hpp"
-#include "benchlog/writer.hpp"
+#include "benchlog/convert.hpp"
 #include "command.hpp"
 #include "output.hpp"
 
 namespace benchlog::cli {
 
 namespace {
-
-// The input's format from its first bytes ('{' starts a JSON document).
-bool input_is_json( const std::string& input )
-{
-   if( input == "-" ) {
-      return std::cin.peek() == '{';
-   }
-   std::ifstream in( input, std::ios::binary );
-   char head[ 4096 ];
-   in.read( head, sizeof( head ) );
-   return json::looks_like_json( std::string_view( head, std::size_t( in.gcount() ) ) );
-}
 
 // Output that appears whole or not at all: a file through atomic_output, standard
 // output through a temporary file copied out on success (a streamed conversion
@@ -124,97 +107,37 @@ int run_convert( const std::vector< std::string >& args, std::ostream& out, std:
       err << "benchlog convert: error: --nonfinite needs --to csv or --to jsonl\n";
       return exit_usage;
    }
-   const auto form = nonfinite_form_from_string( nonfinite );
    if( !table_name.empty() && target != "csv" ) {
       err << "benchlog convert: error: --table needs --to csv\n";
       return exit_usage;
    }
-   const csv::table table = csv::table_from_string( table_name ).value_or( csv::table::runs );
-   const bool from_json = source.empty() ? input_is_json( input ) : source == "json";
-
-   auto print_errors = [ & ]( const std::vector< diagnostic >& diagnostics ) {
-      for( const auto& d : diagnostics ) {
-         if( d.is_error() ) {
-            err << format_text( d );
-         }
-      }
-   };
-
-   // The exit code of a rejected input: 3 when it cannot be read (E001), else 1.
-   const auto status_of = []( const std::vector< diagnostic >& diagnostics ) {
-      for( const auto& d : diagnostics ) {
-         if( d.is_error() ) {
-            return exit_code_for( d );
-         }
-      }
-      return int( exit_invalid );
-   };
-
-   // A whole document in memory: from JSON, or a log written back as a log.
-   std::optional< document > doc;
-   if( from_json ) {
-      json::read_result read = json::read_document_file( input );
-      print_errors( read.diagnostics );
-      if( !read.ok() ) {
-         return status_of( read.diagnostics );
-      }
-      doc = std::move( read.doc );
-   }
-   else if( target == "log" ) {
-      read_result read = read_file( input );
-      print_errors( read.report.diagnostics );
-      if( !read.report.valid() ) {
-         return status_of( read.report.diagnostics );
-      }
-      doc = std::move( read.doc );
+   convert_options options;
+   options.table = csv::table_from_string( table_name ).value_or( csv::table::runs );
+   options.nonfinite = nonfinite_form_from_string( nonfinite );
+   options.normalize = normalize;
+   if( !source.empty() ) {
+      options.from_json = source == "json";
    }
 
-   whole_output file( output, out );
-   if( !file.ok() ) {
-      err << "benchlog convert: error: " << file.error() << '\n';
+   // The steps are benchlog::convert's (benchlog/convert.hpp), as Python's convert().
+   std::optional< whole_output > file;
+   const convert_result result = convert( input, *convert_format_from_string( target ), options, [ & ]() -> std::ostream* {
+      file.emplace( output, out );
+      return file->ok() ? &file->stream() : nullptr;
+   } );
+   if( result.output_failed ) {
+      err << "benchlog convert: error: " << file->error() << '\n';
       return exit_io;
    }
-   std::unique_ptr< handler > converter;
-   csv::writer* csv_writer = nullptr;
-   if( target == "json" ) {
-      converter = std::make_unique< json::document_writer >( file.stream() );
-   }
-   else if( target == "jsonl" ) {
-      converter = std::make_unique< json::lines_writer >( file.stream(), form.value_or( nonfinite_form::null ) );
-   }
-   else if( target == "csv" ) {
-      auto w = std::make_unique< csv::writer >( file.stream(), table, form.value_or( nonfinite_form::name ) );
-      csv_writer = w.get();
-      converter = std::move( w );
-   }
-
-   if( doc ) {
-      if( target == "log" ) {
-         write_options options;
-         options.keep_layout = !normalize;
-         write_log( *doc, file.stream(), options );
+   if( !result.diagnostics.empty() ) {
+      for( const auto& d : result.diagnostics ) {
+         err << format_text( d );
       }
-      else {
-         if( csv_writer != nullptr ) {
-            csv_writer->plan( { &*doc } );
-         }
-         replay( *doc, *converter, input );
-      }
+      // 3 when the input cannot be read (E001), else 1.
+      return exit_code_for( result.diagnostics.front() );
    }
-   else {
-      // A log streamed through the validator and the converter in one pass.
-      const std::string name = input == "-" ? std::string( "<stdin>" ) : input;
-      validator check( name );
-      tee_handler both( { &check, converter.get() } );
-      const parse_result parsed = parse_file( input, both );
-      const validation_report report = check.finish( parsed );
-      print_errors( report.diagnostics );
-      if( !report.valid() ) {
-         return status_of( report.diagnostics );
-      }
-   }
-   if( !file.commit() ) {
-      err << "benchlog convert: error: " << file.error() << '\n';
+   if( !file->commit() ) {
+      err << "benchlog convert: error: " << file->error() << '\n';
       return exit_io;
    }
    return exit_ok;

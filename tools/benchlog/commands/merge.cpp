@@ -1,32 +1,24 @@
 // benchlog merge -d DB [--replace] [--views] [--mysql FILE] [--allow-duplicates] [-j N] [--commit-every N] [--quiet] LOG...
 // The replacement for ompl_benchmark_statistics: merges logs into its SQLite
 // database, each log whole or not at all, a transaction per batch of logs
-// (spec/database.md).
+// (spec/database.md). The steps are storage::merge_into's (benchlog/merge_into.hpp),
+// as Python's merge(): this file parses, draws the progress and prints.
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <chrono>
-#include <cstring>
-#include <filesystem>
-#include <optional>
+#include <csignal>
+#include <map>
+#include <memory>
 #include <ostream>
 
-#include "benchlog/sqlite.hpp"
-#include "benchlog/storage.hpp"
+#include "benchlog/inputs.hpp"
+#include "benchlog/merge_into.hpp"
 #include "command.hpp"
 #include "output.hpp"
-#include "benchlog/backends.hpp"
-#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
-
-// benchlog::migrate (commands/migrate.cpp): SQLite inputs are databases, merged whole.
-std::vector< std::string > take_database_inputs( std::vector< std::string >& inputs );
-int check_merge_target( const std::string& target, const std::vector< std::string >& databases, std::ostream& err );
-int merge_database_inputs( const std::string& target, const std::vector< std::string >& sources, bool allow_duplicates, bool quiet, std::ostream& out, std::ostream& err );
 
 namespace {
 
@@ -75,43 +67,88 @@ private:
    bool m_drawn = false;
 };
 
-void remove_database_files( const std::string& path )
+int merge_exit_code( storage::merge_failure f ) noexcept
 {
-   for( const char* suffix : { "", "-journal", "-wal", "-shm" } ) {
-      ::unlink( ( path + suffix ).c_str() );
+   switch( f ) {
+      case storage::merge_failure::none:
+         return exit_ok;
+      case storage::merge_failure::invalid:
+         return exit_invalid;
+      case storage::merge_failure::usage:
+         return exit_usage;
+      case storage::merge_failure::io:
+         return exit_io;
    }
+   return exit_io;
 }
 
-// The new database of --replace: a fresh file beside the target.
-std::string temporary_beside( const std::string& target, std::string& error )
+void print_database_input( const storage::merge_into_result& result, const storage::database_input_result& d, bool quiet, std::ostream& out, std::ostream& err )
 {
-   const std::filesystem::path p( target );
-   const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path( "." );
-   std::string pattern = ( dir / ( "." + p.filename().string() + ".benchlog-XXXXXX" ) ).string();
-   const int fd = ::mkstemp( pattern.data() );
-   if( fd < 0 ) {
-      error = "cannot create a file in " + dir.string() + ": " + std::strerror( errno );
-      return {};
+   namespace m = benchlog::migrate;
+   if( d.failure != storage::merge_failure::none ) {
+      err << "benchlog merge: error: " << d.error << '\n';
+      return;
    }
-   // The replaced database keeps its mode (a new one: 0666 less the umask).
-   ::fchmod( fd, mode_t( mode_for( target ) ) );
-   ::close( fd );
-   return pattern;
+   if( quiet ) {
+      return;
+   }
+   const m::merge_report& r = d.report;
+   if( r.migration.changed() ) {
+      std::string steps;
+      for( const auto& s : r.migration.steps ) {
+         steps += ( steps.empty() ? "" : ", " ) + std::to_string( s.number );
+      }
+      err << d.file << ": note: a copy of it was migrated from the layout " << m::to_string( r.migration.before.kind ) << " first (steps " << steps << "); the file itself is unchanged\n";
+   }
+   for( const auto& n : r.notes ) {
+      err << d.file << ": note: " << n << '\n';
+   }
+   out << result.target << ": database " << d.file << " merged (" << r.experiments << " experiments, " << r.runs << " runs, " << r.progress << " progress rows";
+   if( r.duplicate_experiments > 0 ) {
+      out << ", " << r.duplicate_experiments << " experiments skipped (already in the target)";
+   }
+   if( !r.columns_added.empty() ) {
+      out << ", " << r.columns_added.size() << " columns added";
+   }
+   out << ")\n";
 }
 
-bool durable_rename( const std::string& from, const std::string& to, std::string& error )
+// The exit code of the logs: 3 for a log that cannot be read, 1 for an invalid one.
+int print_merge_logs( const storage::merge_summary& summary, bool quiet, std::ostream& err )
 {
-   if( std::rename( from.c_str(), to.c_str() ) != 0 ) {
-      error = "cannot replace " + to + ": " + std::strerror( errno );
-      return false;
+   int status = exit_ok;
+   for( const auto& r : summary.logs ) {
+      switch( r.outcome ) {
+         case storage::log_outcome::merged:
+            if( !quiet ) {
+               for( const auto& d : r.diagnostics ) {
+                  err << format_text( d );
+               }
+               if( r.progress_duplicates > 0 ) {
+                  err << r.file << ": note: " << r.progress_duplicates << " progress samples repeat the time of an earlier sample of their run and were dropped, as ompl_benchmark_statistics does\n";
+               }
+            }
+            break;
+         case storage::log_outcome::duplicate:
+            if( !quiet ) {
+               err << r.file << ": note: already in the database (same SHA-256), skipped; --allow-duplicates merges it again\n";
+            }
+            break;
+         case storage::log_outcome::rejected:
+            if( const diagnostic* d = r.first_error() ) {
+               err << format_text( *d );
+            }
+            status = std::max( status, r.first_error() != nullptr ? exit_code_for( *r.first_error() ) : int( exit_invalid ) );
+            err << r.file << ": error: log rejected, nothing of it was added\n";
+            break;
+         case storage::log_outcome::not_merged:
+            if( !summary.interrupted ) {
+               err << r.file << ": error: not merged, the merge stopped at a database failure\n";
+            }
+            break;
+      }
    }
-   const std::filesystem::path p( to );
-   const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path( "." );
-   if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
-      ::fsync( fd );
-      ::close( fd );
-   }
-   return true;
+   return status;
 }
 
 int run_merge( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
@@ -121,26 +158,21 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
                  "benchlog merge" );
    std::string database;
    std::vector< std::string > files;
-   bool replace = false;
-   bool views = false;
-   std::string mysql;
-   bool allow_duplicates = false;
-   unsigned jobs = 0;
-   std::size_t commit_every = storage::merge_options{}.commit_every;
+   storage::merge_into_options options;
    bool quiet = false;
    app.add_option( "-d,--database", database, "the database file (created if missing), or a PostgreSQL database: postgresql://..., pg:... (spec/database.md)" )->required();
-   app.add_option( "LOG", files, "log files ('-' for standard input), or SQLite databases to merge whole (benchlog::migrate)" );
-   app.add_flag( "--replace", replace, "build a new database from the logs and put it in place of DB only if every log merged" );
-   app.add_flag( "--views", views, "recreate the views bestPlannerConfigsPerExperiment and bestPlannerConfigs (done after every merge anyway)" );
-   app.add_option( "--mysql", mysql, "also write the database as a MySQL dump to FILE (ompl_benchmark_statistics -m)" );
-   app.add_flag( "--allow-duplicates", allow_duplicates, "merge a log even if the same content was merged before" );
-   app.add_option( "-j,--jobs", jobs, "parser threads besides the writer (default: one per core but the writer's)" )->check( CLI::Range( 1u, 256u ) );
-   app.add_option( "--commit-every", commit_every, "commit after N logs at the latest (and at least once a second); each log stays whole or absent, a crash loses the logs since the last commit; 1: a transaction per log" )->check( CLI::Range( std::size_t( 1 ), std::size_t( 1000000 ) ) );
+   app.add_option( "LOG", files, "log files ('-' for standard input; a directory stands for its *.log files, sorted by name), or SQLite databases to merge whole (benchlog::migrate)" );
+   app.add_flag( "--replace", options.replace, "build a new database from the logs and put it in place of DB only if every log merged" );
+   app.add_flag( "--views", options.views, "recreate the views bestPlannerConfigsPerExperiment and bestPlannerConfigs (done after every merge anyway)" );
+   app.add_option( "--mysql", options.mysql, "also write the database as a MySQL dump to FILE (ompl_benchmark_statistics -m); checked to be writable before anything is merged" );
+   app.add_flag( "--allow-duplicates", options.merge.allow_duplicates, "merge a log even if the same content was merged before" );
+   app.add_option( "-j,--jobs", options.merge.jobs, "parser threads besides the writer (default: one per core but the writer's)" )->check( CLI::Range( 1u, 256u ) );
+   app.add_option( "--commit-every", options.merge.commit_every, "commit after N logs at the latest (and at least once a second); each log stays whole or absent, a crash loses the logs since the last commit; 1: a transaction per log" )->check( CLI::Range( std::size_t( 1 ), std::size_t( 1000000 ) ) );
    app.add_flag( "-q,--quiet", quiet, "print errors only: no summary, notes, warnings or progress" );
    if( const int status = parse_arguments( app, args, out, err ); status >= 0 ) {
       return status;
    }
-   if( files.empty() && !views && mysql.empty() ) {
+   if( files.empty() && !options.views && options.mysql.empty() ) {
       err << "benchlog merge: error: no log given (and neither --views nor --mysql)\nRun 'benchlog merge --help' for usage.\n";
       return exit_usage;
    }
@@ -148,150 +180,84 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       err << "benchlog merge: error: standard input ('-') can be given once\n";
       return exit_usage;
    }
-   // benchlog::migrate: database inputs are merged after the logs; a target in an old layout is refused.
-   const std::vector< std::string > databases = take_database_inputs( files );
-   if( const int status = check_merge_target( database, databases, err ); status != exit_ok ) {
-      return status;
-   }
-
-   // PostgreSQL (benchlog/backends.hpp): the same writer over the other back end.
-   const bool postgres = storage::is_postgres_target( database );
-   if( postgres && ( replace || !mysql.empty() ) ) {
-      err << "benchlog merge: error: --replace and --mysql are for SQLite files; export a PostgreSQL database with benchlog export --to sqlite\n";
-      return exit_usage;
-   }
-   if( postgres && !storage::postgres_available() ) {
-      return postgres_unavailable( "merge", database, err );
-   }
-   const std::string shown = postgres ? storage::shown_target( database ) : database;
-
-   std::string work = database;
-   if( replace ) {
-      std::string error;
-      work = temporary_beside( database, error );
-      if( work.empty() ) {
-         err << "benchlog merge: error: " << error << '\n';
-         return exit_io;
+   // Directories: their *.log files (benchlog/inputs.hpp), said on stderr.
+   const expanded_inputs inputs = input_files( files );
+   for( const auto& note : inputs.notes ) {
+      if( !quiet ) {
+         err << note << '\n';
       }
    }
-   // --replace: the temporary database goes away unless it is renamed into place.
-   struct cleanup {
-      std::string path;
-      ~cleanup()
-      {
-         if( !path.empty() ) {
-            remove_database_files( path );
-         }
-      }
-   } temporary{ replace ? work : std::string() };
-   std::optional< cli::removed_on_interrupt > removed_if_interrupted;
-   if( replace ) {
-      removed_if_interrupted.emplace( work, true );
+   for( const auto& e : inputs.errors ) {
+      err << "benchlog merge: error: " << e << '\n';
    }
+   if( !inputs.errors.empty() ) {
+      return exit_io;
+   }
+   files = inputs.files;
 
    std::vector< std::uint64_t > sizes;
    for( const auto& f : files ) {
       struct stat st{};
       sizes.push_back( f != "-" && ::stat( f.c_str(), &st ) == 0 && S_ISREG( st.st_mode ) ? std::uint64_t( st.st_size ) : 0 );
    }
-
-   storage::merge_summary summary;
-   int rejected_status = exit_ok;   // command.hpp's rule: 3 for a log that cannot be read, 1 for an invalid one
-   int database_status = exit_ok;   // benchlog::migrate
-   try {
-      const std::unique_ptr< storage::backend > backend = storage::open_backend( postgres ? database : work );
-      storage::backend& db = *backend;
-      // The file is a database from the start, even if no log merges.
-      db.begin();
-      db.ensure_schema();
-      db.commit();
-
-      storage::merge_options options;
-      options.allow_duplicates = allow_duplicates;
-      options.jobs = jobs;
-      options.commit_every = commit_every;
-      std::unique_ptr< merge_progress_bar > bar;
-      if( !quiet && is_terminal( err ) ) {
-         bar = std::make_unique< merge_progress_bar >( err, sizes );
-      }
-      storage::progress_callback progress;
-      if( bar ) {
-         progress = [ &bar ]( std::size_t log, std::uint64_t done, std::uint64_t size ) { bar->update( log, done, size ); };
-      }
-      summary = storage::merge_logs( db, files, options, progress );
-      if( !summary.database_failed ) {   // benchlog::migrate: the database inputs, one transaction each
-         database_status = merge_database_inputs( work, databases, allow_duplicates, quiet, out, err );
-      }
-      bar.reset();
-      if( views && !summary.database_failed && summary.merged == 0 ) {
-         db.update_views();
-      }
-
-      for( const auto& r : summary.logs ) {
-         switch( r.outcome ) {
-            case storage::log_outcome::merged:
-               if( !quiet ) {
-                  for( const auto& d : r.diagnostics ) {
-                     err << format_text( d );
-                  }
-                  if( r.progress_duplicates > 0 ) {
-                     err << r.file << ": note: " << r.progress_duplicates << " progress samples repeat the time of an earlier sample of their run and were dropped, as ompl_benchmark_statistics does\n";
-                  }
-               }
-               break;
-            case storage::log_outcome::duplicate:
-               if( !quiet ) {
-                  err << r.file << ": note: already in the database (same SHA-256), skipped; --allow-duplicates merges it again\n";
-               }
-               break;
-            case storage::log_outcome::rejected:
-               if( const diagnostic* d = r.first_error() ) {
-                  err << format_text( *d );
-               }
-               rejected_status = std::max( rejected_status, r.first_error() != nullptr ? exit_code_for( *r.first_error() ) : int( exit_invalid ) );
-               err << r.file << ": error: log rejected, nothing of it was added\n";
-               break;
-            case storage::log_outcome::not_merged:
-               err << r.file << ": error: not merged, the merge stopped at a database failure\n";
-               break;
-         }
-      }
-      if( summary.database_failed ) {
-         err << "benchlog merge: error: " << shown << ": " << summary.database_error << '\n';
-         return exit_io;
-      }
-      if( !mysql.empty() ) {
-         atomic_output dump( mysql, out );
-         if( !dump.ok() ) {
-            err << "benchlog merge: error: " << dump.error() << '\n';
-            return exit_io;
-         }
-         sqlite::write_mysql_dump( dynamic_cast< sqlite::backend& >( db ).handle(), dump.stream() );
-         if( !dump.commit() ) {
-            err << "benchlog merge: error: " << dump.error() << '\n';
-            return exit_io;
-         }
-      }
+   std::unique_ptr< merge_progress_bar > bar;
+   if( !quiet && is_terminal( err ) ) {
+      bar = std::make_unique< merge_progress_bar >( err, sizes );
    }
-   catch( const storage::database_error& e ) {
-      err << "benchlog merge: error: " << shown << ": " << e.what() << '\n';
-      return exit_io;
+   storage::progress_callback progress;
+   if( bar ) {
+      progress = [ &bar ]( std::size_t log, std::uint64_t done, std::uint64_t size ) { bar->update( log, done, size ); };
    }
+   // SIGINT: the merge stops at its next step, commits the whole logs and says so; the
+   // temporary files go (a second SIGINT removes them at once and ends the process).
+   stop_on_interrupt interrupt;
+   options.merge.stop = &interrupt.flag();
+   std::map< std::string, std::unique_ptr< removed_on_interrupt > > guards;
+   options.temporary = [ &guards ]( const std::string& path, bool sqlite, bool created ) {
+      if( created ) {
+         guards[ path ] = std::make_unique< removed_on_interrupt >( path, sqlite );
+      }
+      else {
+         guards.erase( path );   // removed or renamed into place
+      }
+   };
 
-   if( replace ) {
-      if( summary.rejected > 0 || database_status != exit_ok ) {
-         err << "benchlog merge: error: " << database << " left as it was (--replace needs every log to merge)\n";
-         return std::max( { int( exit_invalid ), rejected_status, database_status } );
+   const storage::merge_into_result result = storage::merge_into( database, files, options, progress );
+   bar.reset();
+   if( result.nothing_merged ) {
+      err << "benchlog merge: error: " << result.error << '\n';
+      return merge_exit_code( result.failure );
+   }
+   for( const auto& d : result.databases ) {
+      print_database_input( result, d, quiet, out, err );
+   }
+   const int logs_status = print_merge_logs( result.summary, quiet, err );
+   int database_status = exit_ok;
+   for( const auto& d : result.databases ) {
+      database_status = std::max( database_status, merge_exit_code( d.failure ) );
+   }
+   if( result.summary.interrupted ) {
+      err << "benchlog merge: interrupted: ";
+      if( options.replace ) {
+         err << "nothing merged, " << result.target << " left as it was (--replace)\n";
       }
-      std::string error;
-      if( !durable_rename( work, database, error ) ) {
-         err << "benchlog merge: error: " << error << '\n';
-         return exit_io;
+      else {
+         const std::size_t logs = result.summary.logs.size();
+         err << result.committed() << " of " << logs << ( logs == 1 ? " log" : " logs" ) << " committed, the rest not merged\n";
       }
-      temporary.path.clear();
+      return 128 + ( interrupt.signal() != 0 ? interrupt.signal() : SIGINT );
+   }
+   if( result.failure != storage::merge_failure::none ) {
+      err << "benchlog merge: error: " << result.error << '\n';
+      return merge_exit_code( result.failure );
+   }
+   if( result.left_as_it_was ) {
+      err << "benchlog merge: error: " << database << " left as it was (--replace needs every log to merge)\n";
+      return std::max( { int( exit_invalid ), logs_status, database_status } );
    }
    if( !quiet && !files.empty() ) {
-      out << shown << ": " << summary.merged << ( summary.merged == 1 ? " log" : " logs" ) << " merged (" << summary.runs << " runs)";
+      const storage::merge_summary& summary = result.summary;
+      out << result.target << ": " << summary.merged << ( summary.merged == 1 ? " log" : " logs" ) << " merged (" << summary.runs << " runs)";
       if( summary.duplicates > 0 ) {
          out << ", " << summary.duplicates << " skipped (already merged)";
       }
@@ -300,7 +266,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       }
       out << '\n';
    }
-   return std::max( database_status, rejected_status );
+   return std::max( database_status, logs_status );
 }
 
 }  // namespace

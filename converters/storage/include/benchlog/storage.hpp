@@ -30,6 +30,7 @@
 //    across transactions.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -178,6 +179,10 @@ struct merge_options {
    // end (1: a transaction per log). What a crash loses is what is not committed.
    std::size_t commit_every = 256;
    unsigned commit_interval_ms = 1000;
+   // Set (by a signal handler, another thread or the progress callback) to stop the
+   // merge: the log being written is rolled back and reported not_merged like the
+   // rest, the logs merged whole before it are committed (merge_summary::interrupted).
+   const std::atomic< bool >* stop = nullptr;
 };
 
 enum class log_outcome {
@@ -210,6 +215,7 @@ struct merge_summary {
    std::uint64_t runs = 0;
    bool database_failed = false;       // a database_error stopped the merge
    std::string database_error;         // its message
+   bool interrupted = false;           // merge_options::stop stopped it
 };
 
 // Called by the writer thread after each log and every few thousand rows: the
@@ -221,7 +227,9 @@ using progress_callback = std::function< void( std::size_t log, std::uint64_t do
 // logs: merge_options::commit_every), in the order given (ids follow that order)
 // while parsing runs on other threads. Never throws for a bad log; a database
 // failure stops the merge and is reported in the summary: the open transaction
-// is rolled back, and the logs it held are reported not_merged.
+// is rolled back, and the logs it held are reported not_merged. An exception of the
+// progress callback rolls the open transaction back and is rethrown once the
+// parsers have stopped.
 merge_summary merge_logs( backend& db, const std::vector< std::string >& files, const merge_options& options = {}, const progress_callback& progress = {} );
 
 // SHA-256 of a byte string, as 64 lowercase hex digits.

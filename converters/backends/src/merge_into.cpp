@@ -1,0 +1,322 @@
+// merge_into(): the steps of `benchlog merge` and of Python's merge() in one place.
+#include "benchlog/merge_into.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "benchlog/backends.hpp"
+#include "benchlog/sqlite.hpp"
+
+namespace benchlog::storage {
+
+namespace {
+
+namespace mg = benchlog::migrate;
+
+merge_failure failure_of( mg::error::kind k ) noexcept
+{
+   return k == mg::error::kind::io ? merge_failure::io : merge_failure::invalid;
+}
+
+std::filesystem::path directory_of( const std::string& path )
+{
+   const std::filesystem::path p( path );
+   return p.has_parent_path() ? p.parent_path() : std::filesystem::path( "." );
+}
+
+void remove_database_files( const std::string& path )
+{
+   for( const char* suffix : { "", "-journal", "-wal", "-shm" } ) {
+      ::unlink( ( path + suffix ).c_str() );
+   }
+}
+
+// A file created beside `target` (".NAME.<tag>-XXXXXX") with the mode `target` is to
+// get; removed when this object goes unless it was renamed into place.
+class temporary_beside {
+public:
+   temporary_beside( const std::string& target, const char* tag, bool sqlite, const merge_into_options& options )
+      : m_target( target ), m_sqlite( sqlite ), m_options( options )
+   {
+      const std::filesystem::path p( target );
+      std::string pattern = ( directory_of( target ) / ( "." + p.filename().string() + tag + "XXXXXX" ) ).string();
+      const int fd = ::mkstemp( pattern.data() );
+      if( fd < 0 ) {
+         m_error = "cannot create a file in " + directory_of( target ).string() + ": " + std::strerror( errno );
+         return;
+      }
+      // mkstemp's 0600 would hide a database or a dump from the group that reads the results.
+      ::fchmod( fd, mode_t( mode_for( target ) ) );
+      ::close( fd );
+      m_path = pattern;
+      if( m_options.temporary ) {
+         m_options.temporary( m_path, m_sqlite, true );
+      }
+   }
+   ~temporary_beside()
+   {
+      if( m_path.empty() ) {
+         return;
+      }
+      if( m_sqlite ) {
+         remove_database_files( m_path );
+      }
+      else {
+         ::unlink( m_path.c_str() );
+      }
+      if( m_options.temporary ) {
+         m_options.temporary( m_path, m_sqlite, false );
+      }
+   }
+   temporary_beside( const temporary_beside& ) = delete;
+   temporary_beside& operator=( const temporary_beside& ) = delete;
+
+   const std::string& path() const noexcept { return m_path; }
+   const std::string& error() const noexcept { return m_error; }
+
+   // Synced, renamed over the target, the directory synced: durable before visible.
+   bool rename_into_place( std::string& error )
+   {
+      if( const int fd = ::open( m_path.c_str(), O_RDONLY ); fd >= 0 ) {
+         const int synced = ::fsync( fd );
+         ::close( fd );
+         if( synced != 0 ) {
+            error = "cannot write " + m_target + ": " + std::strerror( errno );
+            return false;
+         }
+      }
+      if( std::rename( m_path.c_str(), m_target.c_str() ) != 0 ) {
+         error = "cannot replace " + m_target + ": " + std::strerror( errno );
+         return false;
+      }
+      if( m_options.temporary ) {
+         m_options.temporary( m_path, m_sqlite, false );
+      }
+      m_path.clear();
+      if( const int fd = ::open( directory_of( m_target ).c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
+         ::fsync( fd );
+         ::close( fd );
+      }
+      return true;
+   }
+
+private:
+   std::string m_target;
+   bool m_sqlite;
+   const merge_into_options& m_options;
+   std::string m_path;
+   std::string m_error;
+};
+
+// Refuses a target that merging would misstamp (an older layout: migrate first).
+merge_failure check_target( const std::string& target, std::string& error )
+{
+   if( !mg::is_sqlite_file( target ) ) {
+      return merge_failure::none;   // new, empty, or not a database: opening it reports it
+   }
+   try {
+      const mg::detected_layout d = mg::detect_file( target );
+      switch( d.kind ) {
+         case mg::layout::empty:
+         case mg::layout::ompl_reference:
+         case mg::layout::benchlog:
+            return merge_failure::none;
+         case mg::layout::unknown:
+            error = target + ": not a benchmark database layout that benchlog knows; nothing merged";
+            return merge_failure::invalid;
+         case mg::layout::benchlog_newer:
+            error = target + ": written by a newer benchlog; nothing merged";
+            return merge_failure::invalid;
+         default:
+            // Merging into it would stamp it as the current layout while its tables are not.
+            error = target + " has the layout " + mg::to_string( d.kind ) + " (" + mg::describe( d.kind ) + "); run 'benchlog migrate " + target + "' first (it keeps every run); nothing merged";
+            return merge_failure::invalid;
+      }
+   }
+   catch( const mg::error& e ) {
+      error = e.what();
+      return failure_of( e.error_kind() );
+   }
+}
+
+merge_failure refuse( merge_into_result& r, merge_failure f, std::string message )
+{
+   r.failure = f;
+   r.error = std::move( message );
+   r.nothing_merged = true;
+   return f;
+}
+
+}  // namespace
+
+unsigned mode_for( const std::string& target )
+{
+   struct stat st {};
+   if( ::stat( target.c_str(), &st ) == 0 && S_ISREG( st.st_mode ) ) {
+      return st.st_mode & 07777;
+   }
+   // The umask from /proc (Linux 4.7+): setting it to read it would race other threads.
+   std::ifstream status( "/proc/self/status" );
+   for( std::string line; std::getline( status, line ); ) {
+      if( line.rfind( "Umask:", 0 ) == 0 ) {
+         return 0666 & ~unsigned( std::strtoul( line.c_str() + 6, nullptr, 8 ) );
+      }
+   }
+   const mode_t mask = ::umask( 0 );
+   ::umask( mask );
+   return 0666 & ~unsigned( mask );
+}
+
+bool merge_into_result::rejected() const noexcept
+{
+   if( summary.rejected > 0 ) {
+      return true;
+   }
+   for( const auto& d : databases ) {
+      if( d.failure != merge_failure::none ) {
+         return true;
+      }
+   }
+   return false;
+}
+
+std::size_t merge_into_result::committed() const noexcept
+{
+   return left_as_it_was ? 0 : summary.merged;
+}
+
+merge_into_result merge_into( const std::string& target, const std::vector< std::string >& all_inputs, const merge_into_options& options, const progress_callback& progress )
+{
+   merge_into_result r;
+   const bool postgres = is_postgres_target( target );
+   r.target = postgres ? shown_target( target ) : target;
+
+   // SQLite inputs are databases, merged whole after the logs (benchlog::migrate).
+   std::vector< std::string > logs;
+   std::vector< std::string > databases;
+   for( const auto& f : all_inputs ) {
+      ( f != "-" && mg::is_sqlite_file( f ) ? databases : logs ).push_back( f );
+   }
+   if( postgres ) {
+      if( !databases.empty() ) {
+         refuse( r, merge_failure::usage, databases.front() + ": an SQLite database can be merged into an SQLite target only" );
+         return r;
+      }
+      if( options.replace || !options.mysql.empty() ) {
+         refuse( r, merge_failure::usage, "--replace and --mysql are for SQLite files; export a PostgreSQL database with benchlog export --to sqlite" );
+         return r;
+      }
+      if( !postgres_available() ) {
+         refuse( r, merge_failure::usage, postgres_unavailable( target ).what() );
+         return r;
+      }
+   }
+   else {
+      std::string error;
+      if( const merge_failure f = check_target( target, error ); f != merge_failure::none ) {
+         refuse( r, f, error );
+         return r;
+      }
+   }
+
+   // Every file this merge writes can be created before anything is merged.
+   std::unique_ptr< temporary_beside > dump;
+   if( !options.mysql.empty() ) {
+      dump = std::make_unique< temporary_beside >( options.mysql, ".tmp-", false, options );
+      if( dump->path().empty() ) {
+         refuse( r, merge_failure::io, dump->error() + "; nothing merged" );
+         return r;
+      }
+   }
+   std::unique_ptr< temporary_beside > fresh;
+   if( options.replace ) {
+      fresh = std::make_unique< temporary_beside >( target, ".benchlog-", true, options );
+      if( fresh->path().empty() ) {
+         refuse( r, merge_failure::io, fresh->error() );
+         return r;
+      }
+   }
+   const std::string work = fresh ? fresh->path() : target;
+
+   try {
+      const std::unique_ptr< backend > db = open_backend( work );
+      // The file is a database from the start, even if no log merges.
+      db->begin();
+      db->ensure_schema();
+      db->commit();
+      r.summary = merge_logs( *db, logs, options.merge, progress );
+      const auto stopped = [ & ] { return options.merge.stop != nullptr && options.merge.stop->load(); };
+      if( !r.summary.database_failed && !r.summary.interrupted ) {
+         for( const auto& source : databases ) {
+            if( stopped() ) {
+               r.summary.interrupted = true;
+               break;
+            }
+            database_input_result d;
+            d.file = source;
+            mg::merge_options o;
+            o.allow_duplicates = options.merge.allow_duplicates;
+            try {
+               d.report = mg::merge_database_file( work, source, o );
+            }
+            catch( const mg::error& e ) {
+               d.failure = failure_of( e.error_kind() );
+               d.error = e.what();
+            }
+            r.databases.push_back( std::move( d ) );
+         }
+      }
+      if( options.views && !r.summary.database_failed && r.summary.merged == 0 ) {
+         db->update_views();
+      }
+      if( r.summary.database_failed ) {
+         r.failure = merge_failure::io;
+         r.error = r.target + ": " + r.summary.database_error;
+      }
+      else if( dump && !r.summary.interrupted ) {
+         std::ofstream file( dump->path(), std::ios::binary | std::ios::trunc );
+         sqlite::write_mysql_dump( dynamic_cast< sqlite::backend& >( *db ).handle(), file );
+         file.close();
+         std::string error;
+         if( !file ) {
+            r.failure = merge_failure::io;
+            r.error = "cannot write " + options.mysql + " (disk full?)";
+         }
+         else if( !dump->rename_into_place( error ) ) {
+            r.failure = merge_failure::io;
+            r.error = error;
+         }
+      }
+   }
+   catch( const database_error& e ) {
+      r.failure = merge_failure::io;
+      r.error = r.target + ": " + e.what();
+   }
+
+   if( fresh && r.failure == merge_failure::none ) {
+      if( r.rejected() || r.summary.interrupted ) {
+         r.left_as_it_was = true;
+      }
+      else if( std::string error; !fresh->rename_into_place( error ) ) {
+         r.failure = merge_failure::io;
+         r.error = error;
+      }
+      else {
+         r.replaced = true;
+      }
+   }
+   else if( fresh ) {
+      r.left_as_it_was = true;
+   }
+   return r;
+}
+
+}  // namespace benchlog::storage
