@@ -1,5 +1,6 @@
 # benchlog::format: grammar, data model, streaming parser, validator, writer.
 add_library(benchlog_format
+  src/atomic_file.cpp
   src/cell_check.cpp
   src/plain_rows.cpp
   src/plain_progress_rows.cpp

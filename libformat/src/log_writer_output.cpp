@@ -2,25 +2,22 @@
 // (log_writer::to_string), checked by the validator, and written to a stream or
 // a file.
 #include "benchlog/log_writer.hpp"
+#include "benchlog/atomic_file.hpp"
 
 #include "log_writer_data.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
-#include <fcntl.h>
 #include <map>
 #include <optional>
 #include <ostream>
-#include <random>
 #include <stdexcept>
 #include <tuple>
-#include <unistd.h>
 #include "benchlog/validator.hpp"
 #include "benchlog/value.hpp"
 #include "sql_words.hpp"
@@ -193,61 +190,10 @@ void log_writer::write( std::ostream& out ) const
 void log_writer::write_file( const std::string& path ) const
 {
    const std::string log = to_string();
-   const std::size_t slash = path.rfind( '/' );
-   const std::string dir = slash == std::string::npos ? std::string( "." ) : path.substr( 0, slash + 1 );
-   const std::string base = slash == std::string::npos ? path : path.substr( slash + 1 );
-   // A fresh name beside the target, created exclusively, so that the rename is atomic.
-   std::random_device entropy;
-   std::string temp;
-   int fd = -1;
-   for( int attempt = 0; attempt < 16 && fd < 0; ++attempt ) {
-      char suffix[ 16 ];
-      std::snprintf( suffix, sizeof( suffix ), "%08x", entropy() );
-      temp = ( slash == std::string::npos ? std::string() : dir ) + "." + base + ".tmp-" + suffix;
-      fd = ::open( temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666 );
-      if( fd < 0 && errno != EEXIST ) {
-         break;
-      }
-   }
-   if( fd < 0 ) {
-      throw std::runtime_error( "benchlog::log_writer: cannot create a file in " + dir + ": " + std::strerror( errno ) );
-   }
-   const auto fail = [ & ]( const std::string& what ) {
-      const int error = errno;
-      ::close( fd );
-      std::remove( temp.c_str() );
-      throw std::runtime_error( "benchlog::log_writer: cannot write " + what + ": " + std::strerror( error ) );
-   };
-   std::size_t done = 0;
-   while( done < log.size() ) {
-      const ssize_t n = ::write( fd, log.data() + done, log.size() - done );
-      if( n < 0 ) {
-         if( errno == EINTR ) {
-            continue;
-         }
-         fail( path );
-      }
-      done += std::size_t( n );
-   }
-   // Durable before visible: the rename must not expose an unwritten file.
-   if( ::fsync( fd ) != 0 ) {
-      fail( path );
-   }
-   if( ::close( fd ) != 0 ) {
-      const int error = errno;
-      std::remove( temp.c_str() );
-      throw std::runtime_error( "benchlog::log_writer: cannot write " + path + ": " + std::strerror( error ) );
-   }
-   if( std::rename( temp.c_str(), path.c_str() ) != 0 ) {
-      const int error = errno;
-      std::remove( temp.c_str() );
-      throw std::runtime_error( "benchlog::log_writer: cannot create " + path + ": " + std::strerror( error ) );
-   }
-   // The rename is durable once the directory is (tests/durability: without this a
-   // power cut after write() returned could bring the old file back).
-   if( const int dfd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC ); dfd >= 0 ) {
-      ::fsync( dfd );
-      ::close( dfd );
+   // Beside the target, synced, renamed over it, the directory synced (tests/durability).
+   detail::atomic_file file( path );
+   if( !file.ok() || !file.write( log ) || !file.commit() ) {
+      throw std::runtime_error( "benchlog::log_writer: " + file.error() );
    }
 }
 

@@ -31,9 +31,9 @@ py::list to_python( const std::vector< diagnostic >& diagnostics );
 // A path argument: str or os.PathLike.
 std::string path_argument( const py::handle& path );
 
-// Writes `data` to `path` through a temporary file beside it and a rename, so that
-// `path` is never half-written (the CLI's atomic_output installs signal handlers,
-// which must stay Python's in an interpreter). Throws std::runtime_error.
+// Writes `data` to `path` through a detail::atomic_file, so that `path` is never
+// half-written (the CLI's atomic_output also installs signal handlers, which must
+// stay Python's in an interpreter). Throws std::runtime_error.
 void write_file_atomically( const std::string& path, std::string_view data );
 
 }  // namespace benchlog::python

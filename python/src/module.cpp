@@ -1,14 +1,9 @@
 // benchlog._benchlog: the compiled core of the Python package benchlog (python/benchlog/).
 #include <pybind11/pybind11.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
 #include <stdexcept>
-#include <unistd.h>
 
+#include "benchlog/atomic_file.hpp"
 #include "bindings.hpp"
 
 namespace benchlog::python {
@@ -31,40 +26,11 @@ std::string path_argument( const py::handle& path )
 
 void write_file_atomically( const std::string& path, std::string_view data )
 {
-   const std::filesystem::path target( path );
-   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path( "." );
-   std::string temp = ( dir / ( "." + target.filename().string() + ".tmp-XXXXXX" ) ).string();
-   const int fd = ::mkstemp( temp.data() );
-   if( fd < 0 ) {
-      throw std::runtime_error( "cannot create a file in " + dir.string() + ": " + std::strerror( errno ) );
-   }
-   std::size_t done = 0;
-   while( done < data.size() ) {
-      const ssize_t n = ::write( fd, data.data() + done, data.size() - done );
-      if( n < 0 && errno == EINTR ) {
-         continue;
-      }
-      if( n <= 0 ) {
-         const std::string reason = std::strerror( errno );
-         ::close( fd );
-         ::unlink( temp.c_str() );
-         throw std::runtime_error( "cannot write " + path + ": " + reason );
-      }
-      done += std::size_t( n );
-   }
-   // Durable before visible; mkstemp's 0600 becomes what a new file would get.
-   const mode_t mask = ::umask( 0 );
-   ::umask( mask );
-   const bool ok = ::fchmod( fd, 0666 & ~mask ) == 0 && ::fsync( fd ) == 0;
-   if( ::close( fd ) != 0 || !ok || std::rename( temp.c_str(), path.c_str() ) != 0 ) {
-      const std::string reason = std::strerror( errno );
-      ::unlink( temp.c_str() );
-      throw std::runtime_error( "cannot write " + path + ": " + reason );
-   }
-   // The rename is durable once the directory is (tests/durability).
-   if( const int dfd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); dfd >= 0 ) {
-      ::fsync( dfd );
-      ::close( dfd );
+   // The CLI's rule (detail::atomic_file): synced, renamed, the directory synced, a
+   // replaced file's mode kept.
+   detail::atomic_file file( path );
+   if( !file.ok() || !file.write( data ) || !file.commit() ) {
+      throw std::runtime_error( file.error() );
    }
 }
 

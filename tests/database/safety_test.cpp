@@ -491,8 +491,8 @@ TEST( exit_codes, usage_and_database_failures )
    const process_result garbage = merge( { "-d", ( dir / "garbage.db" ).string(), fixture( "ompl-2.0.log" ).string() } );
    EXPECT_EQ( garbage.status, 3 );
    EXPECT_EQ( read_file( dir / "garbage.db" ), std::string( 8192, 'x' ) ) << "never touch what is not a database";
-   // A missing log is a rejected log.
-   EXPECT_EQ( merge( { "-q", "-d", ( dir / "ok.db" ).string(), ( dir / "nope.log" ).string() } ).status, 1 );
+   // A missing log is a rejected log, with the I/O exit code of every command (command.hpp).
+   EXPECT_EQ( merge( { "-q", "-d", ( dir / "ok.db" ).string(), ( dir / "nope.log" ).string() } ).status, 3 );
 }
 
 TEST( storage, sha256_known_answers )

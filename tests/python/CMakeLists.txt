@@ -23,7 +23,7 @@ if(TARGET benchlog-produce)
   list(APPEND python_test_env BENCHLOG_PRODUCE=$<TARGET_FILE:benchlog-produce>)
 endif()
 
-foreach(suite IN ITEMS validate read writer merge postgres threads example deb)
+foreach(suite IN ITEMS validate read writer merge merge_parity postgres threads example deb)
   add_test(NAME python_${suite}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

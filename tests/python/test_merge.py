@@ -84,8 +84,10 @@ def test_a_database_failure_raises(tmp):
     assert caught.value.summary.database_failed
 
 
-def test_a_database_input_is_refused(tmp):
+def test_a_database_input_is_merged_whole(tmp):
+    # As `benchlog merge -d b.db a.db` (benchlog::migrate): storage::merge_into for both.
     database = tmp / "a.db"
-    benchlog.merge(database, VALID[:1])
-    with pytest.raises(ValueError, match="SQLite database"):
-        benchlog.merge(tmp / "b.db", [database])
+    first = benchlog.merge(database, VALID[:1])
+    summary = benchlog.merge(tmp / "b.db", [database])
+    assert (summary.merged, summary.runs) == (1, first.runs)
+    assert summary.logs[0].file == str(database) and summary.logs[0].outcome == "merged"

@@ -6,7 +6,7 @@ file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 # (output.cpp) and the words of errors (cli_text.cpp).
 add_library(benchlog_cli_base STATIC output.cpp cli_text.cpp)
 target_include_directories(benchlog_cli_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(benchlog_cli_base PUBLIC CLI11::CLI11 PRIVATE benchlog_warnings)
+target_link_libraries(benchlog_cli_base PUBLIC benchlog::format CLI11::CLI11 PRIVATE benchlog_warnings)
 add_library(benchlog_cli OBJECT command.cpp progress_bar.cpp ${benchlog_command_sources})
 target_include_directories(benchlog_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # CLI11 is header-only: each file that includes it compiled all of its inline code

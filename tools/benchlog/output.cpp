@@ -1,14 +1,8 @@
 #include "output.hpp"
 
 #include <atomic>
-#include <cerrno>
 #include <csignal>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
 #include <ostream>
-#include <sys/stat.h>
 #include <unistd.h>
 
 namespace benchlog::cli {
@@ -99,18 +93,6 @@ int stop_on_interrupt::signal() const noexcept
    return int( stop_signal );
 }
 
-// mkstemp's 0600 would hide a CSV or a database from the group that reads the results.
-unsigned mode_for( const std::string& target )
-{
-   struct stat st {};
-   if( ::stat( target.c_str(), &st ) == 0 && S_ISREG( st.st_mode ) ) {
-      return st.st_mode & 07777;
-   }
-   const mode_t mask = ::umask( 0 );
-   ::umask( mask );
-   return 0666 & ~mask;
-}
-
 removed_on_interrupt::removed_on_interrupt( const std::string& path, bool sqlite )
 {
    install_interrupt_handlers();
@@ -142,23 +124,17 @@ atomic_output::atomic_output( const std::string& path, std::ostream& standard_ou
    if( path == "-" ) {
       return;
    }
-   const std::filesystem::path target( path );
-   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path( "." );
-   std::string pattern = ( dir / ( "." + target.filename().string() + ".tmp-XXXXXX" ) ).string();
-   const int fd = ::mkstemp( pattern.data() );
-   if( fd < 0 ) {
+   m_atomic = std::make_unique< detail::atomic_file >( path );
+   if( !m_atomic->ok() ) {
       m_ok = false;
-      m_error = "cannot create a file in " + dir.string() + ": " + std::strerror( errno );
+      m_error = m_atomic->error();
       return;
    }
-   ::fchmod( fd, mode_for( path ) );
-   ::close( fd );
-   m_temp = pattern;
-   m_guard = std::make_unique< removed_on_interrupt >( m_temp );
-   m_file.open( m_temp, std::ios::binary | std::ios::trunc );
+   m_guard = std::make_unique< removed_on_interrupt >( m_atomic->path() );
+   m_file.open( m_atomic->path(), std::ios::binary | std::ios::trunc );
    if( !m_file ) {
       m_ok = false;
-      m_error = "cannot write " + m_temp;
+      m_error = "cannot write " + m_atomic->path();
       return;
    }
    m_out = &m_file;
@@ -166,10 +142,9 @@ atomic_output::atomic_output( const std::string& path, std::ostream& standard_ou
 
 atomic_output::~atomic_output()
 {
-   if( !m_temp.empty() && !m_committed ) {
-      m_file.close();
-      std::remove( m_temp.c_str() );
-   }
+   m_file.close();
+   m_guard.reset();
+   m_atomic.reset();   // removes the temporary file unless committed
 }
 
 std::ostream& atomic_output::stream() noexcept
@@ -183,7 +158,7 @@ bool atomic_output::commit()
       return false;
    }
    m_out->flush();
-   if( m_temp.empty() ) {
+   if( m_atomic == nullptr ) {
       return static_cast< bool >( *m_out ) || ( m_error = "cannot write to standard output", false );
    }
    m_file.close();
@@ -191,28 +166,9 @@ bool atomic_output::commit()
       m_error = "cannot write " + m_path + " (disk full?)";
       return false;
    }
-   // Durable before visible: the rename must not expose an unwritten file.
-   if( const int fd = ::open( m_temp.c_str(), O_RDONLY ); fd >= 0 ) {
-      const bool synced = ::fsync( fd ) == 0;
-      const int error = errno;
-      ::close( fd );
-      if( !synced ) {
-         m_error = "cannot write " + m_path + ": " + std::strerror( error );
-         return false;
-      }
-   }
-   if( std::rename( m_temp.c_str(), m_path.c_str() ) != 0 ) {
-      m_error = "cannot create " + m_path + ": " + std::strerror( errno );
+   if( !m_atomic->commit() ) {
+      m_error = m_atomic->error();
       return false;
-   }
-   m_committed = true;
-   // The rename is durable once the directory is (tests/durability: without this a
-   // power cut after the command had finished could bring the old file back).
-   const std::filesystem::path target( m_path );
-   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path( "." );
-   if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
-      ::fsync( fd );
-      ::close( fd );
    }
    return true;
 }

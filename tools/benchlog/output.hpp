@@ -1,5 +1,6 @@
-// Output files that appear whole or not at all: written to a temporary file
-// beside the target and renamed over it on commit().
+// Output files that appear whole or not at all: written to a detail::atomic_file
+// (benchlog/atomic_file.hpp: beside the target, synced, renamed, the directory synced,
+// the target's mode kept) that SIGINT removes.
 #pragma once
 
 #include <atomic>
@@ -8,6 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "benchlog/atomic_file.hpp"
+
 namespace benchlog::cli {
 
 // A temporary file that must not outlive an interrupted process: while this object
@@ -15,11 +18,6 @@ namespace benchlog::cli {
 // -wal and -shm files when `sqlite`), then end the process as the signal would.
 // (SIGKILL cannot be caught: such a file is named `.<target>.benchlog-XXXXXX` or
 // `.<target>.tmp-XXXXXX` beside the target and may be deleted by hand.)
-// The mode a file written in place of `target` gets: the target's own when it
-// exists (as `cp` onto it keeps it), otherwise 0666 less the umask (as a shell
-// redirection creates it). Reads the umask by setting it: call before threads start.
-unsigned mode_for( const std::string& target );
-
 class removed_on_interrupt {
 public:
    explicit removed_on_interrupt( const std::string& path, bool sqlite = false );
@@ -62,11 +60,10 @@ public:
 
 private:
    std::string m_path;
-   std::string m_temp;
+   std::unique_ptr< detail::atomic_file > m_atomic;
    std::ofstream m_file;
    std::ostream* m_out;
    bool m_ok = true;
-   bool m_committed = false;
    std::string m_error;
    std::unique_ptr< removed_on_interrupt > m_guard;
 };

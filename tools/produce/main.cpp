@@ -5,6 +5,7 @@
 #include "spec.hpp"
 
 #include "cli_text.hpp"
+#include "benchlog/atomic_file.hpp"
 #include "output.hpp"
 
 #include <CLI/CLI.hpp>
@@ -270,26 +271,20 @@ void list_params( const std::string& planner_spec, const problem& p, std::ostrea
 class log_file
 {
 public:
-   explicit log_file( const std::string& target )
-      : target_( target ),
-        temporary_( fs::path( target ).parent_path() / ( "." + fs::path( target ).filename().string() + ".tmp-" + std::to_string( getpid() ) ) )
+   // A detail::atomic_file beside the target (synced, renamed, the directory synced:
+   // tests/durability), removed on SIGINT, SIGTERM and SIGHUP too (output.hpp).
+   explicit log_file( const std::string& target ) : file_( target )
    {
-      out_.open( temporary_ );
-   }
-
-   ~log_file()
-   {
-      if( !committed_ ) {
-         out_.close();
-         std::error_code ignored;
-         fs::remove( temporary_, ignored );
+      if( file_.ok() ) {
+         interrupt_guard_ = std::make_unique< benchlog::cli::removed_on_interrupt >( file_.path() );
+         out_.open( file_.path() );
       }
    }
 
    log_file( const log_file& ) = delete;
    log_file& operator=( const log_file& ) = delete;
 
-   bool good() const { return out_.good(); }
+   bool good() const { return file_.ok() && out_.good(); }
    std::ostream& stream() { return out_; }
 
    bool commit( std::string& error )
@@ -297,43 +292,20 @@ public:
       out_.flush();
       out_.close();
       if( out_.fail() ) {
-         error = "cannot write " + temporary_.string();
+         error = "cannot write " + file_.path();
          return false;
       }
-      // Durable before visible, and the rename durable (tests/durability: without the
-      // syncs a power cut could leave an empty or half-written log, or the old one).
-      if( const int fd = ::open( temporary_.c_str(), O_RDONLY ); fd >= 0 ) {
-         const bool synced = ::fsync( fd ) == 0;
-         const int sync_error = errno;
-         ::close( fd );
-         if( !synced ) {
-            error = "cannot write " + temporary_.string() + ": " + std::strerror( sync_error );
-            return false;
-         }
-      }
-      std::error_code ec;
-      fs::rename( temporary_, target_, ec );
-      if( ec ) {
-         error = "cannot rename " + temporary_.string() + " to " + target_ + ": " + ec.message();
+      if( !file_.commit() ) {
+         error = file_.error();
          return false;
-      }
-      committed_ = true;
-      const fs::path dir = temporary_.has_parent_path() ? temporary_.parent_path() : fs::path( "." );
-      if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
-         ::fsync( fd );
-         ::close( fd );
       }
       return true;
    }
 
 private:
-   std::string target_;
-   fs::path temporary_;
+   benchlog::detail::atomic_file file_;
+   std::unique_ptr< benchlog::cli::removed_on_interrupt > interrupt_guard_;
    std::ofstream out_;
-   bool committed_ = false;
-   // The temporary file is removed on SIGINT, SIGTERM and SIGHUP too (output.hpp);
-   // declared after temporary_, which it names.
-   benchlog::cli::removed_on_interrupt interrupt_guard_{ temporary_.string() };
 };
 
 int produce( const options& o )

@@ -1,17 +1,10 @@
 // merge_into(): the steps of `benchlog merge` and of Python's merge() in one place.
 #include "benchlog/merge_into.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 
+#include "benchlog/atomic_file.hpp"
 #include "benchlog/backends.hpp"
 #include "benchlog/sqlite.hpp"
 
@@ -26,94 +19,46 @@ merge_failure failure_of( mg::error::kind k ) noexcept
    return k == mg::error::kind::io ? merge_failure::io : merge_failure::invalid;
 }
 
-std::filesystem::path directory_of( const std::string& path )
-{
-   const std::filesystem::path p( path );
-   return p.has_parent_path() ? p.parent_path() : std::filesystem::path( "." );
-}
-
-void remove_database_files( const std::string& path )
-{
-   for( const char* suffix : { "", "-journal", "-wal", "-shm" } ) {
-      ::unlink( ( path + suffix ).c_str() );
-   }
-}
-
-// A file created beside `target` (".NAME.<tag>-XXXXXX") with the mode `target` is to
-// get; removed when this object goes unless it was renamed into place.
+// A detail::atomic_file that the front end is told of (merge_into_options::temporary).
 class temporary_beside {
 public:
    temporary_beside( const std::string& target, const char* tag, bool sqlite, const merge_into_options& options )
-      : m_target( target ), m_sqlite( sqlite ), m_options( options )
+      : m_file( target, tag, sqlite ), m_sqlite( sqlite ), m_options( options )
    {
-      const std::filesystem::path p( target );
-      std::string pattern = ( directory_of( target ) / ( "." + p.filename().string() + tag + "XXXXXX" ) ).string();
-      const int fd = ::mkstemp( pattern.data() );
-      if( fd < 0 ) {
-         m_error = "cannot create a file in " + directory_of( target ).string() + ": " + std::strerror( errno );
-         return;
-      }
-      // mkstemp's 0600 would hide a database or a dump from the group that reads the results.
-      ::fchmod( fd, mode_t( mode_for( target ) ) );
-      ::close( fd );
-      m_path = pattern;
-      if( m_options.temporary ) {
-         m_options.temporary( m_path, m_sqlite, true );
+      if( m_file.ok() && m_options.temporary ) {
+         m_options.temporary( m_file.path(), m_sqlite, true );
       }
    }
-   ~temporary_beside()
-   {
-      if( m_path.empty() ) {
-         return;
-      }
-      if( m_sqlite ) {
-         remove_database_files( m_path );
-      }
-      else {
-         ::unlink( m_path.c_str() );
-      }
-      if( m_options.temporary ) {
-         m_options.temporary( m_path, m_sqlite, false );
-      }
-   }
+   ~temporary_beside() { told_gone( m_file.path() ); }
    temporary_beside( const temporary_beside& ) = delete;
    temporary_beside& operator=( const temporary_beside& ) = delete;
 
-   const std::string& path() const noexcept { return m_path; }
-   const std::string& error() const noexcept { return m_error; }
+   detail::atomic_file& file() noexcept { return m_file; }
 
-   // Synced, renamed over the target, the directory synced: durable before visible.
    bool rename_into_place( std::string& error )
    {
-      if( const int fd = ::open( m_path.c_str(), O_RDONLY ); fd >= 0 ) {
-         const int synced = ::fsync( fd );
-         ::close( fd );
-         if( synced != 0 ) {
-            error = "cannot write " + m_target + ": " + std::strerror( errno );
-            return false;
-         }
+      const std::string path = m_file.path();
+      const bool renamed = m_file.commit();
+      // After the rename: a signal before it still finds the file to remove.
+      told_gone( path );
+      if( !renamed ) {
+         error = m_file.error();
       }
-      if( std::rename( m_path.c_str(), m_target.c_str() ) != 0 ) {
-         error = "cannot replace " + m_target + ": " + std::strerror( errno );
-         return false;
-      }
-      if( m_options.temporary ) {
-         m_options.temporary( m_path, m_sqlite, false );
-      }
-      m_path.clear();
-      if( const int fd = ::open( directory_of( m_target ).c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
-         ::fsync( fd );
-         ::close( fd );
-      }
-      return true;
+      return renamed;
    }
 
 private:
-   std::string m_target;
+   void told_gone( const std::string& path )
+   {
+      if( !m_told && !path.empty() && m_options.temporary ) {
+         m_options.temporary( path, m_sqlite, false );
+      }
+      m_told = true;
+   }
+   detail::atomic_file m_file;
    bool m_sqlite;
    const merge_into_options& m_options;
-   std::string m_path;
-   std::string m_error;
+   bool m_told = false;
 };
 
 // Refuses a target that merging would misstamp (an older layout: migrate first).
@@ -156,24 +101,6 @@ merge_failure refuse( merge_into_result& r, merge_failure f, std::string message
 }
 
 }  // namespace
-
-unsigned mode_for( const std::string& target )
-{
-   struct stat st {};
-   if( ::stat( target.c_str(), &st ) == 0 && S_ISREG( st.st_mode ) ) {
-      return st.st_mode & 07777;
-   }
-   // The umask from /proc (Linux 4.7+): setting it to read it would race other threads.
-   std::ifstream status( "/proc/self/status" );
-   for( std::string line; std::getline( status, line ); ) {
-      if( line.rfind( "Umask:", 0 ) == 0 ) {
-         return 0666 & ~unsigned( std::strtoul( line.c_str() + 6, nullptr, 8 ) );
-      }
-   }
-   const mode_t mask = ::umask( 0 );
-   ::umask( mask );
-   return 0666 & ~unsigned( mask );
-}
 
 bool merge_into_result::rejected() const noexcept
 {
@@ -231,20 +158,20 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
    std::unique_ptr< temporary_beside > dump;
    if( !options.mysql.empty() ) {
       dump = std::make_unique< temporary_beside >( options.mysql, ".tmp-", false, options );
-      if( dump->path().empty() ) {
-         refuse( r, merge_failure::io, dump->error() + "; nothing merged" );
+      if( !dump->file().ok() ) {
+         refuse( r, merge_failure::io, dump->file().error() + "; nothing merged" );
          return r;
       }
    }
    std::unique_ptr< temporary_beside > fresh;
    if( options.replace ) {
       fresh = std::make_unique< temporary_beside >( target, ".benchlog-", true, options );
-      if( fresh->path().empty() ) {
-         refuse( r, merge_failure::io, fresh->error() );
+      if( !fresh->file().ok() ) {
+         refuse( r, merge_failure::io, fresh->file().error() );
          return r;
       }
    }
-   const std::string work = fresh ? fresh->path() : target;
+   const std::string work = fresh ? fresh->file().path() : target;
 
    try {
       const std::unique_ptr< backend > db = open_backend( work );
@@ -282,7 +209,7 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
          r.error = r.target + ": " + r.summary.database_error;
       }
       else if( dump && !r.summary.interrupted ) {
-         std::ofstream file( dump->path(), std::ios::binary | std::ios::trunc );
+         std::ofstream file( dump->file().path(), std::ios::binary | std::ios::trunc );
          sqlite::write_mysql_dump( dynamic_cast< sqlite::backend& >( *db ).handle(), file );
          file.close();
          std::string error;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <set>
 
+#include "benchlog/atomic_file.hpp"
 #include "benchlog/sqlite.hpp"
 #include "detail.hpp"
 
@@ -154,18 +155,6 @@ std::size_t fixed_count( storage::table t ) noexcept
          return 0;
    }
 }
-
-struct temporary_file {
-   std::string path;
-   ~temporary_file()
-   {
-      if( !path.empty() ) {
-         for( const char* suffix : { "", "-journal", "-wal", "-shm" } ) {
-            ::unlink( ( path + suffix ).c_str() );
-         }
-      }
-   }
-};
 
 class exporter {
 public:
@@ -424,21 +413,14 @@ private:
 
 export_summary export_to_sqlite( connection& from, const std::string& path, const export_options& options )
 {
-   const std::filesystem::path target( path );
-   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path( "." );
-   temporary_file temporary;
-   {
-      std::string pattern = ( dir / ( "." + target.filename().string() + ".benchlog-XXXXXX" ) ).string();
-      const int fd = ::mkstemp( pattern.data() );
-      if( fd < 0 ) {
-         throw storage::database_error( "cannot create a file in " + dir.string() + ": " + std::strerror( errno ) );
-      }
-      ::close( fd );
-      temporary.path = pattern;
+   // Beside the target with its mode (a new one: 0666 less the umask), removed unless renamed.
+   benchlog::detail::atomic_file temporary( path, ".benchlog-", true );
+   if( !temporary.ok() ) {
+      throw storage::database_error( temporary.error() );
    }
    export_summary summary;
    {
-      sqlite::connection db( temporary.path );
+      sqlite::connection db( temporary.path() );
       db.execute( "PRAGMA journal_mode = OFF; PRAGMA synchronous = OFF" );
       db.execute( "BEGIN" );
       // Planner configurations are written after the runs that name them.
@@ -462,18 +444,9 @@ export_summary export_to_sqlite( connection& from, const std::string& path, cons
    if( !options.experiment.empty() && summary.experiments == 0 ) {
       return summary;   // no such experiment: no file
    }
-   if( const int fd = ::open( temporary.path.c_str(), O_RDONLY ); fd >= 0 ) {
-      ::fsync( fd );   // synchronous = OFF above: make the file durable before it appears
-      ::close( fd );
-   }
-   if( std::rename( temporary.path.c_str(), path.c_str() ) != 0 ) {
-      throw storage::database_error( "cannot write " + path + ": " + std::strerror( errno ) );
-   }
-   temporary.path.clear();
-   // The rename is durable once the directory is (tests/durability).
-   if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
-      ::fsync( fd );
-      ::close( fd );
+   // synchronous = OFF above: atomic_file syncs the file before it appears, then the directory.
+   if( !temporary.commit() ) {
+      throw storage::database_error( temporary.error() );
    }
    return summary;
 }

@@ -62,9 +62,4 @@ struct merge_into_result {
 // the target left as it was).
 merge_into_result merge_into( const std::string& target, const std::vector< std::string >& inputs, const merge_into_options& options = {}, const progress_callback& progress = {} );
 
-// The mode a file written in place of `target` gets: the target's own when it is
-// a regular file (as `cp` onto it keeps it), otherwise 0666 less the umask (as a
-// shell redirection creates it).
-unsigned mode_for( const std::string& target );
-
 }  // namespace benchlog::storage
