@@ -189,3 +189,33 @@ def test_a_directory_is_its_sorted_logs(tmp):
     with sqlite3.connect(tmp / "results.db") as db:
         files = [f for (f,) in db.execute("SELECT file FROM benchlog_logs ORDER BY rowid")]
     assert files == [str(folder / "0.log"), str(folder / "1.log")]
+
+
+# convert: the same library call (benchlog::convert) behind `benchlog convert` and convert().
+CONVERSIONS = [("json", None, None), ("jsonl", None, None), ("csv", "runs", None), ("csv", "progress", "overflow"), ("log", None, None)]
+
+
+@pytest.mark.parametrize("to,table,nonfinite", CONVERSIONS)
+def test_convert_gives_the_cli_bytes(to, table, nonfinite):
+    for log in VALID[:4]:
+        flags = ["--to", to] + (["--table", table] if table else []) + (["--nonfinite", nonfinite] if nonfinite else [])
+        expected = cli("convert", log, *flags).stdout.decode("utf-8", "surrogateescape")
+        assert benchlog.convert(log, to=to, table=table or "runs", nonfinite=nonfinite) == expected, log
+
+
+@pytest.mark.parametrize("existing_mode", [None, 0o604])
+def test_convert_output_has_the_cli_file_mode(tmp, existing_mode):
+    modes = {}
+    for who in ("cli", "python"):
+        target = tmp / f"{who}.csv"
+        if existing_mode is not None:
+            target.write_text("old")
+            os.chmod(target, existing_mode)
+        if who == "cli":
+            with_umask(0o027, lambda: cli("convert", VALID[0], "--to", "csv", "-o", target))
+        else:
+            with_umask(0o027, lambda: benchlog.convert(VALID[0], to="csv", output=target))
+        modes[who] = os.stat(target).st_mode & 0o7777
+    assert modes == {"cli": existing_mode or 0o640, "python": existing_mode or 0o640}
+    assert (tmp / "cli.csv").read_bytes() == (tmp / "python.csv").read_bytes()
+    assert leftovers(tmp, {"cli.csv", "python.csv"}) == []
