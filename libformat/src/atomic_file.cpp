@@ -47,7 +47,8 @@ atomic_file::atomic_file( const std::string& target, const char* tag, bool sqlit
    std::string pattern = ( dir / ( "." + p.filename().string() + tag + "XXXXXX" ) ).string();
    m_fd = ::mkostemp( pattern.data(), O_CLOEXEC );
    if( m_fd < 0 ) {
-      m_error = "cannot create a file in " + dir.string() + ": " + std::strerror( errno );
+      m_errno = errno;
+      m_error = "cannot create a file in " + dir.string() + ": " + std::strerror( m_errno );
       return;
    }
    // mkstemp's 0600 would hide a CSV or a database from the group that reads the results.
@@ -82,7 +83,8 @@ bool atomic_file::write( std::string_view data )
          continue;
       }
       if( n <= 0 ) {
-         m_error = "cannot write " + m_target + ": " + std::strerror( n < 0 ? errno : ENOSPC );
+         m_errno = n < 0 ? errno : ENOSPC;
+         m_error = "cannot write " + m_target + ": " + std::strerror( m_errno );
          return false;
       }
       data.remove_prefix( std::size_t( n ) );
@@ -93,6 +95,7 @@ bool atomic_file::write( std::string_view data )
 bool atomic_file::commit()
 {
    if( m_fd < 0 ) {
+      m_errno = m_errno != 0 ? m_errno : EBADF;
       return false;
    }
    // fsync covers what any descriptor of the file wrote (an ofstream, SQLite).
@@ -102,11 +105,13 @@ bool atomic_file::commit()
    const int close_error = errno;
    m_fd = -1;
    if( !synced || !closed ) {
-      m_error = "cannot write " + m_target + ": " + std::strerror( !synced ? sync_error : close_error );
+      m_errno = !synced ? sync_error : close_error;
+      m_error = "cannot write " + m_target + ": " + std::strerror( m_errno );
       return false;
    }
    if( std::rename( m_path.c_str(), m_target.c_str() ) != 0 ) {
-      m_error = "cannot create " + m_target + ": " + std::strerror( errno );
+      m_errno = errno;   // onto a directory: EISDIR
+      m_error = "cannot create " + m_target + ": " + std::strerror( m_errno );
       return false;
    }
    m_path.clear();

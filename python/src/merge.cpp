@@ -190,6 +190,9 @@ path, in the order given). replaced: replace=True and the new database is in pla
                case storage::merge_failure::usage:
                   throw py::value_error( r.error );
                case storage::merge_failure::io:
+                  if( r.error_number != 0 ) {
+                     throw os_error( r.error_number, r.error_file );   // OSError (FileNotFoundError, PermissionError, ...)
+                  }
                   PyErr_SetString( PyExc_OSError, r.error.c_str() );
                   throw py::error_already_set();
                default:

@@ -1,6 +1,7 @@
 // benchlog._benchlog: the compiled core of the Python package benchlog (python/benchlog/).
 #include <pybind11/pybind11.h>
 
+#include <cstring>
 #include <stdexcept>
 
 #include "benchlog/atomic_file.hpp"
@@ -24,13 +25,15 @@ std::string path_argument( const py::handle& path )
    return p.cast< std::string >();
 }
 
+os_error::os_error( int e, std::string f ) : std::runtime_error( f + ": " + std::strerror( e ) ), error( e ), file( std::move( f ) ) {}
+
 void write_file_atomically( const std::string& path, std::string_view data )
 {
    // The CLI's rule (detail::atomic_file): synced, renamed, the directory synced, a
    // replaced file's mode kept.
    detail::atomic_file file( path );
    if( !file.ok() || !file.write( data ) || !file.commit() ) {
-      throw std::runtime_error( file.error() );
+      throw os_error( file.error_number(), path );   // the target's name, as open(path, "w") gives it
    }
 }
 
@@ -38,8 +41,25 @@ void write_file_atomically( const std::string& path, std::string_view data )
 
 PYBIND11_MODULE( _benchlog, m )
 {
+   namespace py = pybind11;
    m.doc() = "The compiled core of benchlog; import benchlog instead.";
    m.attr( "__version__" ) = BENCHLOG_VERSION;
+   py::register_exception_translator( []( std::exception_ptr p ) {
+      try {
+         if( p ) {
+            std::rethrow_exception( p );
+         }
+      }
+      catch( const benchlog::python::os_error& e ) {
+         // OSError(errno, strerror, filename) is constructed as the errno's subclass.
+         PyObject* file = PyUnicode_DecodeFSDefaultAndSize( e.file.data(), Py_ssize_t( e.file.size() ) );
+         PyObject* args = file == nullptr ? nullptr : Py_BuildValue( "(isN)", e.error, std::strerror( e.error ), file );
+         if( args != nullptr ) {
+            PyErr_SetObject( PyExc_OSError, args );
+            Py_DECREF( args );
+         }
+      }
+   } );
    benchlog::python::bind_read( m );
    benchlog::python::bind_writer( m );
    benchlog::python::bind_merge( m );

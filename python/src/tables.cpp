@@ -3,6 +3,7 @@
 
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -56,13 +57,21 @@ public:
       return it == index.end() ? std::size_t( -1 ) : it->second;
    }
 
-   // The first declaration of a column gives its starting kind.
-   void declare( std::size_t c, value_kind k )
+   // The first declaration of a column gives its starting kind. An ENUM column
+   // stays one (a Categorical) while every declaration names the same enum.
+   void declare( std::size_t c, value_kind k, const enum_decl* e = nullptr )
    {
-      if( c < columns.size() && !declared( c ) ) {
+      if( c >= columns.size() ) {
+         return;
+      }
+      if( !declared( c ) ) {
          seen.resize( columns.size() );
          seen[ c ] = 1;
          columns[ c ].kind = kind_for( k );
+         columns[ c ].enumeration = k == value_kind::enum_index ? e : nullptr;
+      }
+      else if( columns[ c ].enumeration != e ) {
+         columns[ c ].enumeration = nullptr;
       }
    }
 
@@ -169,6 +178,7 @@ private:
          col.missing = {};
       }
       col.kind = k;   // boolean -> integer keeps the 0/1 values
+      col.enumeration = nullptr;
    }
 
    std::unordered_map< std::string, std::size_t > index;
@@ -186,7 +196,10 @@ struct property_map {
    {
       std::vector< std::uint8_t > used( b.columns.size() );
       for( const auto& p : properties ) {
-         const std::size_t c = b.find( run_column_name( p.name ) );
+         std::size_t c = b.find( run_column_name( p.name ) );
+         if( c < first_property_column ) {
+            c = std::size_t( -1 );   // a property named as a key ("run"): the key's column
+         }
          for( auto& earlier : column_of ) {
             if( earlier == c ) {
                earlier = std::size_t( -1 );
@@ -219,37 +232,120 @@ struct property_map {
    }
 };
 
-void declare_properties( table_builder& b, const std::vector< property_decl >& properties )
+void declare_properties( table_builder& b, const std::vector< property_decl >& properties, const document& doc )
 {
    for( const auto& p : properties ) {
-      b.declare( b.find( run_column_name( p.name ) ), kind_of_type( p.type ) );
+      const value_kind k = kind_of_type( p.type );
+      b.declare( b.find( run_column_name( p.name ) ), k, k == value_kind::enum_index ? enum_named( doc, p.name ) : nullptr );
    }
 }
+
+// The kind of a parameter column: its widest value (a boolean and a number: text).
+value_kind parameter_column_kind( const document& doc, const std::string& name )
+{
+   bool any = false;
+   bool boolean = false;
+   value_kind widest = value_kind::integer;
+   for( const auto& p : doc.planners ) {
+      for( const auto& c : p.header.common ) {
+         if( c.name != name || c.value.empty() ) {
+            continue;
+         }
+         const value_kind k = parameter_kind( c.value );
+         if( k == value_kind::text ) {
+            return value_kind::text;
+         }
+         any = true;
+         boolean = boolean || k == value_kind::boolean;
+         if( k == value_kind::real ) {
+            widest = value_kind::real;
+         }
+         else if( k == value_kind::integer && boolean ) {
+            return value_kind::text;
+         }
+      }
+   }
+   if( !any ) {
+      return value_kind::text;
+   }
+   if( boolean ) {
+      return widest == value_kind::integer ? value_kind::boolean : value_kind::text;
+   }
+   return widest;
+}
+
+// The key columns a table starts with (spec/csv.md): experimentid, experiment,
+// planner and, in runs and progress, run. Found by name, so that a CSV writer
+// with or without some of them gives the same table.
+struct keys {
+   std::size_t id = std::size_t( -1 ), experiment = std::size_t( -1 ), planner = std::size_t( -1 ), run = std::size_t( -1 );
+   std::size_t first_property = 0;   // the columns before it are keys
+
+   keys( table_builder& b, bool with_run )
+   {
+      const auto leading = [ & ]( const char* name, std::size_t& at ) {
+         if( first_property < b.columns.size() && b.columns[ first_property ].name == name ) {
+            at = first_property++;
+         }
+      };
+      leading( "experimentid", id );
+      leading( "experiment", experiment );
+      leading( "planner", planner );
+      if( with_run ) {
+         leading( "run", run );
+      }
+      for( const std::size_t c : { id, run } ) {
+         b.declare( c, value_kind::integer );
+      }
+   }
+
+   // The experiment of a log is experiment 1, as `benchlog convert --to csv` numbers it.
+   void append( table_builder& b, std::string_view experiment_name, std::string_view planner_name, std::size_t run_index ) const
+   {
+      append_integer( b, id, 1 );
+      if( experiment < b.columns.size() ) {
+         b.append_text( experiment, experiment_name );
+      }
+      if( planner < b.columns.size() ) {
+         b.append_text( planner, planner_name );
+      }
+      append_integer( b, run, std::int64_t( run_index ) );
+   }
+
+private:
+   static void append_integer( table_builder& b, std::size_t c, std::int64_t v )
+   {
+      if( c < b.columns.size() ) {
+         b.columns[ c ].integers.push_back( v );
+         b.columns[ c ].missing.push_back( 0 );
+      }
+   }
+};
 
 void fill( table_builder& b, const document& doc, csv::table which )
 {
    const std::string& experiment = doc.pre.experiment.value;
    switch( which ) {
       case csv::table::runs: {
+         const keys key( b, true );
          for( const auto& p : doc.planners ) {
-            declare_properties( b, p.header.properties );
+            declare_properties( b, p.header.properties, doc );
          }
          b.finish_declarations();
          for( const auto& p : doc.planners ) {
-            const property_map map( b, p.header.properties, 2 );
-            for( const auto& r : p.runs ) {
-               b.append_text( 0, experiment );
-               b.append_text( 1, p.header.name.value );
-               map.append( b, r.values );
+            const property_map map( b, p.header.properties, key.first_property );
+            for( std::size_t run = 0; run < p.runs.size(); ++run ) {
+               key.append( b, experiment, p.header.name.value, run );
+               map.append( b, p.runs[ run ].values );
             }
          }
          return;
       }
       case csv::table::progress: {
-         b.declare( 2, value_kind::integer );
+         const keys key( b, true );   // "time" is a property column
          for( const auto& p : doc.planners ) {
             if( p.progress ) {
-               declare_properties( b, p.progress->header.properties );
+               declare_properties( b, p.progress->header.properties, doc );
             }
          }
          b.finish_declarations();
@@ -257,13 +353,10 @@ void fill( table_builder& b, const document& doc, csv::table which )
             if( !p.progress ) {
                continue;
             }
-            const property_map map( b, p.progress->header.properties, 3 );
+            const property_map map( b, p.progress->header.properties, key.first_property );
             for( std::size_t run = 0; run < p.progress->runs.size(); ++run ) {
                for( const auto& sample : p.progress->runs[ run ].samples ) {
-                  b.append_text( 0, experiment );
-                  b.append_text( 1, p.header.name.value );
-                  b.columns[ 2 ].integers.push_back( std::int64_t( run ) );
-                  b.columns[ 2 ].missing.push_back( 0 );
+                  key.append( b, experiment, p.header.name.value, run );
                   map.append( b, sample );
                }
             }
@@ -271,18 +364,24 @@ void fill( table_builder& b, const document& doc, csv::table which )
          return;
       }
       case csv::table::planners: {
-         b.finish_declarations();   // parameters are untyped in a log: text
+         // Parameters are untyped in a log: each column typed by its values.
+         const keys key( b, false );
+         std::vector< value_kind > kinds( b.columns.size(), value_kind::text );
+         for( std::size_t k = key.first_property; k < b.columns.size(); ++k ) {
+            kinds[ k ] = parameter_column_kind( doc, b.columns[ k ].name );
+            b.declare( k, kinds[ k ] );
+         }
+         b.finish_declarations();
          for( const auto& p : doc.planners ) {
             std::vector< std::string_view > row( b.columns.size() );
-            row[ 0 ] = experiment;
-            row[ 1 ] = p.header.name.value;
             for( const auto& c : p.header.common ) {
                if( const std::size_t k = b.find( c.name ); k < row.size() ) {
                   row[ k ] = c.value;
                }
             }
-            for( std::size_t k = 0; k < row.size(); ++k ) {
-               b.append_text( k, row[ k ] );
+            key.append( b, experiment, p.header.name.value, 0 );
+            for( std::size_t k = key.first_property; k < row.size(); ++k ) {
+               b.append( k, row[ k ], kinds[ k ] );
             }
          }
          return;
@@ -295,15 +394,17 @@ void fill( table_builder& b, const document& doc, csv::table which )
             version = b.columns[ k ].owned.emplace_back( csv::reference_version( pre ) );
          }
          std::vector< std::pair< std::string_view, value_kind > > row( b.columns.size(), { std::string_view(), value_kind::text } );
-         auto set = [ & ]( const std::string& name, std::string_view cell, value_kind kind ) {
+         auto set = [ & ]( const std::string& name, std::string_view cell, value_kind kind, const enum_decl* e = nullptr ) {
             if( const std::size_t k = b.find( name ); k < row.size() ) {
                row[ k ] = { cell, kind };
-               b.declare( k, kind );
+               b.declare( k, kind, e );
             }
          };
+         set( "id", "1", value_kind::integer );   // experiment 1, as the keys of the other tables
          csv::for_each_experiment_cell( pre, version, set );
          for( const auto& p : pre.experiment_properties ) {
-            set( experiment_column_name( p.name ), p.value, kind_of_type( p.type ) );
+            const value_kind kind = kind_of_type( p.type );
+            set( experiment_column_name( p.name ), p.value, kind, kind == value_kind::enum_index ? enum_named( doc, p.name ) : nullptr );
          }
          b.finish_declarations();
          for( std::size_t k = 0; k < row.size(); ++k ) {
@@ -325,13 +426,48 @@ py::array owned_array( std::vector< U >&& values )
 
 }  // namespace
 
+const enum_decl* enum_named( const document& doc, std::string_view name ) noexcept
+{
+   for( const auto& e : doc.pre.enums ) {
+      if( e.name == name ) {
+         return &e;
+      }
+   }
+   return nullptr;
+}
+
+value_kind parameter_kind( std::string_view cell ) noexcept
+{
+   if( cell == "true" || cell == "false" ) {
+      return value_kind::boolean;
+   }
+   if( is_integer_text( cell ) ) {
+      return parse_int64( cell ) ? value_kind::integer : value_kind::real;   // beyond 64 bits: a float
+   }
+   return is_real_text( cell ) ? value_kind::real : value_kind::text;
+}
+
 std::vector< column > build_table( const document& doc, csv::table which )
 {
    // The header row of the CSV writer: the same names in the same order.
    std::ostringstream unused;
    csv::writer header( unused, which );
    header.plan( { &doc } );
-   const std::vector< std::string > names = header.columns();
+   std::vector< std::string > names = header.columns();
+   // The keys a CSV writer without them lacks: experimentid (experiments: id) first,
+   // run after planner in the runs table (unless a run property is named so).
+   const auto absent = [ & ]( const char* name ) { return std::find( names.begin(), names.end(), name ) == names.end(); };
+   if( which == csv::table::experiments ) {
+      if( absent( "id" ) ) {
+         names.insert( names.begin(), "id" );
+      }
+   }
+   else if( absent( "experimentid" ) ) {
+      names.insert( names.begin(), "experimentid" );
+   }
+   if( which == csv::table::runs && absent( "run" ) ) {
+      names.insert( names.begin() + 3, "run" );
+   }
 
    std::vector< std::string > text_only;
    for( int attempt = 0; attempt < 2; ++attempt ) {
@@ -356,17 +492,27 @@ py::list to_python( std::vector< column >&& columns )
    for( auto& c : columns ) {
       switch( c.kind ) {
          case column_kind::real:
-            out.append( py::make_tuple( c.name, "real", owned_array< double >( std::move( c.reals ) ), py::none() ) );
+            out.append( py::make_tuple( c.name, "real", owned_array< double >( std::move( c.reals ) ), py::none(), py::none() ) );
             break;
-         case column_kind::integer:
-            out.append( py::make_tuple( c.name, "integer", owned_array< std::int64_t >( std::move( c.integers ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ) ) );
+         case column_kind::integer: {
+            py::object labels = py::none();
+            if( c.enumeration != nullptr ) {
+               py::list l;
+               for( const auto& v : c.enumeration->values ) {
+                  l.append( text( v ) );
+               }
+               labels = l;
+            }
+            out.append( py::make_tuple( c.name, labels.is_none() ? "integer" : "enum", owned_array< std::int64_t >( std::move( c.integers ) ),
+               owned_array< bool, std::uint8_t >( std::move( c.missing ) ), labels ) );
             break;
+         }
          case column_kind::boolean: {
             std::vector< std::uint8_t > values( c.integers.size() );
             for( std::size_t i = 0; i < values.size(); ++i ) {
                values[ i ] = c.integers[ i ] != 0 ? 1 : 0;
             }
-            out.append( py::make_tuple( c.name, "boolean", owned_array< bool, std::uint8_t >( std::move( values ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ) ) );
+            out.append( py::make_tuple( c.name, "boolean", owned_array< bool, std::uint8_t >( std::move( values ) ), owned_array< bool, std::uint8_t >( std::move( c.missing ) ), py::none() ) );
             break;
          }
          case column_kind::text: {
@@ -386,7 +532,7 @@ py::list to_python( std::vector< column >&& columns )
                }
                values[ i ] = previous;
             }
-            out.append( py::make_tuple( c.name, "text", std::move( values ), py::none() ) );
+            out.append( py::make_tuple( c.name, "text", std::move( values ), py::none(), py::none() ) );
             break;
          }
       }

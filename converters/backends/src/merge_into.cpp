@@ -1,6 +1,7 @@
 // merge_into(): the steps of `benchlog merge` and of Python's merge() in one place.
 #include "benchlog/merge_into.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -13,6 +14,12 @@ namespace benchlog::storage {
 namespace {
 
 namespace mg = benchlog::migrate;
+
+std::string directory_of( const std::string& path )
+{
+   const std::filesystem::path p( path );
+   return p.has_parent_path() ? p.parent_path().string() : std::string( "." );
+}
 
 merge_failure failure_of( mg::error::kind k ) noexcept
 {
@@ -160,6 +167,8 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
       dump = std::make_unique< temporary_beside >( options.mysql, ".tmp-", false, options );
       if( !dump->file().ok() ) {
          refuse( r, merge_failure::io, dump->file().error() + "; nothing merged" );
+         r.error_number = dump->file().error_number();
+         r.error_file = directory_of( options.mysql );
          return r;
       }
    }
@@ -168,6 +177,8 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
       fresh = std::make_unique< temporary_beside >( target, ".benchlog-", true, options );
       if( !fresh->file().ok() ) {
          refuse( r, merge_failure::io, fresh->file().error() );
+         r.error_number = fresh->file().error_number();
+         r.error_file = directory_of( target );
          return r;
       }
    }

@@ -28,6 +28,8 @@ public:
    bool ok() const noexcept { return !m_path.empty(); }
    // "cannot create a file in DIR: reason", "cannot write TARGET: reason", ...
    const std::string& error() const noexcept { return m_error; }
+   // The errno of the failure (for an OSError in Python), 0 when nothing failed.
+   int error_number() const noexcept { return m_errno; }
    const std::string& target() const noexcept { return m_target; }
    // The temporary file: write it through write() or open it by name (an ofstream, SQLite).
    const std::string& path() const noexcept { return m_path; }
@@ -35,7 +37,7 @@ public:
    // Appends to the temporary file; false (with error()) on failure.
    bool write( std::string_view data );
    // Durable before visible: fsync, rename over the target, fsync of the directory.
-   // False (with error()) if a step failed; the temporary file is then removed.
+   // False (with error()) if a step failed; the temporary file is removed with this object.
    bool commit();
 
 private:
@@ -43,6 +45,7 @@ private:
    std::string m_path;
    std::string m_error;
    int m_fd = -1;
+   int m_errno = 0;
    bool m_sqlite = false;
 };
 

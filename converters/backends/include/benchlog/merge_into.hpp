@@ -46,6 +46,8 @@ struct merge_into_result {
    std::vector< database_input_result > databases;
    merge_failure failure = merge_failure::none;
    std::string error;       // the failure's message, e.g. "cannot create a file in /nonexistent: ..."
+   int error_number = 0;    // a file that could not be created: its errno, and
+   std::string error_file;  // the directory it was to be created in
    bool nothing_merged = false;   // the failure came before any input was read
    bool left_as_it_was = false;   // replace: an input did not merge, the target is untouched
    bool replaced = false;         // replace: the new database is in place
