@@ -40,10 +40,6 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
    if( const int rc = cli::parse_arguments( app, args, out, err ); rc >= 0 ) {
       return rc;
    }
-   // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
-   if( const int rc = cli::check_input( db_path, cli::input_kind::log_or_database, "benchlog report", err ); rc >= 0 ) {
-      return rc;
-   }
    try {
       for( const auto& w : baseline ) {
          options.baseline.push_back( benchlog::compare::parse_condition( w ) );
