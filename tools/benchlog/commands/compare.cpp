@@ -46,10 +46,9 @@ std::string side_database( const std::vector< std::string >& items, const std::s
       throw input_failure{ exit_usage, "" };
 #endif
    }
+   // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
    for( const auto& item : items ) {
-      // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
-      const input_kind kind = items.size() == 1 && compare::is_database( item ) ? input_kind::database : input_kind::log_or_database;
-      if( const int status = check_input( item, kind, "benchlog compare", err ); status >= 0 ) {
+      if( const int status = check_input( item, input_kind::log_or_database, "benchlog compare", err ); status >= 0 ) {
          throw input_failure{ status, "" };
       }
    }
@@ -57,9 +56,7 @@ std::string side_database( const std::vector< std::string >& items, const std::s
       return compare::load_side( items, compare::is_database( items.front() ) && items.size() == 1 ? std::string() : temp.file( side + ".db" ) );
    }
    catch( const compare::compare_error& e ) {
-      // An invalid log is invalid input (1), as in every command.
-      const auto k = e.error_kind();
-      throw input_failure{ k == compare::compare_error::kind::usage ? exit_usage : k == compare::compare_error::kind::invalid ? exit_invalid : exit_io, e.what() };
+      throw input_failure{ e.error_kind() == compare::compare_error::kind::usage ? exit_usage : e.error_kind() == compare::compare_error::kind::invalid ? int( exit_invalid ) : int( exit_io ), e.what() };
    }
 }
 
@@ -217,7 +214,8 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
    }
    catch( const compare::compare_error& e ) {
       print_error( e.what(), err );
-      return e.error_kind() == compare::compare_error::kind::usage ? exit_usage : exit_io;
+      // command.hpp's rule: a log or database that is not what compare reads is invalid input (1).
+      return e.error_kind() == compare::compare_error::kind::usage ? exit_usage : e.error_kind() == compare::compare_error::kind::invalid ? exit_invalid : exit_io;
    }
    catch( const std::bad_alloc& ) {
       err << "benchlog compare: error: out of memory\n";
