@@ -24,10 +24,6 @@ void configure( sqlite3* db, const open_options& options )
    // (foreign key actions still do).
    sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_TRIGGER, 0, nullptr );
    sqlite3_busy_timeout( db, options.busy_timeout_ms );
-   // EXTRA, not FULL: in DELETE journal mode a commit ends with the journal's unlink,
-   // which FULL does not sync; a power cut soon after could bring the journal back and
-   // the next open would roll the committed logs back (tests/durability, spec/database.md).
-   exec( db, "PRAGMA synchronous = EXTRA" );
    if( options.untrusted ) {
       // Nothing of the file's schema runs: its views cannot be read either (a
       // reader names tables only).
