@@ -41,9 +41,9 @@ struct os_error : std::runtime_error {
    std::string file;
 };
 
-// Writes `data` to `path` through a temporary file beside it and a rename, so that
-// `path` is never half-written (the CLI's atomic_output installs signal handlers,
-// which must stay Python's in an interpreter). Throws os_error.
+// Writes `data` to `path` through a detail::atomic_file, so that `path` is never
+// half-written (the CLI's atomic_output also installs signal handlers, which must
+// stay Python's in an interpreter). Throws os_error.
 void write_file_atomically( const std::string& path, std::string_view data );
 
 }  // namespace benchlog::python

@@ -1,14 +1,10 @@
 // benchlog._benchlog: the compiled core of the Python package benchlog (python/benchlog/).
 #include <pybind11/pybind11.h>
 
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <filesystem>
 #include <stdexcept>
-#include <unistd.h>
 
+#include "benchlog/atomic_file.hpp"
 #include "bindings.hpp"
 
 namespace benchlog::python {
@@ -33,40 +29,11 @@ os_error::os_error( int e, std::string f ) : std::runtime_error( f + ": " + std:
 
 void write_file_atomically( const std::string& path, std::string_view data )
 {
-   const std::filesystem::path target( path );
-   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path( "." );
-   std::string temp = ( dir / ( "." + target.filename().string() + ".tmp-XXXXXX" ) ).string();
-   const int fd = ::mkstemp( temp.data() );
-   if( fd < 0 ) {
-      throw os_error( errno, path );   // the target's name, as open(path, "w") gives it
-   }
-   std::size_t done = 0;
-   while( done < data.size() ) {
-      const ssize_t n = ::write( fd, data.data() + done, data.size() - done );
-      if( n < 0 && errno == EINTR ) {
-         continue;
-      }
-      if( n <= 0 ) {
-         const int error = n < 0 ? errno : EIO;
-         ::close( fd );
-         ::unlink( temp.c_str() );
-         throw os_error( error, path );
-      }
-      done += std::size_t( n );
-   }
-   // Durable before visible; mkstemp's 0600 becomes what a new file would get.
-   const mode_t mask = ::umask( 0 );
-   ::umask( mask );
-   const bool ok = ::fchmod( fd, 0666 & ~mask ) == 0 && ::fsync( fd ) == 0;
-   if( ::close( fd ) != 0 || !ok || std::rename( temp.c_str(), path.c_str() ) != 0 ) {
-      const int error = errno;   // rename onto a directory: EISDIR
-      ::unlink( temp.c_str() );
-      throw os_error( error, path );
-   }
-   // The rename is durable once the directory is (tests/durability).
-   if( const int dfd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); dfd >= 0 ) {
-      ::fsync( dfd );
-      ::close( dfd );
+   // The CLI's rule (detail::atomic_file): synced, renamed, the directory synced, a
+   // replaced file's mode kept.
+   detail::atomic_file file( path );
+   if( !file.ok() || !file.write( data ) || !file.commit() ) {
+      throw os_error( file.error_number(), path );   // the target's name, as open(path, "w") gives it
    }
 }
 
