@@ -4,6 +4,7 @@ add_library(benchlog_format
   src/plain_rows.cpp
   src/plain_progress_rows.cpp
   src/columns.cpp
+  src/reference_schema.cpp
   src/diagnostic.cpp
   src/dialect.cpp
   src/input_files.cpp

@@ -10,8 +10,14 @@ target_compile_features(benchlog_backends PUBLIC cxx_std_17)
 target_link_libraries(benchlog_backends PUBLIC benchlog::storage benchlog::sqlite PRIVATE $<BUILD_INTERFACE:benchlog_warnings>)
 if(TARGET benchlog::postgres)
   target_link_libraries(benchlog_backends PRIVATE benchlog::postgres)
+  # Private: the consumers call the same functions in every build.
+  target_compile_definitions(benchlog_backends PRIVATE BENCHLOG_HAVE_POSTGRESQL)
 endif()
 
 install(TARGETS benchlog_backends EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/benchlog/backends.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
+
+# What export, info, migrate and compare do with PostgreSQL, in every build (postgres_tasks.hpp).
+target_sources(benchlog_backends PRIVATE src/postgres_tasks.cpp)
+install(FILES include/benchlog/postgres_tasks.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)

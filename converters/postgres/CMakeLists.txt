@@ -24,8 +24,6 @@ target_include_directories(benchlog_postgres PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
 target_compile_features(benchlog_postgres PUBLIC cxx_std_17)
-# Whatever links this library (the CLI) may use it: BENCHLOG_HAVE_POSTGRESQL.
-target_compile_definitions(benchlog_postgres PUBLIC BENCHLOG_HAVE_POSTGRESQL)
 # In the build, libpq is loaded on first use (src/libpq_on_demand.cpp): only its
 # headers are needed here. It stays out of the installed package's target list
 # (its config does not look for PostgreSQL): the library file is named directly there.

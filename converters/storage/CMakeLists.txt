@@ -25,3 +25,4 @@ target_link_libraries(benchlog_storage PUBLIC benchlog::format Threads::Threads
 install(TARGETS benchlog_storage EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/benchlog/storage.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
+install(FILES include/benchlog/postgres_summary.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)

@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <tuple>
 #include <unistd.h>
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/validator.hpp"
 #include "benchlog/value.hpp"
 #include "sql_words.hpp"
@@ -71,19 +72,10 @@ std::string to_lower( std::string s )
 
 // The column the reference reader makes of a name: words joined by '_' in runs
 // and progress, run together with '-' -> '_' in experiments.
+// The column of a property name (benchlog/reference_schema.hpp's naming rules).
 std::string column_of( const std::string& name, property_set::table of )
 {
-   std::string out;
-   for( char c : name ) {
-      if( c == ' ' ) {
-         if( of != property_set::table::experiments ) {
-            out += '_';
-         }
-         continue;
-      }
-      out += c == '-' ? '_' : c;
-   }
-   return out;
+   return of == property_set::table::experiments ? experiment_column_name( name ) : run_column_name( name );
 }
 
 const char* table_name( property_set::table of ) noexcept
@@ -128,12 +120,10 @@ void check_property_name( const std::string& name, property_set::table of )
    if( detail::is_sql_keyword( column ) ) {
       reject( "property name '" + name + "' becomes column '" + column + "', an SQL keyword the reference reader cannot use" );
    }
-   static const std::vector< std::string > runs = { "id", "experimentid", "plannerid" };
-   static const std::vector< std::string > progress = { "runid", "time" };
-   static const std::vector< std::string > fixed_experiments = { "id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
-   const auto& fixed = of == property_set::table::runs ? runs : ( of == property_set::table::progress ? progress : fixed_experiments );
+   namespace rs = reference_schema;
+   const rs::table& fixed = of == property_set::table::runs ? rs::runs : ( of == property_set::table::progress ? rs::progress : rs::experiments );
    const std::string lower = to_lower( column );
-   if( std::find( fixed.begin(), fixed.end(), lower ) != fixed.end() ) {
+   if( std::any_of( fixed.begin(), fixed.end(), [ & ]( const rs::column& f ) { return lower == f.name; } ) ) {
       reject( "property name '" + name + "' collides with the fixed column '" + lower + "' of table " + table_name( of ) );
    }
    if( experiments && name.compare( 0, 10, "Running on" ) == 0 ) {

@@ -1,12 +1,11 @@
 // The validator's checks of the preamble and of each planner's header: declared
 // counts, numbers, types, property names and the database columns they become.
 #include <algorithm>
-#include <array>
 #include <cctype>
 
 #include <fmt/format.h>
 
-#include "benchlog/columns.hpp"
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/value.hpp"
 #include "sql_words.hpp"
 #include "validator_impl.hpp"
@@ -52,9 +51,6 @@ bool unsafe_for_reference( const std::string& column )
    }
    return detail::is_sql_keyword( column );
 }
-
-constexpr std::array< const char*, 12 > fixed_experiment_columns = { "id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
-constexpr std::array< const char*, 3 > fixed_run_columns = { "id", "experimentid", "plannerid" };
 
 bool equals_ignore_case( const std::string& a, const char* b )
 {
@@ -156,9 +152,9 @@ void validator::impl::check_properties( const std::vector< property_decl >& prop
       }
       columns.emplace( key, &p );
       if( !progress ) {
-         for( const char* fixed : fixed_run_columns ) {
-            if( equals_ignore_case( column, fixed ) ) {
-               add( code::column_name_collision, p.pos, fmt::format( "property '{}' collides with the fixed column '{}' of table runs", p.name, fixed ) );
+         for( const auto& fixed : reference_schema::runs ) {
+            if( equals_ignore_case( column, fixed.name ) ) {
+               add( code::column_name_collision, p.pos, fmt::format( "property '{}' collides with the fixed column '{}' of table runs", p.name, fixed.name ) );
             }
          }
       }
@@ -227,9 +223,9 @@ void validator::impl::on_preamble( const preamble& pre, dialect d )
          continue;
       }
       columns.emplace( key, &p );
-      for( const char* fixed : fixed_experiment_columns ) {
-         if( equals_ignore_case( column, fixed ) ) {
-            add( code::column_name_collision, p.pos, fmt::format( "experiment property '{}' collides with the fixed column '{}'", p.name, fixed ) );
+      for( const auto& fixed : reference_schema::experiments ) {
+         if( equals_ignore_case( column, fixed.name ) ) {
+            add( code::column_name_collision, p.pos, fmt::format( "experiment property '{}' collides with the fixed column '{}'", p.name, fixed.name ) );
          }
       }
       if( unsafe_for_reference( column ) ) {

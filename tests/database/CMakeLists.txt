@@ -4,6 +4,8 @@
 set(database_libraries benchlog::sqlite benchlog::storage benchlog::format SQLite::SQLite3)
 benchlog_add_test(database_differential_test SOURCES differential_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 300)
 benchlog_add_test(database_fixes_test SOURCES fixes_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 120)
+# benchlog/reference_schema.hpp against SQLite and the database layer.
+benchlog_add_test(database_reference_schema_test SOURCES reference_schema_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 60)
 benchlog_add_test(database_safety_test SOURCES safety_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 300)
 # Hostile databases through every command that opens one and the Python module.
 benchlog_add_test(database_hostile_test SOURCES hostile_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 300)

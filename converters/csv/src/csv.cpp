@@ -167,7 +167,8 @@ void write_field( output_buffer& out, std::string_view text, value_kind kind, no
    }
 }
 
-constexpr const char* fixed_experiment_columns[] = { "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
+// The fixed columns of experiments.csv after id (benchlog/reference_schema.hpp).
+const std::vector< const char* > fixed_experiment_columns = reference_schema::column_names( reference_schema::experiments, 1 );
 
 // Collects the planner headers through the parser: the fallback of scan_planners.
 class header_collector : public handler {
@@ -197,7 +198,7 @@ public:
 std::string reference_version( const preamble& pre )
 {
    if( !pre.library ) {
-      return "OMPL 0.0.0";
+      return reference_schema::no_version;
    }
    // The reader takes the first word before "version" and the last word of the line.
    const std::string& lib = pre.library->value;
@@ -211,7 +212,7 @@ std::string reference_version( const preamble& pre )
          version = v.substr( begin == std::string::npos ? 0 : begin + 1, end - ( begin == std::string::npos ? 0 : begin + 1 ) + 1 );
       }
    }
-   return library + ' ' + version;
+   return reference_schema::version_text( library, version );
 }
 
 struct writer::impl {

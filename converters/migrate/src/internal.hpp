@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "benchlog/migrate.hpp"
+#include "benchlog/reference_schema.hpp"
 #include "sqlite_util.hpp"
 
 namespace benchlog::migrate::detail {
@@ -31,7 +32,7 @@ void create_reference_views( sqlite3* db );
 inline constexpr const char* migrations_table = "benchlog_migrations";
 inline constexpr const char* logs_table = "benchlog_logs";
 inline constexpr const char* all_experiments_name = "all_experiments";
-inline constexpr const char* no_version = "OMPL 0.0.0";   // what the reference stores for a log without a version line
+inline constexpr const char* no_version = reference_schema::no_version;   // what the reference stores for a log without a version line
 
 // The catalogue entry and body of one step. A step returns the changes it made
 // (empty: nothing to do, the runner rolls back and records nothing) and may add

@@ -1,8 +1,10 @@
 // The layout in PostgreSQL (spec/database.md, "PostgreSQL"): the reference's five
 // tables with their columns in the same order and the types mapped, benchlog_logs,
 // benchlog_planner_uses and benchlog_meta.
+#include <algorithm>
 #include <string>
 
+#include "benchlog/reference_schema.hpp"
 #include "detail.hpp"
 
 namespace benchlog::postgres {
@@ -55,38 +57,6 @@ constexpr const char* tables =
    "  FOREIGN KEY (\"experimentid\") REFERENCES \"experiments\" (\"id\") ON DELETE CASCADE DEFERRABLE INITIALLY DEFERRED,\n"
    "  FOREIGN KEY (\"plannerid\") REFERENCES \"plannerConfigs\" (\"id\") ON DELETE CASCADE DEFERRABLE INITIALLY DEFERRED);\n"
    "CREATE TABLE IF NOT EXISTS \"benchlog_meta\" (\"key\" text PRIMARY KEY, \"value\" text)";
-
-// The reference's declared types of the fixed columns, kept in the columns' comments.
-struct fixed_column {
-   const char* table;
-   const char* column;
-   const char* declared;
-};
-constexpr fixed_column fixed_columns[] = {
-   { "experiments", "id", "INTEGER" },
-   { "experiments", "name", "VARCHAR(512)" },
-   { "experiments", "totaltime", "REAL" },
-   { "experiments", "timelimit", "REAL" },
-   { "experiments", "memorylimit", "REAL" },
-   { "experiments", "runcount", "INTEGER" },
-   { "experiments", "version", "VARCHAR(128)" },
-   { "experiments", "hostname", "VARCHAR(1024)" },
-   { "experiments", "cpuinfo", "TEXT" },
-   { "experiments", "date", "DATETIME" },
-   { "experiments", "seed", "VARCHAR(24)" },
-   { "experiments", "setup", "TEXT" },
-   { "plannerConfigs", "id", "INTEGER" },
-   { "plannerConfigs", "name", "VARCHAR(512)" },
-   { "plannerConfigs", "settings", "TEXT" },
-   { "enums", "name", "VARCHAR(512)" },
-   { "enums", "value", "INTEGER" },
-   { "enums", "description", "TEXT" },
-   { "runs", "id", "INTEGER" },
-   { "runs", "experimentid", "INTEGER" },
-   { "runs", "plannerid", "INTEGER" },
-   { "progress", "runid", "INTEGER" },
-   { "progress", "time", "REAL" },
-};
 
 bool has_relation( PGconn* c, const std::string& name )
 {
@@ -146,18 +116,20 @@ void create_schema( connection& conn )
       }
       if( version < current_layout_version ) {
          std::vector< std::string > created;
-         for( const char* t : { "experiments", "plannerConfigs", "enums", "runs", "progress" } ) {
-            if( !has_relation( c, t ) ) {
-               created.emplace_back( t );
+         for( const auto& t : reference_schema::tables ) {
+            if( !has_relation( c, t.name ) ) {
+               created.emplace_back( t.name );
             }
          }
          detail::exec( c, tables );
          std::string comments;
-         for( const auto& f : fixed_columns ) {
-            for( const auto& t : created ) {
-               if( t == f.table ) {
-                  comments += "COMMENT ON COLUMN " + storage::quote_identifier( f.table ) + "." + storage::quote_identifier( f.column ) + " IS " + detail::literal( c, detail::column_comment( f.declared, f.column, f.column ) ) + ";\n";
-               }
+         // The reference's declared types of the fixed columns, kept in the columns' comments.
+         for( const auto& t : reference_schema::tables ) {
+            if( std::find( created.begin(), created.end(), t.name ) == created.end() ) {
+               continue;
+            }
+            for( const auto& f : t ) {
+               comments += "COMMENT ON COLUMN " + storage::quote_identifier( t.name ) + "." + storage::quote_identifier( f.name ) + " IS " + detail::literal( c, detail::column_comment( f.declared_type, f.name, f.name ) ) + ";\n";
             }
          }
          if( !comments.empty() ) {

@@ -1,4 +1,5 @@
 // What `benchlog info` shows of a PostgreSQL database.
+#include "benchlog/reference_schema.hpp"
 #include "detail.hpp"
 
 namespace benchlog::postgres {
@@ -15,13 +16,17 @@ database_summary summarize( connection& conn )
    if( experiment_columns.empty() ) {
       return s;   // not a benchmark database (yet)
    }
-   const auto after = []( std::vector< column > columns, std::size_t n ) {
-      columns.erase( columns.begin(), columns.begin() + std::ptrdiff_t( std::min( n, columns.size() ) ) );
-      return columns;
+   // The columns after the table's fixed ones.
+   const auto after = []( const std::vector< column >& columns, const reference_schema::table& fixed ) {
+      std::vector< database_summary::column > out;
+      for( std::size_t k = fixed.size(); k < columns.size(); ++k ) {
+         out.push_back( { columns[ k ].name, columns[ k ].declared_type, columns[ k ].pg_type } );
+      }
+      return out;
    };
-   s.experiment_properties = after( experiment_columns, 12 );
-   s.run_properties = after( table_columns( conn, storage::table::runs ), 3 );
-   s.progress_properties = after( table_columns( conn, storage::table::progress ), 2 );
+   s.experiment_properties = after( experiment_columns, reference_schema::experiments );
+   s.run_properties = after( table_columns( conn, storage::table::runs ), reference_schema::runs );
+   s.progress_properties = after( table_columns( conn, storage::table::progress ), reference_schema::progress );
    detail::exec( c, "BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY" );
    try {
       {

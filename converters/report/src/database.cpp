@@ -9,6 +9,7 @@
 #include <limits>
 #include <system_error>
 
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/report.hpp"
 #include "benchlog/sqlite_connection.hpp"
 #include "statistics.hpp"
@@ -19,10 +20,6 @@ namespace benchlog::report::detail {
 namespace {
 
 constexpr double missing = std::numeric_limits< double >::quiet_NaN();
-
-// The 12 columns every experiments table starts with (dialects.md §3.3); the
-// benchmark parameters follow them.
-const char* const fixed_experiment_columns[] = { "id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname", "cpuinfo", "date", "seed", "setup" };
 
 std::string quote_identifier( const std::string& name )
 {
@@ -264,7 +261,9 @@ void database::read_experiments()
       return it == experiment_columns.end() ? -1 : static_cast< int >( it - experiment_columns.begin() );
    };
    for( const auto& column : experiment_columns ) {
-      if( std::find_if( std::begin( fixed_experiment_columns ), std::end( fixed_experiment_columns ), [ & ]( const char* f ) { return column == f; } ) == std::end( fixed_experiment_columns ) ) {
+      // The 12 columns every experiments table starts with; the benchmark parameters follow them.
+      const auto& fixed = reference_schema::experiments;
+      if( std::none_of( fixed.begin(), fixed.end(), [ & ]( const reference_schema::column& f ) { return column == f.name; } ) ) {
          parameter_columns.push_back( column );
       }
    }

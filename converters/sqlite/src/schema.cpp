@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/sqlite.hpp"
 #include "detail.hpp"
 
@@ -12,25 +13,7 @@ namespace {
 
 // ompl_benchmark_statistics' own DDL, byte for byte: SQLite keeps the text in
 // sqlite_master, and tools compare it.
-constexpr const char* reference_tables =
-   "CREATE TABLE IF NOT EXISTS experiments\n"
-   "        (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(512),\n"
-   "        totaltime REAL, timelimit REAL, memorylimit REAL, runcount INTEGER,\n"
-   "        version VARCHAR(128), hostname VARCHAR(1024), cpuinfo TEXT,\n"
-   "        date DATETIME, seed VARCHAR(24), setup TEXT);\n"
-   "        CREATE TABLE IF NOT EXISTS plannerConfigs\n"
-   "        (id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
-   "        name VARCHAR(512) NOT NULL, settings TEXT);\n"
-   "        CREATE TABLE IF NOT EXISTS enums\n"
-   "        (name VARCHAR(512), value INTEGER, description TEXT,\n"
-   "        PRIMARY KEY (name, value));\n"
-   "        CREATE TABLE IF NOT EXISTS runs\n"
-   "        (id INTEGER PRIMARY KEY AUTOINCREMENT, experimentid INTEGER, plannerid INTEGER,\n"
-   "        FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,\n"
-   "        FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);\n"
-   "        CREATE TABLE IF NOT EXISTS progress\n"
-   "        (runid INTEGER, time REAL, PRIMARY KEY (runid, time),\n"
-   "        FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE)";
+constexpr const char* reference_tables = reference_schema::ddl;
 
 // Layout 1: the content hashes of merged logs. Deleting an experiment forgets its
 // log, so that the log can be merged again.

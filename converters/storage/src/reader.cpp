@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "benchlog/parser.hpp"
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/validator.hpp"
 #include "benchlog/value.hpp"
 #include "input_files.hpp"
@@ -135,11 +136,11 @@ private:
       const auto raw = [ & ]( const position& p ) { return line_at( m_input, p.byte ); };
       experiment_message m;
 
-      std::string version = "OMPL 0.0.0";
+      std::string version = reference_schema::no_version;
       if( pre.library ) {
          const auto tokens = py_split( raw( pre.library->pos ) );
          if( tokens.size() >= 2 && tokens[ 1 ] == "version" ) {
-            version = std::string( tokens.front() ) + " " + std::string( tokens.back() );
+            version = reference_schema::version_text( tokens.front(), tokens.back() );
          }
       }
 

@@ -14,10 +14,10 @@
 #include <ostream>
 
 #include "benchlog/compare.hpp"
+#include "benchlog/postgres_tasks.hpp"
 #include "benchlog/storage.hpp"
 #include "command.hpp"
 #include "output.hpp"
-#include "postgres_cli.hpp"
 #include "scratch.hpp"
 
 namespace benchlog::cli {
@@ -29,22 +29,19 @@ namespace fs = std::filesystem;
 // The SQLite database that holds one side's runs.
 std::string side_database( const std::vector< std::string >& items, const std::string& side, scratch& temp, std::ostream& err )
 {
-   static_cast< void >( err );   // used without PostgreSQL support
-   if( items.size() == 1 && postgres_target( items.front() ) ) {
-#ifdef BENCHLOG_HAVE_POSTGRESQL
+   static_cast< void >( err );
+   if( items.size() == 1 && storage::is_postgres_target( items.front() ) ) {
       const std::string path = temp.file( side + ".db" );
       try {
-         postgres::connection c( items.front() );
-         postgres::export_to_sqlite( c, path );
+         storage::export_postgres_to_sqlite( items.front(), path );
+      }
+      catch( const storage::postgres_unavailable& e ) {
+         throw input_failure{ exit_usage, e.what() };
       }
       catch( const storage::database_error& e ) {
-         throw input_failure{ exit_io, postgres_shown( items.front() ) + ": " + e.what() };
+         throw input_failure{ exit_io, storage::shown_target( items.front() ) + ": " + e.what() };
       }
       return path;
-#else
-      postgres_unavailable( "compare", items.front(), err );
-      throw input_failure{ exit_usage, "" };
-#endif
    }
    try {
       return compare::load_side( items, compare::is_database( items.front() ) && items.size() == 1 ? std::string() : temp.file( side + ".db" ) );
@@ -75,7 +72,7 @@ std::string side_label( const std::vector< std::string >& items, const compare::
       return label;
    }
    for( const auto& i : items ) {
-      label += ( label.empty() ? "" : " + " ) + ( postgres_target( i ) ? postgres_shown( i ) : fs::path( i ).filename().string() );
+      label += ( label.empty() ? "" : " + " ) + ( storage::is_postgres_target( i ) ? storage::shown_target( i ) : fs::path( i ).filename().string() );
    }
    return label;
 }

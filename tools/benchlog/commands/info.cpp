@@ -7,9 +7,9 @@
 
 #include "benchlog/migrate.hpp"
 #include "benchlog/parser.hpp"
+#include "benchlog/postgres_tasks.hpp"
 #include "benchlog/validator.hpp"
 #include "command.hpp"
-#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -236,6 +236,74 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
    return exit_ok;
 }
 
+// info postgresql://... [--format json] (benchlog/postgres_tasks.hpp).
+int describe_postgres( const std::string& database, bool as_json, std::ostream& out, std::ostream& err )
+{
+   storage::postgres_summary s;
+   try {
+      s = storage::summarize_postgres( database );
+   }
+   catch( const storage::postgres_unavailable& e ) {
+      err << "benchlog info: error: " << e.what() << '\n';
+      return exit_usage;
+   }
+   catch( const storage::database_error& e ) {
+      err << "benchlog info: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
+      return exit_io;
+   }
+   const auto texts = []( const std::vector< storage::postgres_summary::column >& columns ) {
+      std::vector< std::string > t;
+      for( const auto& c : columns ) {
+         t.push_back( c.name + ( c.declared_type.empty() ? "" : " " + c.declared_type ) + " (" + c.pg_type + ")" );
+      }
+      return t;
+   };
+   const int current = storage::postgres_current_layout();
+   const bool known = s.layout > 0 && s.layout <= current;
+   if( as_json ) {
+      json experiments = json::array();
+      for( const auto& e : s.experiments ) {
+         experiments.push_back( { { "id", e.id }, { "name", e.name }, { "version", e.version }, { "date", e.date }, { "runs", e.runs } } );
+      }
+      json planners = json::array();
+      for( const auto& p : s.planners ) {
+         planners.push_back( { { "id", p.id }, { "name", p.name }, { "runs", p.runs } } );
+      }
+      out << json{ { "file", s.database }, { "kind", "postgresql" }, { "server_version", s.server_version }, { "layout", s.layout }, { "experiments", experiments },
+                   { "planners", planners }, { "runs", s.runs }, { "progress", s.progress }, { "logs", s.logs },
+                   { "experiment_properties", texts( s.experiment_properties ) }, { "run_properties", texts( s.run_properties ) },
+                   { "progress_properties", texts( s.progress_properties ) } }
+                .dump()
+          << '\n';
+      return known ? exit_ok : exit_invalid;
+   }
+   const auto joined = []( const std::vector< std::string >& items ) {
+      std::string o;
+      for( const auto& i : items ) {
+         o += ( o.empty() ? "" : ", " ) + i;
+      }
+      return o.empty() ? std::string( "(none)" ) : o;
+   };
+   out << s.database << ": PostgreSQL " << s.server_version << " database, benchlog layout " << s.layout
+       << ( s.layout == 0 ? " (no benchlog tables: benchlog merge or migrate creates them)" : s.layout > current ? " (newer than this benchlog)" : "" ) << '\n';
+   if( !known ) {
+      return exit_invalid;
+   }
+   out << "  experiments: " << s.experiments.size() << '\n';
+   for( const auto& e : s.experiments ) {
+      out << "    " << e.id << " " << e.name << " (" << ( e.version.empty() ? "no version" : e.version ) << ", " << e.date << "): " << e.runs << " runs\n";
+   }
+   out << "  planners: " << s.planners.size() << '\n';
+   for( const auto& p : s.planners ) {
+      out << "    " << p.id << " " << p.name << ": " << p.runs << " runs\n";
+   }
+   out << "  runs: " << s.runs << ", progress rows: " << s.progress << ", logs merged: " << s.logs << '\n'
+       << "  experiment properties: " << joined( texts( s.experiment_properties ) ) << '\n'
+       << "  run properties (" << s.run_properties.size() << "): " << joined( texts( s.run_properties ) ) << '\n'
+       << "  progress properties: " << joined( texts( s.progress_properties ) ) << '\n';
+   return exit_ok;
+}
+
 int run_info( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
 {
    CLI::App app( "Describe logs and databases: dialect or layout, experiments, planners, runs, properties, and what `benchlog migrate` would do. "
@@ -252,7 +320,7 @@ int run_info( const std::vector< std::string >& args, std::ostream& out, std::os
    }
    int status = exit_ok;
    for( const auto& file : files ) {
-      if( postgres_target( file ) ) {   // postgres_cli.hpp
+      if( storage::is_postgres_target( file ) ) {
          status = std::max( status, describe_postgres( file, format == "json", out, err ) );
          continue;
       }

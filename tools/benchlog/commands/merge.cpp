@@ -19,7 +19,6 @@
 #include "command.hpp"
 #include "output.hpp"
 #include "benchlog/backends.hpp"
-#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -161,7 +160,8 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       return exit_usage;
    }
    if( postgres && !storage::postgres_available() ) {
-      return postgres_unavailable( "merge", database, err );
+      err << "benchlog merge: error: " << storage::postgres_unavailable( database ).what() << '\n';
+      return exit_usage;
    }
    const std::string shown = postgres ? storage::shown_target( database ) : database;
 

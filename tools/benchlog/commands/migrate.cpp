@@ -5,8 +5,8 @@
 #include <ostream>
 
 #include "benchlog/migrate.hpp"
+#include "benchlog/postgres_tasks.hpp"
 #include "command.hpp"
-#include "postgres_cli.hpp"
 
 namespace benchlog::cli {
 
@@ -19,6 +19,33 @@ void print_steps( std::ostream& out, const std::string& db, const benchlog::migr
       for( const auto& c : s.changes ) {
          out << "  " << c << '\n';
       }
+   }
+}
+
+// migrate postgresql://... [--check]: creates the layout if it is missing
+// (benchlog/postgres_tasks.hpp).
+int migrate_postgres( const std::string& database, bool check, bool quiet, std::ostream& out, std::ostream& err )
+{
+   try {
+      const storage::postgres_layout_change r = storage::migrate_postgres( database, check );
+      if( r.before > r.current ) {
+         err << "benchlog migrate: error: " << r.database << ": benchlog layout " << r.before << " is newer than this benchlog's (" << r.current << ")\n";
+         return exit_invalid;
+      }
+      if( !quiet ) {
+         out << r.database << ": "
+             << ( r.before == r.current ? "nothing to do: already in the current layout" : r.created ? "created the benchlog tables" : "would create the benchlog tables" )
+             << " (PostgreSQL layout " << r.current << ")\n";
+      }
+      return r.before < r.current && !r.created ? exit_invalid : exit_ok;
+   }
+   catch( const storage::postgres_unavailable& e ) {
+      err << "benchlog migrate: error: " << e.what() << '\n';
+      return exit_usage;
+   }
+   catch( const storage::database_error& e ) {
+      err << "benchlog migrate: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
+      return exit_io;
    }
 }
 
@@ -43,7 +70,7 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
 
    int status = exit_ok;
    for( const auto& db : files ) {
-      if( postgres_target( db ) ) {   // postgres_cli.hpp: creates the layout if missing
+      if( storage::is_postgres_target( db ) ) {   // creates the layout if missing
          status = std::max( status, migrate_postgres( db, check, quiet, out, err ) );
          continue;
       }

@@ -12,6 +12,7 @@
 
 #include "benchlog/model.hpp"
 #include "benchlog/parser.hpp"
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/value.hpp"
 
 namespace benchlog::csv {
@@ -79,17 +80,25 @@ template< typename Cell >
 void for_each_experiment_cell( const preamble& pre, std::string_view version, Cell&& cell )
 {
    static const std::string minus_one = "-1";
-   cell( "name", std::string_view( pre.experiment.value ), value_kind::text );
-   cell( "totaltime", std::string_view( pre.total_time.value ), value_kind::real );
-   cell( "timelimit", std::string_view( pre.time_limit.value ), value_kind::real );
-   cell( "memorylimit", pre.memory_limit ? std::string_view( pre.memory_limit->value ) : std::string_view(), value_kind::real );
-   cell( "runcount", pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ), value_kind::integer );
-   cell( "version", version, value_kind::text );
-   cell( "hostname", std::string_view( pre.hostname.value ), value_kind::text );
-   cell( "cpuinfo", pre.cpuinfo ? std::string_view( pre.cpuinfo->text ) : std::string_view(), value_kind::text );
-   cell( "date", std::string_view( pre.date.value ), value_kind::text );
-   cell( "seed", pre.seed ? std::string_view( pre.seed->value ) : std::string_view(), value_kind::text );
-   cell( "setup", pre.setup ? std::string_view( pre.setup->text ) : std::string_view(), value_kind::text );
+   const auto or_empty = []( const auto& line ) { return line ? std::string_view( line->value ) : std::string_view(); };
+   const auto text_or_empty = []( const auto& block ) { return block ? std::string_view( block->text ) : std::string_view(); };
+   // In the order of reference_schema::experiments after its id.
+   const std::string_view cells[] = { pre.experiment.value,
+                                      pre.total_time.value,
+                                      pre.time_limit.value,
+                                      or_empty( pre.memory_limit ),
+                                      pre.run_count ? std::string_view( pre.run_count->value ) : std::string_view( minus_one ),
+                                      version,
+                                      pre.hostname.value,
+                                      text_or_empty( pre.cpuinfo ),
+                                      pre.date.value,
+                                      or_empty( pre.seed ),
+                                      text_or_empty( pre.setup ) };
+   static_assert( std::size( cells ) + 1 == std::size( reference_schema::experiment_columns ) );
+   for( std::size_t k = 0; k < std::size( cells ); ++k ) {
+      const reference_schema::column& c = reference_schema::experiments[ k + 1 ];
+      cell( c.name, cells[ k ], c.kind );
+   }
 }
 
 }  // namespace benchlog::csv

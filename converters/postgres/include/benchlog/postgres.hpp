@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "benchlog/postgres_summary.hpp"
 #include "benchlog/storage.hpp"
 
 struct pg_conn;
@@ -153,31 +154,7 @@ export_summary export_to_sqlite( connection& from, const std::string& path, cons
 // ---------------------------------------------------------------------------
 // What `benchlog info` shows.
 
-struct database_summary {
-   std::string server_version;
-   std::string database;
-   int layout = 0;
-   struct experiment {
-      std::int64_t id = 0;
-      std::string name;
-      std::string version;
-      std::string date;
-      std::uint64_t runs = 0;
-   };
-   struct planner {
-      std::int64_t id = 0;
-      std::string name;
-      std::uint64_t runs = 0;
-   };
-   std::vector< experiment > experiments;
-   std::vector< planner > planners;
-   std::uint64_t runs = 0;
-   std::uint64_t progress = 0;
-   std::uint64_t logs = 0;
-   std::vector< column > experiment_properties;   // after the 12 fixed columns
-   std::vector< column > run_properties;          // after id, experimentid, plannerid
-   std::vector< column > progress_properties;     // after runid
-};
+using database_summary = storage::postgres_summary;
 
 database_summary summarize( connection& c );
 
