@@ -13,11 +13,10 @@ if(TARGET benchlog::postgres)
   # Private: the consumers call the same functions in every build.
   target_compile_definitions(benchlog_backends PRIVATE BENCHLOG_HAVE_POSTGRESQL)
 endif()
+# What export, info, migrate and compare do with PostgreSQL, in every build (postgres_tasks.hpp).
+target_sources(benchlog_backends PRIVATE src/postgres_tasks.cpp)
+install(FILES include/benchlog/postgres_tasks.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
 
 install(TARGETS benchlog_backends EXPORT benchlog-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/benchlog/backends.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)
-
-# What export, info, migrate and compare do with PostgreSQL, in every build (postgres_tasks.hpp).
-target_sources(benchlog_backends PRIVATE src/postgres_tasks.cpp)
-install(FILES include/benchlog/postgres_tasks.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/benchlog)

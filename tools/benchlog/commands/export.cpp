@@ -14,12 +14,12 @@
 
 #include "benchlog/csv.hpp"
 #include "benchlog/json.hpp"
-#include "benchlog/postgres_tasks.hpp"
 #include "benchlog/sqlite_connection.hpp"
 #include "benchlog/value.hpp"
 #include "benchlog/writer.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "commands/export_postgres.hpp"
 
 namespace benchlog::cli {
 
@@ -534,32 +534,6 @@ std::string file_stem( std::int64_t id, std::size_t width, const std::string& na
       clean += keep ? c : '_';
    }
    return number + '_' + ( clean.empty() ? std::string( "experiment" ) : clean );
-}
-
-// export DB --to sqlite -o FILE [--experiment NAME] (benchlog/postgres_tasks.hpp).
-int export_postgres( const std::string& database, const std::string& to, const std::string& output, const std::string& experiment, std::ostream& out, std::ostream& err )
-{
-   if( !storage::is_postgres_target( database ) || to != "sqlite" ) {
-      err << "benchlog export: error: --to sqlite exports a PostgreSQL database (postgresql://..., pg:...), and a PostgreSQL database exports --to sqlite\n";
-      return exit_usage;
-   }
-   try {
-      const storage::postgres_export_result s = storage::export_postgres_to_sqlite( database, output, experiment );
-      if( !experiment.empty() && s.experiments == 0 ) {
-         err << "benchlog export: error: " << s.database << ": no experiment named '" << experiment << "'\n";
-         return exit_invalid;
-      }
-      out << output << ": " << s.experiments << " experiments, " << s.planners << " planner configurations, " << s.runs << " runs, " << s.progress << " progress rows from " << s.database << '\n';
-      return exit_ok;
-   }
-   catch( const storage::postgres_unavailable& e ) {
-      err << "benchlog export: error: " << e.what() << '\n';
-      return exit_usage;
-   }
-   catch( const storage::database_error& e ) {
-      err << "benchlog export: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
-      return exit_io;
-   }
 }
 
 int run_export( const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
