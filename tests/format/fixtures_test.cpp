@@ -3,6 +3,8 @@
 // valid ones, the limits, and the dialect each hand-written sample is detected as.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -280,11 +282,61 @@ TEST( fixtures, an_unclosed_block_never_hangs )
    EXPECT_EQ( report.diagnostics[ 0 ].pos.column, 1u );
 }
 
+// A planner whose runs are in two blocks (an export of a database whose runs of two
+// planners interleave) is one planner: E218 is for a name repeated with other parameters.
+TEST( fixtures, one_planner_in_two_blocks_is_not_a_duplicate )
+{
+   std::istringstream lines( slurp( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ) );
+   std::vector< std::string > kept;
+   for( std::string line; std::getline( lines, line ); ) {
+      kept.push_back( line );
+   }
+   ASSERT_GE( kept.size(), 56u );
+   // Lines 37-56 (the second planner) become a copy of lines 23-36 (the first).
+   std::string text;
+   for( std::size_t k = 0; k < 36; ++k ) {
+      text += kept[ k ] + "\n";
+   }
+   for( std::size_t k = 22; k < 36; ++k ) {
+      text += kept[ k ] + "\n";
+   }
+   const auto split = validate_string( text, "split" );
+   EXPECT_EQ( split.errors, 0u ) << joined( positions_and_codes( split ) );
+   // The same name with another parameter value is two planners.
+   const std::string other = text.substr( 0, text.rfind( "range = 0" ) ) + "range = 0.5" + text.substr( text.rfind( "range = 0" ) + 9 );
+   const auto twice = validate_string( other, "twice" );
+   ASSERT_EQ( twice.errors, 1u ) << joined( positions_and_codes( twice ) );
+   EXPECT_EQ( twice.diagnostics.front().id, code::duplicate_planner );
+}
+
+// A long source line is shown as the 200 characters around the caret (spec/errors.md, "Output").
+TEST( fixtures, long_source_lines_are_cut_around_the_caret )
+{
+   diagnostic d;
+   d.file = "long.log";
+   d.pos = position{ 3, 4001, 0 };
+   d.source_line = std::string( 4000, 'x' ) + "BAD" + std::string( 20, '\0' ) + std::string( 3000, 'y' );
+   const std::string text = format_text( d );
+   std::istringstream lines( text );
+   std::string head, shown, caret;
+   std::getline( lines, head );
+   std::getline( lines, shown );
+   std::getline( lines, caret );
+   EXPECT_LE( shown.size(), 210u ) << shown;
+   EXPECT_EQ( shown.substr( 0, 4 ), "... " );
+   EXPECT_EQ( shown.substr( shown.size() - 4 ), " ..." );
+   ASSERT_EQ( caret.size(), caret.find( '^' ) + 1 );
+   EXPECT_EQ( shown.substr( caret.size() - 1, 3 ), "BAD" ) << shown << "\n" << caret;
+   EXPECT_NE( shown.find( "\\x00" ), std::string::npos ) << "control bytes escaped";
+}
+
 TEST( fixtures, degenerate_inputs )
 {
    EXPECT_EQ( validate_string( "", "empty" ).diagnostics.at( 0 ).id, code::empty_input );
    EXPECT_EQ( validate_string( "\n", "newline" ).diagnostics.at( 0 ).id, code::expected_experiment );
-   EXPECT_EQ( validate_string( std::string( 1000, '\0' ), "nul" ).diagnostics.at( 0 ).id, code::expected_experiment );
+   EXPECT_EQ( validate_string( std::string( 1000, '\0' ), "nul" ).diagnostics.at( 0 ).id, code::binary_input );
+   // One stray NUL in a log is not binary data (E217 says where it is).
+   EXPECT_NE( validate_string( "Experiment x\nRunning on host\nStarting at 2026-12-22 08:00:00\n" + std::string( 1, '\0' ) + "\n", "one nul" ).diagnostics.at( 0 ).id, code::binary_input );
    EXPECT_EQ( validate_string( "Experiment", "one word" ).diagnostics.at( 0 ).id, code::expected_hostname );
    EXPECT_EQ( validate_string( "\xef\xbb\xbf" "Experiment x\n", "bom" ).diagnostics.at( 0 ).id, code::expected_experiment );
 }

@@ -4,6 +4,9 @@
 #include "problems.hpp"
 #include "spec.hpp"
 
+#include "cli_text.hpp"
+#include "output.hpp"
+
 #include <CLI/CLI.hpp>
 #include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -18,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -28,6 +32,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 #include <vector>
 
@@ -295,6 +300,17 @@ public:
          error = "cannot write " + temporary_.string();
          return false;
       }
+      // Durable before visible, and the rename durable (tests/durability: without the
+      // syncs a power cut could leave an empty or half-written log, or the old one).
+      if( const int fd = ::open( temporary_.c_str(), O_RDONLY ); fd >= 0 ) {
+         const bool synced = ::fsync( fd ) == 0;
+         const int sync_error = errno;
+         ::close( fd );
+         if( !synced ) {
+            error = "cannot write " + temporary_.string() + ": " + std::strerror( sync_error );
+            return false;
+         }
+      }
       std::error_code ec;
       fs::rename( temporary_, target_, ec );
       if( ec ) {
@@ -302,6 +318,11 @@ public:
          return false;
       }
       committed_ = true;
+      const fs::path dir = temporary_.has_parent_path() ? temporary_.parent_path() : fs::path( "." );
+      if( const int fd = ::open( dir.c_str(), O_RDONLY | O_DIRECTORY ); fd >= 0 ) {
+         ::fsync( fd );
+         ::close( fd );
+      }
       return true;
    }
 
@@ -310,6 +331,9 @@ private:
    fs::path temporary_;
    std::ofstream out_;
    bool committed_ = false;
+   // The temporary file is removed on SIGINT, SIGTERM and SIGHUP too (output.hpp);
+   // declared after temporary_, which it names.
+   benchlog::cli::removed_on_interrupt interrupt_guard_{ temporary_.string() };
 };
 
 int produce( const options& o )
@@ -454,7 +478,7 @@ int run( int argc, char** argv )
       return exit_ok;
    }
    catch( const CLI::ParseError& e ) {
-      std::cerr << program << ": error: " << e.what() << "\nRun '" << program << " --help' for usage.\n";
+      std::cerr << program << ": error: " << benchlog::cli::parse_error_message( app, e ) << "\nRun '" << program << " --help' for usage.\n";
       return exit_usage;
    }
 
