@@ -12,7 +12,7 @@
 
 #include "benchlog/inputs.hpp"
 #include "benchlog/migrate.hpp"
-#include "postgres_cli.hpp"
+#include "benchlog/backends.hpp"
 
 namespace benchlog::cli {
 
@@ -157,7 +157,7 @@ int exit_code_for( const diagnostic& d ) noexcept
 
 int check_input( const std::string& path, input_kind kind, const char* program, std::ostream& err )
 {
-   if( path == "-" || postgres_target( path ) ) {
+   if( path == "-" || storage::is_postgres_target( path ) ) {
       return -1;
    }
    const auto fail = [ & ]( failure f, const std::string& why ) {
