@@ -17,7 +17,7 @@
 #include "benchlog/writer.hpp"
 #include "command.hpp"
 #include "output.hpp"
-#include "postgres_cli.hpp"
+#include "commands/export_postgres.hpp"
 
 namespace benchlog::cli {
 
@@ -161,8 +161,8 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
       err << "benchlog export: error: --nonfinite needs --to csv or --to jsonl\n";
       return exit_usage;
    }
-   // PostgreSQL to SQLite (--to sqlite -o FILE): postgres_cli.hpp.
-   if( postgres_target( path ) || target == "sqlite" ) {
+   // PostgreSQL to SQLite (--to sqlite -o FILE).
+   if( storage::is_postgres_target( path ) || target == "sqlite" ) {
       return export_postgres( path, target, directory, only, out, err );
    }
    // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
