@@ -25,6 +25,7 @@ benchmarks=(
   "merge_many_vs_reference.sh $build"
   "merge_big_vs_reference.sh $build"
   "python_read_speed.sh $build"
+  "serve_bench.sh $build"
 )
 
 load() { cut -d' ' -f1-3 /proc/loadavg; }
