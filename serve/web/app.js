@@ -476,6 +476,7 @@
       plannersChanged();
     });
     $('upload').addEventListener('submit', upload);
+    $('selection').addEventListener('submit', (ev) => ev.preventDefault());
     $('u-reset').addEventListener('click', () => { state = new URLSearchParams(state.has('tab') ? { tab: state.get('tab') } : {}); writeUrl(true); $('u-status').textContent = ''; load(); });
     window.addEventListener('popstate', () => {
       const before = state.get('db');

@@ -258,19 +258,21 @@ async function downloads(page, server, db, info) {
     return { type: b.type, width: img.width, height: img.height };
   }, links.png).catch((e) => ({ error: String(e) }));
   check('downloads: the PNG decodes', png.width > 100 && png.height > 50, JSON.stringify(png));
-  // CSV: exactly the runs of the plot, as the database has them.
+  // CSV: exactly the runs of the plot, as the database has them (run id, planner, value).
   const csv = await (await fetch(links.csv)).text();
   const lines = csv.trim().split(/\r?\n/);
   const header = lines[0].split(',');
-  const pi = header.findIndex((h) => /planner/i.test(h));
-  const vi = header.findIndex((h) => h === 'time' || h === 'value');
-  const got = lines.slice(1).map((l) => l.split(',')).map((c) => `${c[pi].replace(/"/g, '')}|${Number(c[vi])}`).sort();
-  const ids = info.problems[0].experiment_ids.filter((id) => info.experiments.find((e) => e.id === id).version === info.versions[info.versions.length - 1]);
-  const configs = info.planners.slice(0, 2).flatMap((p) => p.config_ids.map((c) => [c, p.label]));
-  const rows = sqlite(db, `SELECT plannerid, time FROM runs WHERE experimentid IN (${ids.join(',')}) AND plannerid IN (${configs.map((c) => c[0]).join(',')}) AND time IS NOT NULL`)
-    .trim().split('\n').map((l) => l.split(',')).map(([p, t]) => `${configs.find((c) => String(c[0]) === p)[1]}|${Number(t)}`).sort();
-  check('downloads: the CSV is the database\'s runs of the plot', pi >= 0 && vi >= 0 && got.length === rows.length && got.every((g, i) => g === rows[i]),
-    `header ${lines[0]}; ${got.length} rows vs ${rows.length} in the database; first ${got[0]} vs ${rows[0]}`);
+  const [pi, ri, vi] = [header.findIndex((h) => /planner/i.test(h)), header.indexOf('runid'), header.indexOf('time')];
+  const got = lines.slice(1).map((l) => l.split(',')).map((c) => [Number(c[ri]), c[pi].replace(/"/g, ''), Number(c[vi])]).sort((a, b) => a[0] - b[0]);
+  const version = info.versions[info.versions.length - 1];
+  const ids = info.problems[0].experiment_ids.filter((id) => info.experiments.find((e) => e.id === id).version === version);
+  const configs = new Map(info.planners.slice(0, 2).flatMap((p) => p.config_ids.map((c) => [String(c), p.label])));
+  const want = sqlite(db, `SELECT id, plannerid, time FROM runs WHERE experimentid IN (${ids.join(',')}) AND plannerid IN (${[...configs.keys()].join(',')}) AND time IS NOT NULL ORDER BY id`)
+    .trim().split('\n').map((l) => l.split(',')).map(([id, p, t]) => [Number(id), configs.get(p), Number(t)]);
+  const same = (a, b) => a[0] === b[0] && a[1] === b[1] && Math.abs(a[2] - b[2]) <= 1e-12 * Math.max(1, Math.abs(b[2]));
+  const firstDiff = got.findIndex((g, i) => !want[i] || !same(g, want[i]));
+  check('downloads: the CSV is the database\'s runs of the plot (id, planner, value)', pi >= 0 && ri >= 0 && vi >= 0 && got.length === want.length && want.length > 0 && firstDiff < 0,
+    `header ${lines[0]}; ${got.length} rows vs ${want.length} in the database; first difference ${JSON.stringify(got[firstDiff])} vs ${JSON.stringify(want[firstDiff])}`);
 }
 
 async function reload(page, server) {

@@ -55,7 +55,7 @@ class Server:
         env = dict(os.environ, TMPDIR=tmpdir)
         self.log = open(os.path.join(tmpdir, "..", f"server-{self.port}.log"), "w")
         self.proc = subprocess.Popen([benchlog, "serve", db, "--port", str(self.port), "--upload-limit", str(UPLOAD_LIMIT),
-                                      "--upload-idle", str(IDLE_SECONDS), *extra],
+                                      "--idle-timeout", f"{IDLE_SECONDS}s", *extra],
                                      stdout=self.log, stderr=subprocess.STDOUT, env=env)
         deadline = time.time() + 20
         while time.time() < deadline:
@@ -411,7 +411,8 @@ def case_leaks(server, fds_before):
     deadline = time.time() + 15
     left = None
     while time.time() < deadline:
-        left = [os.path.join(d, f) for d, _, fs in os.walk(server.tmpdir) for f in fs]
+        # The server's own folder (TMPDIR/benchlog-serve-XXXXXX) stays while it runs; nothing in it.
+        left = [os.path.join(d, f) for d, ds, fs in os.walk(server.tmpdir) for f in fs + [x for x in ds if not x.startswith("benchlog-serve-")]]
         if not left:
             break
         time.sleep(1)
@@ -457,6 +458,8 @@ def main():
         check("the server logged no crash", not re.search(r"terminate called|Segmentation|AddressSanitizer|runtime error", log), log[-500:])
     finally:
         server.stop()
+    left = os.listdir(tmpdir)
+    check("temp dir removed when the server stops", not left, str(left))
     failed = sum(1 for _, ok in results if not ok)
     print(f"{len(results) - failed} passed, {failed} failed")
     return 1 if failed else 0
