@@ -12,7 +12,7 @@ target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERS
 target_link_libraries(benchlog_cli PUBLIC benchlog::format CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
   PRIVATE benchlog_warnings)
 # Libraries of converters/ that exist are linked in; a command uses only what it needs.
-foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::postgres benchlog::json benchlog::csv benchlog::migrate benchlog::report benchlog::compare)
+foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::postgres benchlog::json benchlog::csv benchlog::migrate benchlog::report benchlog::compare benchlog::serve)
   if(TARGET ${lib})
     target_link_libraries(benchlog_cli PUBLIC ${lib})
   endif()

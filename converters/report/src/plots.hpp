@@ -16,6 +16,28 @@ namespace benchlog::report::detail {
 const char* planner_colour( std::size_t index );
 std::size_t palette_size();
 
+// A linear or logarithmic mapping from data to pixels, with its ticks (also
+// used by the charts of benchlog serve).
+struct scale {
+   double lo = 0;
+   double hi = 1;
+   bool log = false;
+   double px0 = 0;
+   double px1 = 1;
+   double step = 0.25;
+
+   [[nodiscard]] double operator()( double v ) const;
+   [[nodiscard]] std::vector< double > ticks() const;
+};
+
+// log_threshold: use a log scale when all values are positive and hi/lo exceeds it (0: never).
+scale make_scale( double lo, double hi, double px0, double px1, double log_threshold, bool from_zero );
+
+class svg_writer;
+// Grid lines, tick labels and the axis label of a horizontal (x) or vertical (y) value axis.
+void x_axis( svg_writer& svg, const scale& x, double top, double bottom, const std::string& label, bool percent );
+void y_axis( svg_writer& svg, const scale& y, double left, double right, const std::string& label, bool percent );
+
 // Horizontal box plots, one row per planner.
 struct box_row {
    std::string label;
