@@ -140,7 +140,8 @@
       case 'cdf': return numeric;
       case 'simplification': {
         const names = new Set(all.map((a) => a.name));
-        return numeric.filter((n) => !n.startsWith('simplified ') && names.has('simplified ' + n));
+        // OMPL's `simplified X` twins (column names may have `_` for the spaces).
+        return numeric.filter((n) => !/^simplified[ _]/.test(n) && (names.has('simplified ' + n) || names.has('simplified_' + n)));
       }
       case 'progress': return progressNames();
       default: return all.filter((a) => ['numeric', 'boolean', 'enum'].includes(a.kind)).map((a) => a.name);
@@ -169,7 +170,7 @@
   function normalize(key, value) { const cur = state.get(key); if (cur !== value) { if (value === undefined) state.delete(key); else state.set(key, value); } }
 
   function defaultAttribute(list) {
-    for (const n of ['time', 'best cost']) if (list.includes(n)) return n;
+    for (const n of ['time', 'best cost', 'best_cost', 'solution length', 'solution_length']) if (list.includes(n)) return n;
     return list[0];
   }
 
@@ -399,10 +400,10 @@
 
   // --- upload -------------------------------------------------------------------
   function buildUpload() {
-    const form = $('upload');
-    const d = info.database || {};
-    form.hidden = !d.upload;
+    // database.upload says whether the database shown is an upload; uploads are
+    // possible whenever the server has a limit for them.
     const limit = info.limits && info.limits.upload_bytes;
+    $('upload').hidden = !(limit > 0);
     $('u-limit').textContent = limit ? `Size limit: ${formatBytes(limit)} (${limit} bytes) per upload.` : '';
     $('u-reset').hidden = !state.has('db');
   }

@@ -93,7 +93,9 @@ async function open(url) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 900 });
   page.on('pageerror', (e) => pageErrors.push(e.message));
-  page.on('console', (m) => { if (m.type() === 'error' && !/favicon/.test(m.location().url || '')) pageErrors.push(m.text()); });
+  // A 4xx of the API is an answer the page shows (checked where it matters); a 5xx is a server fault.
+  page.on('console', (m) => { if (m.type() === 'error' && !/^Failed to load resource: the server responded with a status of 4\d\d/.test(m.text())) pageErrors.push(m.text()); });
+  page.on('response', (r) => { if (r.status() >= 500) pageErrors.push(`HTTP ${r.status()} for ${r.url()}`); });
   await page.goto(url, { waitUntil: 'load' });
   await settled(page, 0);
   return page;
@@ -132,7 +134,15 @@ async function snapshot(page) {
     };
   });
 }
-const select = (page, id, value) => act(page, () => page.select('#' + id, value));
+async function select(page, id, value) {
+  if ((await page.$eval('#' + id, (e) => e.value)) === value) return snapshot(page);
+  return act(page, () => page.select('#' + id, value));
+}
+async function reloaded(page) {
+  await page.reload({ waitUntil: 'load' });
+  await settled(page, 0);
+  return snapshot(page);
+}
 const click = (page, selector) => act(page, () => page.click(selector));
 async function options(page, id) { return page.$$eval(`#${id} option`, (os) => os.map((o) => o.value)); }
 const differs = (a, b) => a.svg !== b.svg;
@@ -194,12 +204,13 @@ async function widgets(page, server, db) {
   check('planner parameter: "all (separate)" draws panels', x.panels.length === pvalues.length, JSON.stringify(x.panels));
   x = await select(page, pid, '*aggregate');
 
-  // Options.
+  // Options (on time: other attributes of this campaign have no outliers).
+  x = await select(page, 'w-attribute', 'time');
   let y = await click(page, '#w-log');
   check('log scale changes the plot', differs(y, x) && /log=1/.test(y.url), y.error);
   y = await click(page, '#w-log');
   y = await click(page, '#w-outliers');
-  check('hide outliers changes the plot', differs(y, x) && /outliers=0/.test(y.url), y.error);
+  check('hide outliers changes the plot', differs(y, x) && /outliers=0/.test(y.url), JSON.stringify([x.url, y.url, y.error]));
   y = await click(page, '#w-outliers');
 
   // Tabs.
@@ -322,7 +333,7 @@ async function uploads(page, server) {
   check('upload: the URL holds the upload', /[?&]db=/.test(s.url), s.url);
   check('upload: its plot is drawn', s.kind === 'performance' && !s.error, s.error);
   check('upload: hostile names stay text', (await page.evaluate(() => window.pwned)) === undefined && (await page.$$eval('#w-planner-list label', (ls) => ls.some((l) => l.textContent.includes('<svg onload')))));
-  const again = await act(page, () => page.reload());
+  const again = await reloaded(page);
   check('upload: a reload shows it again', again.svg === s.svg);
   // Oversized: the server's own 413 message is shown.
   const big = work('big.log');
@@ -342,12 +353,15 @@ async function uploads(page, server) {
 async function everyTab(name, server) {
   const page = await open(server.url);
   const bad = [];
+  const notes = [];
   for (const tab of ['performance', 'cdf', 'simplification', 'progress', 'regression', 'compare', 'summary', 'info']) {
     const s = await click(page, '#tab-' + tab);
     const empty = ['performance', 'cdf', 'regression'].includes(tab) ? !s.svg : false;
-    if ((s.error && !/no |not |nothing|needs/i.test(s.error)) || empty) bad.push(`${tab}: ${s.error || 'no plot'}`);
+    if ((s.error && !/no |not |nothing|needs|only one/i.test(s.error)) || empty) bad.push(`${tab}: ${s.error || 'no plot'}`);
+    else if (s.error) notes.push(`${tab}: ${s.error}`);
   }
   check(`${name}: every tab renders`, bad.length === 0, bad.join('; '));
+  if (notes.length) console.log(`     ${name}: tabs that explain why they draw nothing: ${notes.join('; ')}`);
   await page.close();
 }
 
@@ -370,7 +384,7 @@ async function postgres(server0) {
       check('postgres: the page draws the live database', s.kind === 'performance' && s.boxes.length > 0 && !s.error, s.error);
       const before = (await page.$$('#w-problem option')).length;
       merge(uri, files.slice(4, 12));
-      await act(page, () => page.reload());
+      await reloaded(page);
       const after = (await page.$$('#w-problem option')).length;
       check('postgres: runs merged while serving appear without a restart', after > before, `${before} -> ${after} problems`);
       await page.close();
@@ -395,7 +409,15 @@ async function main() {
     } finally { await server.stop(); }
     if (!only || only === 'corpus') { const s = await serve(corpus()); try { await everyTab('corpus', s); } finally { await s.stop(); } }
     if (!only || only === 'fixtures') {
-      for (const f of fixtures()) { const s = await serve(f); try { await everyTab(path.basename(f), s); } finally { await s.stop(); } }
+      for (const f of fixtures()) {
+        // A database of a layout benchlog serve does not read must be refused at start with a clear message.
+        let s;
+        try { s = await serve(f); } catch (e) {
+          check(`${path.basename(f)}: served, or refused at start with a clear message`, /exited 1: .*error: .{10,}/.test(e.message), e.message);
+          continue;
+        }
+        try { await everyTab(path.basename(f), s); } finally { await s.stop(); }
+      }
     }
     if (!only || only === 'postgres') await postgres();
   } catch (e) {
