@@ -53,7 +53,8 @@ class Server:
         self.port = free_port()
         self.tmpdir = tmpdir
         env = dict(os.environ, TMPDIR=tmpdir)
-        self.log = open(os.path.join(tmpdir, "..", f"server-{self.port}.log"), "w")
+        self.log_path = os.path.join(os.path.dirname(tmpdir), f"server-{self.port}.log")
+        self.log = open(self.log_path, "w")
         self.proc = subprocess.Popen([benchlog, "serve", db, "--port", str(self.port), "--upload-limit", str(UPLOAD_LIMIT),
                                       "--idle-timeout", f"{IDLE_SECONDS}s", *extra],
                                      stdout=self.log, stderr=subprocess.STDOUT, env=env)
@@ -259,7 +260,7 @@ def case_names(server, work):
                 check(f"hostile names: {kind}.{fmt} answers or says why", json_error(b) and s in (400, 404), f"HTTP {s} {b[:200]!r}")
                 continue
             text = b.decode("utf-8", "replace")
-            raw = ["<script", "<svg onload", "onload="]
+            raw = ["<script", "<svg", "<b>"]
             if fmt == "svg":
                 try:
                     root = ET.fromstring(b)
@@ -310,12 +311,25 @@ def case_paths(server):
     still_serving(server, "paths")
 
 
+def complete(reply):
+    """A whole response (head and Content-Length bytes) is in."""
+    head, sep, body = reply.partition(b"\r\n\r\n")
+    if not sep:
+        return False
+    m = re.search(rb"\r\ncontent-length: *(\d+)", head, re.I)
+    return len(body) >= (int(m.group(1)) if m else 0)
+
+
 def raw_exchange(server, data, read_timeout=10):
+    """Sends data (as far as the server takes it) and returns the response, or what came before the server closed."""
     s = socket.create_connection(("127.0.0.1", server.port), timeout=read_timeout)
+    chunks = []
     try:
-        s.sendall(data)
-        chunks = []
-        while True:
+        try:
+            s.sendall(data)
+        except (BrokenPipeError, ConnectionResetError):
+            pass
+        while not complete(b"".join(chunks)):
             try:
                 c = s.recv(65536)
             except (socket.timeout, ConnectionResetError):
@@ -323,11 +337,15 @@ def raw_exchange(server, data, read_timeout=10):
             if not c:
                 break
             chunks.append(c)
-        return b"".join(chunks)
+        return b"".join(chunks) or b"(connection closed by the server)"
     except (BrokenPipeError, ConnectionResetError):
         return b"(connection closed by the server)"
     finally:
         s.close()
+
+
+def body_of(reply):
+    return reply.partition(b"\r\n\r\n")[2]
 
 
 def status_of(reply):
@@ -349,7 +367,7 @@ def case_huge(server):
             f"Content-Length: {50 << 30}\r\n\r\n").encode()
     t = time.time()
     reply = raw_exchange(server, head + b"x" * 65536, read_timeout=15)
-    check("50 GiB Content-Length: 413 at once", status_of(reply) == 413 and time.time() - t < 10, f"{reply[:200]!r} after {time.time() - t:.1f} s")
+    check("50 GiB Content-Length: 413 at once", status_of(reply) == 413 and time.time() - t < 10, f"{reply[:15]!r}... {body_of(reply)[:200]!r} after {time.time() - t:.1f} s")
     if status_of(reply) == 413:
         text = reply.split(b"\r\n\r\n", 1)[-1]
         check("50 GiB Content-Length: the message names the limit", json_error(text) and re.search(rb"\d", text), text[:200])
@@ -453,7 +471,7 @@ def main():
             except Exception as e:  # a case that throws is a failure, the others still run
                 check(f"{name}: ran to the end", False, repr(e))
         case_leaks(server, fds_before)
-        with open(os.path.join(ARGS.work, "..", f"server-{server.port}.log")) as f:
+        with open(server.log_path) as f:
             log = f.read()
         check("the server logged no crash", not re.search(r"terminate called|Segmentation|AddressSanitizer|runtime error", log), log[-500:])
     finally:
