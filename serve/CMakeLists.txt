@@ -3,8 +3,8 @@
 # librsvg2-dev, libcairo2-dev); otherwise the command is left out.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(BENCHLOG_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
-  pkg_check_modules(BENCHLOG_RSVG QUIET IMPORTED_TARGET librsvg-2.0 cairo cairo-pdf)
+  pkg_check_modules(BENCHLOG_HTTPLIB QUIET IMPORTED_TARGET GLOBAL cpp-httplib)
+  pkg_check_modules(BENCHLOG_RSVG QUIET IMPORTED_TARGET GLOBAL librsvg-2.0 cairo cairo-pdf)
 endif()
 if(NOT BENCHLOG_HTTPLIB_FOUND OR NOT BENCHLOG_RSVG_FOUND OR NOT TARGET benchlog_report OR NOT TARGET benchlog_compare)
   message(STATUS "benchlog serve: not built (needs libcpp-httplib-dev, librsvg2-dev, libcairo2-dev)")

@@ -26,7 +26,7 @@ function(benchlog_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS "${arg_LABELS}")
 endfunction()
 
-foreach(part IN ITEMS format cli database convert migrate produce report postgres robustness compare python readers browser serve_hostile)
+foreach(part IN ITEMS format cli database convert migrate produce report postgres robustness compare python readers browser serve_hostile serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -100,8 +100,11 @@ std::string content_type_of( const std::string& name )
 
 std::string format_bytes( std::uint64_t b )
 {
-   if( b % ( 1u << 20 ) == 0 ) {
-      return std::to_string( b >> 20 ) + " MB";
+   if( b >= ( 1u << 20 ) && b % ( 1u << 20 ) == 0 ) {
+      return std::to_string( b >> 20 ) + " MB (" + std::to_string( b ) + " bytes)";
+   }
+   if( b >= 1024 && b % 1024 == 0 ) {
+      return std::to_string( b >> 10 ) + " KB (" + std::to_string( b ) + " bytes)";
    }
    return std::to_string( b ) + " bytes";
 }
@@ -418,6 +421,9 @@ void server::state::handle_upload( const httplib::Request& req, httplib::Respons
       try {
          sqlite::connection c( database );
          sqlite::backend b( c );
+         b.begin();
+         b.ensure_schema();
+         b.commit();
          storage::merge_options mo;
          mo.jobs = 1;
          const auto summary = storage::merge_logs( b, logs, mo );
@@ -552,6 +558,23 @@ void server::state::routes()
          send_error( res, res.status, "HTTP " + std::to_string( res.status ) );
       }
    } );
+   // Before the body is read: a body announced larger than the limit is refused at
+   // once, and a request with very many headers too (cpp-httplib limits each header
+   // line to 8 KB but not their number).
+   http.set_pre_routing_handler( [ this ]( const httplib::Request& req, httplib::Response& res ) {
+      if( req.headers.size() > 100 ) {
+         send_error( res, 431, "more than 100 request headers" );
+         res.set_header( "Connection", "close" );
+         return httplib::Server::HandlerResponse::Handled;
+      }
+      const std::string length = req.get_header_value( "Content-Length" );
+      if( !length.empty() && ( length.size() > 15 || std::stoull( "0" + length.substr( 0, length.find_first_not_of( "0123456789" ) ) ) > options.upload_limit + ( 1u << 20 ) ) ) {
+         send_error( res, 413, "the upload is larger than the limit of " + format_bytes( options.upload_limit ) + " (benchlog serve --upload-limit)" );
+         res.set_header( "Connection", "close" );
+         return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
+   } );
    http.set_post_routing_handler( []( const httplib::Request& req, httplib::Response& res ) {
       res.set_header( "X-Content-Type-Options", "nosniff" );
       res.set_header( "Referrer-Policy", "no-referrer" );
@@ -585,7 +608,7 @@ server::server( const server_options& options, std::ostream& out, std::ostream& 
    m->temp = t;
    const unsigned threads = std::max( 1u, options.threads );
    m->http.new_task_queue = [ threads ] { return new httplib::ThreadPool( threads ); };
-   m->http.set_read_timeout( 10 );
+   m->http.set_read_timeout( 5 );
    m->http.set_write_timeout( 10 );
    m->http.set_keep_alive_timeout( 5 );
    m->http.set_keep_alive_max_count( 100 );

@@ -224,7 +224,7 @@ public:
       query( "SELECT name, type, sql FROM sqlite_master", {}, [ & ]( const cursor& c ) { types[ c.text( 0 ) ] = c.text( 1 ) == "table" && c.text( 2 ).rfind( "CREATE VIRTUAL", 0 ) == 0 ? "virtual" : c.text( 1 ); } );
       for( const char* t : { "experiments", "plannerConfigs", "runs" } ) {
          if( types.count( t ) == 0 ) {
-            throw store_error( std::string( "not a benchmark database: no table " ) + t, true );
+            throw store_error( std::string( "not a benchmark database: no table " ) + t + ( types.count( "planner_configs" ) || types.count( "known_planner_configs" ) ? " (an older layout: `benchlog migrate` converts it)" : "" ), true );
          }
       }
       for( const char* t : { "experiments", "plannerConfigs", "runs", "enums", "progress" } ) {

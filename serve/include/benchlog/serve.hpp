@@ -15,7 +15,9 @@ struct server_options {
    int port = 8080;                       // 0: any free port (tests)
    std::uint64_t upload_limit = 100u << 20;   // bytes per upload request
    unsigned idle_timeout_s = 30 * 60;     // an upload is removed after this idle time
-   unsigned threads = 8;                  // worker threads (requests at once)
+   // Worker threads: connections served at once. A connection holds its thread while
+   // it sends its request (a slow client: up to 5 s per read), so more than the cores.
+   unsigned threads = 32;
    bool quiet = false;                    // nothing but errors on err
    bool log_requests = false;             // one line per request on out
 };

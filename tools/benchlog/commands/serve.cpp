@@ -1,4 +1,4 @@
-// benchlog serve DB [--host 127.0.0.1] [--port 8080] [--upload-limit 100MB] [--idle-timeout 30min] [--threads 8] [--quiet] [--log-requests]
+// benchlog serve DB [--host 127.0.0.1] [--port 8080] [--upload-limit 100MB] [--idle-timeout 30min] [--threads 32] [--quiet] [--log-requests]
 // The interactive viewer (docs/serve-api.md): parses the arguments, starts the
 // server of benchlog::serve, prints its URL and serves until SIGINT or SIGTERM.
 #ifdef BENCHLOG_HAVE_SERVE
@@ -26,7 +26,7 @@ int serve_command( const std::vector< std::string >& args, std::ostream& out, st
    app.add_option( "--port", o.port, "Port (default 8080; 0: any free port)" )->check( CLI::Range( 0, 65535 ) );
    app.add_option( "--upload-limit", upload_limit, "Largest upload (default 100MB)" );
    app.add_option( "--idle-timeout", idle_timeout, "An upload is removed after this time without use (default 30min)" );
-   app.add_option( "--threads", o.threads, "Requests served at once (default 8)" )->check( CLI::Range( 1, 256 ) );
+   app.add_option( "--threads", o.threads, "Connections served at once (default 32)" )->check( CLI::Range( 1, 256 ) );
    app.add_flag( "--quiet", o.quiet, "Print nothing but errors (not even the URL)" );
    app.add_flag( "--log-requests", o.log_requests, "One line per request on standard output" );
    if( const int rc = parse_arguments( app, args, out, err ); rc >= 0 ) {
