@@ -72,7 +72,9 @@ work = sys.argv[1]
 info = json.load(open(f"{work}/info.json"))
 versions = info["versions"]
 progress = [p if isinstance(p, str) else p["name"] for p in info.get("progress_attributes", [])]
-kinds = {"performance": "time", "cdf": "time", "simplification": "solution length", "progress": progress[0] if progress else "time",
+names = [a["name"] for a in info["attributes"]]
+twins = [n for n in names if ("simplified_" + n) in names or ("simplified " + n) in names]
+kinds = {"performance": "time", "cdf": "time", "simplification": twins[0] if twins else "time", "progress": progress[0] if progress else "time",
          "regression": "time", "missing": "time", "summary": "time", "compare": "time"}
 for kind, attribute in kinds.items():
     urls = []
