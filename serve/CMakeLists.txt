@@ -6,7 +6,7 @@ if(PkgConfig_FOUND)
   pkg_check_modules(BENCHLOG_HTTPLIB QUIET IMPORTED_TARGET GLOBAL cpp-httplib)
   pkg_check_modules(BENCHLOG_RSVG QUIET IMPORTED_TARGET GLOBAL librsvg-2.0 cairo cairo-pdf)
 endif()
-if(NOT BENCHLOG_HTTPLIB_FOUND OR NOT BENCHLOG_RSVG_FOUND OR NOT TARGET benchlog_report OR NOT TARGET benchlog_compare)
+if(NOT BENCHLOG_HTTPLIB_FOUND OR NOT BENCHLOG_RSVG_FOUND OR NOT TARGET benchlog_report OR NOT TARGET benchlog_compare OR NOT TARGET benchlog::backends)
   message(STATUS "benchlog serve: not built (needs libcpp-httplib-dev, librsvg2-dev, libcairo2-dev)")
   return()
 endif()
@@ -38,11 +38,7 @@ target_include_directories(benchlog_serve PUBLIC
   PRIVATE src ${PROJECT_SOURCE_DIR}/converters/report/src)
 target_compile_features(benchlog_serve PUBLIC cxx_std_17)
 target_link_libraries(benchlog_serve
-  PRIVATE benchlog_report benchlog_compare benchlog::storage benchlog::sqlite SQLite::SQLite3 nlohmann_json::nlohmann_json
+  PRIVATE benchlog_report benchlog_compare benchlog::backends benchlog::storage benchlog::sqlite SQLite::SQLite3 nlohmann_json::nlohmann_json
           PkgConfig::BENCHLOG_HTTPLIB PkgConfig::BENCHLOG_RSVG Threads::Threads $<BUILD_INTERFACE:benchlog_warnings>)
-if(TARGET benchlog_postgres)
-  target_link_libraries(benchlog_serve PRIVATE benchlog_postgres)
-  target_compile_definitions(benchlog_serve PRIVATE BENCHLOG_HAVE_POSTGRESQL)
-endif()
 # Whatever links this library (the CLI) has the command: BENCHLOG_HAVE_SERVE.
 target_compile_definitions(benchlog_serve PUBLIC BENCHLOG_HAVE_SERVE)

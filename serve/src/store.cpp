@@ -11,13 +11,11 @@
 #include <limits>
 #include <set>
 
-#include "benchlog/sqlite.hpp"
+#include "benchlog/backends.hpp"
+#include "benchlog/sqlite_connection.hpp"
 #include "benchlog/storage.hpp"
 #include "statistics.hpp"
 #include "text.hpp"
-#ifdef BENCHLOG_HAVE_POSTGRESQL
-#include "benchlog/postgres.hpp"
-#endif
 
 namespace benchlog::serve::detail {
 
@@ -145,30 +143,27 @@ namespace {
 
 class sqlite_cursor : public cursor {
 public:
-   explicit sqlite_cursor( sqlite3_stmt* s ) : m_s( s ) {}
-   bool null( int i ) const override { return sqlite3_column_type( m_s, i ) == SQLITE_NULL; }
-   std::int64_t integer( int i ) const override { return sqlite3_column_int64( m_s, i ); }
+   explicit sqlite_cursor( const sqlite::statement& s ) : m_s( s ) {}
+   bool null( int i ) const override { return m_s.is_null( i ); }
+   std::int64_t integer( int i ) const override { return m_s.int64( i ); }
    double real( int i ) const override
    {
-      switch( sqlite3_column_type( m_s, i ) ) {
+      switch( sqlite3_column_type( m_s.get(), i ) ) {
          case SQLITE_INTEGER:
-         case SQLITE_FLOAT: return sqlite3_column_double( m_s, i );
+         case SQLITE_FLOAT: return m_s.real( i );
          case SQLITE_TEXT: return parse_value( text( i ) );
          default: return nan;
       }
    }
-   std::string text( int i ) const override
-   {
-      const auto* p = sqlite3_column_text( m_s, i );
-      return p == nullptr ? std::string() : std::string( reinterpret_cast< const char* >( p ), static_cast< std::size_t >( sqlite3_column_bytes( m_s, i ) ) );
-   }
+   std::string text( int i ) const override { return m_s.text( i ); }
 
 private:
-   sqlite3_stmt* m_s;
+   const sqlite::statement& m_s;
 };
 
-// SQLite: read-only, defensive (benchlog::sqlite::connection), no triggers or views,
-// small limits, and a deadline per query through the progress handler.
+// SQLite through the one SQLite layer, opened read-only and untrusted (no trigger or
+// view runs, limits on values and SQL), plus a deadline per query (the progress
+// handler) and checks of the file before use.
 class sqlite_source : public store::source {
 public:
    sqlite_source( const std::string& path, const limits& l, bool untrusted ) : m_limits( l )
@@ -180,32 +175,18 @@ public:
       if( l.max_bytes > 0 && static_cast< std::uint64_t >( st.st_size ) > l.max_bytes ) {
          throw store_error( "the database is larger than the limit of " + std::to_string( l.max_bytes ) + " bytes", true );
       }
-      sqlite::open_options o;
-      o.create = false;
-      o.read_only = true;
+      auto o = sqlite::untrusted_read_only();
       o.busy_timeout_ms = 2000;
       try {
          m_conn = std::make_unique< sqlite::connection >( path, o );
       }
-      catch( const std::exception& e ) {
-         throw store_error( e.what(), false );
+      catch( const sqlite::error& e ) {
+         const bool content = e.code() == SQLITE_NOTADB || e.code() == SQLITE_CORRUPT;
+         throw store_error( std::string( content ? "not an SQLite database: " : "" ) + e.what(), content );
       }
       sqlite3* db = m_conn->get();
-      sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_TRIGGER, 0, nullptr );
-      sqlite3_db_config( db, SQLITE_DBCONFIG_ENABLE_VIEW, 0, nullptr );
-      sqlite3_limit( db, SQLITE_LIMIT_ATTACHED, 0 );
-      sqlite3_limit( db, SQLITE_LIMIT_LENGTH, 64 << 20 );
-      sqlite3_limit( db, SQLITE_LIMIT_SQL_LENGTH, 1 << 20 );
       sqlite3_limit( db, SQLITE_LIMIT_EXPR_DEPTH, 200 );
       sqlite3_progress_handler( db, 20000, &sqlite_source::on_progress, this );
-      try {
-         m_conn->execute( "PRAGMA query_only = ON" );
-         m_conn->execute( "PRAGMA cell_size_check = ON" );
-         m_conn->execute( "PRAGMA mmap_size = 0" );
-      }
-      catch( const std::exception& e ) {
-         throw store_error( std::string( "not an SQLite database: " ) + e.what(), true );
-      }
       std::int64_t pages = 0, page_size = 0;
       query( "PRAGMA page_count", {}, [ & ]( const cursor& c ) { pages = c.integer( 0 ); } );
       query( "PRAGMA page_size", {}, [ & ]( const cursor& c ) { page_size = c.integer( 0 ); } );
@@ -221,7 +202,7 @@ public:
       }
       // The tables must be tables: a view or a virtual table named runs is refused.
       std::map< std::string, std::string > types;
-      query( "SELECT name, type, sql FROM sqlite_master", {}, [ & ]( const cursor& c ) { types[ c.text( 0 ) ] = c.text( 1 ) == "table" && c.text( 2 ).rfind( "CREATE VIRTUAL", 0 ) == 0 ? "virtual" : c.text( 1 ); } );
+      query( "SELECT name, type, sql FROM sqlite_master", {}, [ & ]( const cursor& c ) { types[ c.text( 0 ) ] = c.text( 1 ) == "table" && c.text( 2 ).rfind( "CREATE VIRTUAL", 0 ) == 0 ? "virtual table" : c.text( 1 ); } );
       for( const char* t : { "experiments", "plannerConfigs", "runs" } ) {
          if( types.count( t ) == 0 ) {
             throw store_error( std::string( "not a benchmark database: no table " ) + t + ( types.count( "planner_configs" ) || types.count( "known_planner_configs" ) ? " (an older layout: `benchlog migrate` converts it)" : "" ), true );
@@ -239,53 +220,42 @@ public:
    std::vector< std::pair< std::string, std::string > > columns( const std::string& table ) override
    {
       std::vector< std::pair< std::string, std::string > > out;
-      query( "SELECT name, type FROM pragma_table_info(?)", {}, [ & ]( const cursor& c ) { out.emplace_back( c.text( 0 ), c.text( 1 ) ); }, &table );
+      try {
+         for( const auto& c : sqlite::table_columns( m_conn->get(), table ) ) {
+            out.emplace_back( c.name, c.type );
+         }
+      }
+      catch( const sqlite::error& e ) {
+         throw store_error( std::string( "cannot read the database: " ) + e.what(), true );
+      }
       if( out.size() > m_limits.max_columns ) {
          throw store_error( "table " + table + " has more than " + std::to_string( m_limits.max_columns ) + " columns", true );
       }
       return out;
    }
 
-   void query( const std::string& sql, const std::vector< std::int64_t >& params, const row_function& row ) override { query( sql, params, row, nullptr ); }
-
-private:
-   void query( const std::string& sql, const std::vector< std::int64_t >& params, const row_function& row, const std::string* text_param )
+   void query( const std::string& sql, const std::vector< std::int64_t >& params, const row_function& row ) override
    {
-      sqlite3* db = m_conn->get();
-      sqlite3_stmt* s = nullptr;
       m_deadline = now_ms() + m_limits.query_ms;
-      if( sqlite3_prepare_v2( db, sql.c_str(), static_cast< int >( sql.size() ), &s, nullptr ) != SQLITE_OK ) {
-         const std::string message = sqlite3_errmsg( db );
-         sqlite3_finalize( s );
-         throw store_error( "cannot read the database: " + message, true );
-      }
-      int index = 1;
-      if( text_param != nullptr ) {
-         sqlite3_bind_text( s, index++, text_param->data(), static_cast< int >( text_param->size() ), SQLITE_TRANSIENT );
-      }
-      for( const auto p : params ) {
-         sqlite3_bind_int64( s, index++, p );
-      }
-      sqlite_cursor c( s );
-      int rc = SQLITE_ROW;
       try {
-         while( ( rc = sqlite3_step( s ) ) == SQLITE_ROW ) {
+         sqlite::statement s( m_conn->get(), sql );
+         for( std::size_t i = 0; i < params.size(); ++i ) {
+            s.bind( static_cast< int >( i + 1 ), params[ i ] );
+         }
+         const sqlite_cursor c( s );
+         while( s.step() ) {
             row( c );
          }
       }
-      catch( ... ) {
-         sqlite3_finalize( s );
-         throw;
+      catch( const sqlite::error& e ) {
+         if( e.code() == SQLITE_INTERRUPT ) {
+            throw store_error( "the query took longer than the limit of " + std::to_string( m_limits.query_ms ) + " ms", true );
+         }
+         throw store_error( std::string( "cannot read the database: " ) + e.what(), true );
       }
-      if( rc != SQLITE_DONE ) {
-         const bool timeout = rc == SQLITE_INTERRUPT;
-         const std::string message = sqlite3_errmsg( db );
-         sqlite3_finalize( s );
-         throw store_error( timeout ? "the query took longer than the limit of " + std::to_string( m_limits.query_ms ) + " ms" : "cannot read the database: " + message, true );
-      }
-      sqlite3_finalize( s );
    }
 
+private:
    static int on_progress( void* self ) { return now_ms() > static_cast< sqlite_source* >( self )->m_deadline ? 1 : 0; }
 
    limits m_limits;
@@ -293,10 +263,9 @@ private:
    std::atomic< std::int64_t > m_deadline{ 0 };
 };
 
-#ifdef BENCHLOG_HAVE_POSTGRESQL
-class pg_cursor : public cursor {
+class backend_cursor : public cursor {
 public:
-   explicit pg_cursor( storage::statement& s ) : m_s( s ) {}
+   explicit backend_cursor( storage::statement& s ) : m_s( s ) {}
    bool null( int i ) const override { return m_s.column_is_null( i ); }
    std::int64_t integer( int i ) const override { return m_s.column_int( i ); }
    double real( int i ) const override { return null( i ) ? nan : parse_value( m_s.column_text( i ) ); }
@@ -306,17 +275,16 @@ private:
    storage::statement& m_s;
 };
 
-// PostgreSQL through the storage back end's statements (it maps long column names);
-// the server's statement_timeout bounds each query.
-class pg_source : public store::source {
+// PostgreSQL through the storage back end (storage::open_backend; it maps long column
+// names); the server's statement_timeout bounds each query.
+class postgres_source : public store::source {
 public:
-   pg_source( const std::string& uri, const limits& l )
+   postgres_source( const std::string& target, const limits& l )
    {
       try {
-         m_conn = std::make_unique< postgres::connection >( uri );
-         m_conn->execute( "SET statement_timeout = " + std::to_string( l.query_ms ) );
-         m_conn->execute( "SET default_transaction_read_only = on" );
-         m_backend = std::make_unique< postgres::backend >( *m_conn );
+         m_backend = storage::open_backend( target );
+         m_backend->execute( "SET statement_timeout = " + std::to_string( l.query_ms ) );
+         m_backend->execute( "SET default_transaction_read_only = on" );
       }
       catch( const std::exception& e ) {
          throw store_error( e.what(), false );
@@ -328,12 +296,12 @@ public:
       static const std::map< std::string, storage::table > tables = { { "experiments", storage::table::experiments }, { "plannerConfigs", storage::table::planner_configs }, { "enums", storage::table::enums }, { "runs", storage::table::runs }, { "progress", storage::table::progress } };
       std::vector< std::pair< std::string, std::string > > out;
       try {
-         for( const auto& c : postgres::table_columns( *m_conn, tables.at( table ) ) ) {
+         for( const auto& c : m_backend->table_columns( tables.at( table ) ) ) {
             out.emplace_back( c.name, c.declared_type );
          }
       }
       catch( const std::exception& e ) {
-         retry_later( e );
+         throw store_error( std::string( "cannot read the database: " ) + e.what(), false );
       }
       return out;
    }
@@ -344,7 +312,7 @@ public:
          for( std::size_t i = 0; i < params.size(); ++i ) {
             s->bind_int( static_cast< int >( i + 1 ), params[ i ] );
          }
-         pg_cursor c( *s );
+         backend_cursor c( *s );
          while( s->step() ) {
             row( c );
          }
@@ -353,28 +321,14 @@ public:
          throw;
       }
       catch( const std::exception& e ) {
-         retry_later( e );
+         throw store_error( std::string( "cannot read the database: " ) + e.what(), false );
       }
    }
    bool live() const override { return true; }
 
 private:
-   [[noreturn]] void retry_later( const std::exception& e )
-   {
-      if( m_conn->broken() ) {
-         m_conn->reconnect();
-      }
-      throw store_error( std::string( "cannot read the database: " ) + e.what(), false );
-   }
-   std::unique_ptr< postgres::connection > m_conn;
-   std::unique_ptr< postgres::backend > m_backend;
+   std::unique_ptr< storage::backend > m_backend;
 };
-#endif
-
-bool is_postgres_uri( const std::string& target )
-{
-   return target.rfind( "postgresql://", 0 ) == 0 || target.rfind( "postgres://", 0 ) == 0;
-}
 
 std::string quote( const std::string& name )
 {
@@ -459,12 +413,11 @@ struct store::caches {
 
 store::store( const std::string& target, const limits& l, bool untrusted ) : m_target( target )
 {
-   if( is_postgres_uri( target ) ) {
-#ifdef BENCHLOG_HAVE_POSTGRESQL
-      m_source = std::make_unique< pg_source >( target, l );
-#else
-      throw store_error( "this benchlog was built without PostgreSQL", false );
-#endif
+   if( storage::is_postgres_target( target ) ) {
+      if( !storage::postgres_available() ) {
+         throw store_error( "this benchlog was built without PostgreSQL", false );
+      }
+      m_source = std::make_unique< postgres_source >( target, l );
    }
    else {
       m_source = std::make_unique< sqlite_source >( target, l, untrusted );

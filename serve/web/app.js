@@ -215,8 +215,20 @@
       const box = el('input', { type: 'checkbox', id: 'w-planner-' + i, value: p.label });
       box.checked = !chosen || chosen.has(p.label);
       box.addEventListener('change', plannersChanged);
-      list.append(el('label', { for: box.id }, box, ' ', p.label));
+      const label = el('label', { for: box.id }, box, ' ', p.label === '' ? '(empty name)' : p.label);
+      label.dataset.planner = p.label;
+      list.append(label);
     });
+  }
+  // Checked planners the plot does not have (no runs in this problem) are dimmed.
+  function markAbsent(svg) {
+    const drawn = svg.getAttribute('data-planners');
+    const present = drawn === null ? null : new Set(drawn.split(','));
+    for (const label of $('w-planner-list').querySelectorAll('label')) {
+      const absent = present !== null && label.querySelector('input').checked && !present.has(label.dataset.planner);
+      label.classList.toggle('absent', absent);
+      label.title = absent ? 'no runs in this selection' : '';
+    }
   }
   function plannersChanged() {
     const boxes = [...$('w-planner-list').querySelectorAll('input')];
@@ -247,6 +259,12 @@
       shown++;
     });
     fieldset.hidden = shown === 0;
+    const details = fieldset.querySelector('details');
+    if (details) {
+      // Planner settings are many (every key of every configuration): folded unless one is chosen.
+      if ([...box.querySelectorAll('select')].some((x) => x.value !== AGGREGATE)) details.open = true;
+      details.querySelector('summary').textContent = `${shown} parameter${shown === 1 ? '' : 's'}`;
+    }
   }
 
   function buildTabs() {
@@ -352,7 +370,9 @@
             : get(`/api/plot/missing.html?${apiQuery()}`, signal).then((r) => r.text()).catch((e) => (e.name === 'AbortError' ? null : e)),
         ]);
         if (signal.aborted) return;
-        $('plot').replaceChildren(parseSvg(svg));
+        const drawing = parseSvg(svg);
+        $('plot').replaceChildren(drawing);
+        markAbsent(drawing);
         if (missing instanceof Error) $('missing').textContent = missing.message;
         else if (missing !== null) $('missing').replaceChildren(htmlFragment(missing));
         $('missing-title').hidden = missing === null;
