@@ -22,6 +22,7 @@ demo_packages=(
   cmake g++ make pkg-config ca-certificates
   tao-pegtl-dev libsqlite3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libompl-dev
   python3 python3-dev pybind11-dev python3-numpy python3-pandas
+  libcpp-httplib-dev librsvg2-dev libcairo2-dev fonts-dejavu-core
 )
 test_packages=(
   "${demo_packages[@]}" git sqlite3 ompl-demos
