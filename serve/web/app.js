@@ -222,8 +222,8 @@
   }
   // Checked planners the plot does not have (no runs in this problem) are dimmed.
   function markAbsent(svg) {
-    const drawn = svg.getAttribute('data-planners');
-    const present = drawn === null ? null : new Set(drawn.split(','));
+    const drawn = new Set([...svg.querySelectorAll('[data-planner]')].map((e) => e.getAttribute('data-planner')));
+    const present = drawn.size ? drawn : null;
     for (const label of $('w-planner-list').querySelectorAll('label')) {
       const absent = present !== null && label.querySelector('input').checked && !present.has(label.dataset.planner);
       label.classList.toggle('absent', absent);
@@ -428,11 +428,11 @@
     $('u-reset').hidden = !state.has('db');
   }
   function formatBytes(n) {
-    const units = ['bytes', 'KB', 'MB', 'GB'];
+    const units = ['bytes', 'KiB', 'MiB', 'GiB'];
     let i = 0;
     let x = Number(n);
-    while (x >= 1000 && i < units.length - 1) { x /= 1000; i++; }
-    return `${i ? x.toFixed(x < 10 ? 1 : 0) : x} ${units[i]}`;
+    while (x >= 1024 && i < units.length - 1) { x /= 1024; i++; }
+    return `${i ? Number(x.toFixed(x < 10 ? 1 : 0)) : x} ${units[i]}`;
   }
   async function upload(ev) {
     ev.preventDefault();
