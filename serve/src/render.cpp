@@ -695,21 +695,47 @@ compare::selection side( const context& x, const std::string& key )
    return s;
 }
 
+// The comparison of the whole database (what `benchlog compare DB --baseline ...
+// --candidate ...` computes: the family of tests and its correction span every
+// experiment), computed once per pair and kept with the caches; the page shows the
+// rows of the problem and the chosen planners.
 table compare_table( context& x, std::string& json )
 {
    if( x.db.postgresql() ) {
       throw bad_request( "the comparison reads SQLite databases only: export the PostgreSQL database with benchlog export first" );
    }
-   compare::input baseline{ x.db.target(), side( x, "baseline" ), x.params.at( "baseline" ) };
-   compare::input candidate{ x.db.target(), side( x, "candidate" ), x.params.at( "candidate" ) };
-   compare::options o;
-   o.experiments = { x.cat->experiments[ x.sel.prob->experiments.front() ].name };
-   compare::result r;
-   try {
-      r = compare::compare( baseline, candidate, o );
+   const compare::input baseline{ x.db.target(), side( x, "baseline" ), x.params.at( "baseline" ) };
+   const compare::input candidate{ x.db.target(), side( x, "candidate" ), x.params.at( "candidate" ) };
+   const compare::options o;
+   const auto whole = std::static_pointer_cast< const compare::result >( x.db.memo( "compare\n" + baseline.label + "\n" + candidate.label, [ & ] {
+      compare::input b = baseline, c = candidate;
+      b.select.planners.clear();
+      c.select.planners.clear();
+      try {
+         return std::static_pointer_cast< const void >( std::make_shared< const compare::result >( compare::compare( b, c, o ) ) );
+      }
+      catch( const compare::compare_error& e ) {
+         throw bad_request( e.what() );
+      }
+   } ) );
+   compare::result r = *whole;
+   const std::string experiment = x.cat->experiments[ x.sel.prob->experiments.front() ].name;
+   std::set< std::string > planners;
+   for( auto p : x.sel.planners ) {
+      planners.insert( x.cat->planners[ p ].label );
    }
-   catch( const compare::compare_error& e ) {
-      throw bad_request( e.what() );
+   r.groups.clear();
+   r.tests = r.regressions = r.improvements = 0;
+   for( const auto& g : whole->groups ) {
+      if( g.experiment != experiment || ( planners.count( g.baseline_planner ) == 0 && planners.count( g.candidate_planner ) == 0 ) ) {
+         continue;
+      }
+      for( const auto& a : g.attributes ) {
+         r.tests += a.in_family ? 1 : 0;
+         r.regressions += a.outcome == compare::verdict::regression ? 1 : 0;
+         r.improvements += a.outcome == compare::verdict::improvement ? 1 : 0;
+      }
+      r.groups.push_back( g );
    }
    std::ostringstream js;
    compare::write_json( r, js );

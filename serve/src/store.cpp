@@ -408,6 +408,7 @@ struct store::caches {
    std::shared_ptr< const std::vector< run_block > > runs;
    std::map< std::string, std::shared_ptr< const run_column > > columns;
    std::map< std::pair< std::size_t, std::string >, std::shared_ptr< const progress_rows > > progress;
+   std::map< std::string, std::shared_ptr< const void > > memos;
    std::size_t bytes = 0;
 };
 
@@ -761,6 +762,26 @@ std::shared_ptr< const progress_rows > store::progress( std::size_t experiment, 
    c->progress[ key ] = rows;
    c->bytes += rows->run.size() * 20;
    return rows;
+}
+
+std::shared_ptr< const void > store::memo( const std::string& key, const std::function< std::shared_ptr< const void >() >& make )
+{
+   auto c = current();
+   std::lock_guard< std::mutex > one( m_memo );
+   {
+      std::lock_guard< std::mutex > lock( m_state );
+      const auto it = c->memos.find( key );
+      if( it != c->memos.end() ) {
+         return it->second;
+      }
+   }
+   auto value = make();
+   std::lock_guard< std::mutex > lock( m_state );
+   if( c->memos.size() >= 64 ) {
+      c->memos.clear();
+   }
+   c->memos[ key ] = value;
+   return value;
 }
 
 void store::refresh()

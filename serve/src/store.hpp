@@ -132,6 +132,9 @@ public:
    // PostgreSQL: when the data changed since the catalog was read (new max ids,
    // checked at most once a second), drops the catalog and every cache.
    void refresh();
+   // A value computed once per key and kept with the caches (dropped with them when a
+   // PostgreSQL database changes); `make` runs under a lock, one at a time.
+   std::shared_ptr< const void > memo( const std::string& key, const std::function< std::shared_ptr< const void >() >& make );
    // Bytes held by the caches (for tests and the bench).
    [[nodiscard]] std::size_t cache_bytes();
 
@@ -144,6 +147,7 @@ private:
    std::string m_target;
    std::unique_ptr< source > m_source;
    std::mutex m_db;        // one query at a time on the connection
+   std::mutex m_memo;      // one memo computation at a time
    std::mutex m_state;     // guards m_caches
    std::shared_ptr< caches > m_caches;
    std::int64_t m_last_check_ms = 0;

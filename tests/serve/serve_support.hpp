@@ -18,10 +18,21 @@ namespace benchlog::serve::test {
 
 namespace fs = std::filesystem;
 
+// Removed when the test program ends.
+struct temp_root {
+   fs::path path = fs::temp_directory_path() / ( "benchlog-serve-test-" + std::to_string( ::getpid() ) );
+   ~temp_root()
+   {
+      std::error_code ec;
+      fs::remove_all( path, ec );
+   }
+};
+inline temp_root temp_root_instance;
+
 inline fs::path temp_dir()
 {
    static const fs::path dir = [] {
-      const fs::path d = fs::temp_directory_path() / ( "benchlog-serve-test-" + std::to_string( ::getpid() ) );
+      const fs::path d = temp_root_instance.path;
       fs::create_directories( d );
       return d;
    }();
