@@ -341,7 +341,7 @@ async function uploads(page, server) {
   const direct = await fetch(server.url + 'api/upload', { method: 'POST', body: (() => { const f = new FormData(); f.append('files', new Blob([fs.readFileSync(big)]), 'big.log'); return f; })() });
   const message = (await direct.json().catch(() => ({}))).error || '';
   check('oversized upload: HTTP 413 with a message naming the limit', direct.status === 413 && /\d/.test(message), `${direct.status} ${message}`);
-  await input.uploadFile(big);
+  await (await page.$('#u-files')).uploadFile(big);   // a new handle: the page was reloaded
   await act(page, () => page.click('#u-submit'));
   const status = await page.$eval('#u-status', (e) => [e.textContent, e.dataset.error]);
   check('oversized upload: the page shows the server\'s message', status[1] === '1' && message && status[0].includes(message), JSON.stringify(status));
@@ -398,17 +398,24 @@ async function main() {
     executablePath: process.env.BENCHLOG_CHROMIUM || '/usr/bin/chromium', headless: true,
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', `--user-data-dir=${work('profile')}`],
   });
+  // Each part on its own: one that throws is a failure, the others still run.
+  const part = async (name, fn) => {
+    if (only && only !== name) return;
+    try { await fn(); } catch (e) { check(`${name}: ran to the end`, false, e.stack); }
+  };
   try {
     const db = campaign();
     const server = await serve(db);
+    const page = async (fn) => { const p = await open(server.url); try { await fn(p); } finally { await p.close(); } };
+    const info = await (await fetch(server.url + 'api/info')).json();
     try {
-      if (!only || only === 'widgets') { const page = await open(server.url); const info = await widgets(page, server, db); await page.close(); if (!only) globalThis.info = info; }
-      if (!only || only === 'downloads') { const page = await open(server.url); const info = await (await fetch(server.url + 'api/info')).json(); await downloads(page, server, db, info); await page.close(); }
-      if (!only || only === 'reload') { const page = await open(server.url); await reload(page, server); await page.close(); }
-      if (!only || only === 'uploads') { const page = await open(server.url); await uploads(page, server); await page.close(); }
+      await part('widgets', () => page((p) => widgets(p, server, db)));
+      await part('downloads', () => page((p) => downloads(p, server, db, info)));
+      await part('reload', () => page((p) => reload(p, server)));
+      await part('uploads', () => page((p) => uploads(p, server)));
     } finally { await server.stop(); }
-    if (!only || only === 'corpus') { const s = await serve(corpus()); try { await everyTab('corpus', s); } finally { await s.stop(); } }
-    if (!only || only === 'fixtures') {
+    await part('corpus', async () => { const s = await serve(corpus()); try { await everyTab('corpus', s); } finally { await s.stop(); } });
+    await part('fixtures', async () => {
       for (const f of fixtures()) {
         // A database of a layout benchlog serve does not read must be refused at start with a clear message.
         let s;
@@ -418,8 +425,8 @@ async function main() {
         }
         try { await everyTab(path.basename(f), s); } finally { await s.stop(); }
       }
-    }
-    if (!only || only === 'postgres') await postgres();
+    });
+    await part('postgres', () => postgres());
   } catch (e) {
     check('suite ran to the end', false, e.stack);
   } finally {
