@@ -501,7 +501,7 @@ std::shared_ptr< store::caches > store::current()
    std::set< std::string > planner_parameters;
    const auto planner_columns = s.columns( "plannerConfigs" );
    const bool has_settings = std::any_of( planner_columns.begin(), planner_columns.end(), []( const auto& column ) { return column.first == "settings"; } );
-   s.query( std::string( "SELECT id, name, " ) + ( has_settings ? "settings" : "NULL" ) + " FROM plannerConfigs ORDER BY id", {}, [ & ]( const cursor& r ) {
+   s.query( std::string( "SELECT id, name, " ) + ( has_settings ? "settings" : "NULL" ) + " FROM \"plannerConfigs\" ORDER BY id", {}, [ & ]( const cursor& r ) {
       if( cat->config_planner.size() >= 100000 ) {
          throw store_error( "more than 100000 planner configurations", true );
       }
@@ -800,7 +800,7 @@ void store::refresh()
    std::string fingerprint;
    {
       std::lock_guard< std::mutex > db( m_db );
-      m_source->query( "SELECT (SELECT max(id) FROM runs), (SELECT max(id) FROM experiments), (SELECT count(*) FROM experiments), (SELECT max(id) FROM plannerConfigs)", {}, [ & ]( const cursor& r ) {
+      m_source->query( "SELECT (SELECT max(id) FROM runs), (SELECT max(id) FROM experiments), (SELECT count(*) FROM experiments), (SELECT max(id) FROM \"plannerConfigs\")", {}, [ & ]( const cursor& r ) {
          for( int i = 0; i < 4; ++i ) {
             fingerprint += r.text( i ) + "/";
          }
