@@ -340,8 +340,8 @@ std::string cdf_chart( const chart_frame& f, const std::vector< panel< cdf_item 
          d.move( x.px0, py );
          const double total = static_cast< double >( std::max< std::size_t >( 1, i.total ) );
          for( std::size_t k = 0; k < i.sorted.size(); ++k ) {
-            // One step per half pixel.
-            if( k + 1 < i.sorted.size() && std::round( x( i.sorted[ k + 1 ] ) * 2 ) == std::round( x( i.sorted[ k ] ) * 2 ) ) {
+            // One step per pixel column.
+            if( k + 1 < i.sorted.size() && std::round( x( i.sorted[ k + 1 ] ) ) == std::round( x( i.sorted[ k ] ) ) ) {
                continue;
             }
             const double nx = x( i.sorted[ k ] );
@@ -399,8 +399,12 @@ std::string progress_chart( const chart_frame& f, const std::vector< panel< prog
          const auto& i = items[ n ];
          const char* colour = planner_colour( i.colour );
          svg.open( "g", { { "class", "series" }, { "data-planner", i.planner } } ).tooltip( i.planner );
-         for( std::size_t k = 0; k < i.point_time.size(); ++k ) {
-            svg.element( "circle", { { "class", "point" }, { "cx", x( i.point_time[ k ] ) }, { "cy", y( i.point_value[ k ] ) }, { "r", 1.6 }, { "fill", colour }, { "fill-opacity", opacity } } );
+         if( !i.point_time.empty() ) {
+            svg.open( "g", { { "class", "points" }, { "fill", colour }, { "fill-opacity", opacity } } );
+            for( std::size_t k = 0; k < i.point_time.size(); ++k ) {
+               svg.element( "circle", { { "class", "point" }, { "cx", x( i.point_time[ k ] ) }, { "cy", y( i.point_value[ k ] ) }, { "r", 1.6 } } );
+            }
+            svg.close();
          }
          // Band and mean, broken where a bin has no data.
          std::size_t k = 0;

@@ -517,7 +517,7 @@ output progress( context& x )
          panels[ g ].items.push_back( std::move( it ) );
       }
    }
-   // Individual measurements: at most 1500 per planner and panel, evenly spread.
+   // Individual measurements: at most 400 per planner and panel, evenly spread.
    if( points ) {
       std::vector< std::size_t > seen( groups * planners, 0 );
       for( const auto& [ e, rows ] : data ) {
@@ -527,7 +527,7 @@ output progress( context& x )
                continue;
             }
             const std::size_t c = g * planners + p;
-            const std::size_t stride = ( total[ c ] + 1499 ) / 1500;
+            const std::size_t stride = ( total[ c ] + 399 ) / 400;
             if( seen[ c ]++ % std::max< std::size_t >( 1, stride ) != 0 ) {
                continue;
             }
@@ -791,7 +791,34 @@ std::string table_csv( const table& t )
 
 }  // namespace
 
+namespace {
+
+document render_uncached( store& db, const parameters& p, const std::string& kind, const std::string& format );
+
+}  // namespace
+
+// Answers are kept per (kind, format, state): the data of an SQLite file never
+// changes, and a PostgreSQL change drops them with the other caches.
 document render( store& db, const parameters& p, const std::string& kind, const std::string& format )
+{
+   db.refresh();
+   std::string key = kind + "." + format;
+   for( const auto& [ k, v ] : p ) {
+      if( k != "download" && k != "db" ) {
+         key += "\n" + k + "=" + v;
+      }
+   }
+   if( const auto kept = db.find_answer( key ) ) {
+      return *std::static_pointer_cast< const document >( kept );
+   }
+   auto d = std::make_shared< const document >( render_uncached( db, p, kind, format ) );
+   db.keep_answer( key, d, d->body.size() );
+   return *d;
+}
+
+namespace {
+
+document render_uncached( store& db, const parameters& p, const std::string& kind, const std::string& format )
 {
    static const std::vector< std::string > plots = { "performance", "cdf", "simplification", "progress", "regression" };
    static const std::vector< std::string > tables = { "missing", "summary", "compare" };
@@ -882,5 +909,7 @@ document render( store& db, const parameters& p, const std::string& kind, const 
    }
    return d;
 }
+
+}  // namespace
 
 }  // namespace benchlog::serve::detail

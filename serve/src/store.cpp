@@ -409,6 +409,8 @@ struct store::caches {
    std::map< std::string, std::shared_ptr< const run_column > > columns;
    std::map< std::pair< std::size_t, std::string >, std::shared_ptr< const progress_rows > > progress;
    std::map< std::string, std::shared_ptr< const void > > memos;
+   std::map< std::string, std::shared_ptr< const void > > answers;
+   std::size_t answer_bytes = 0;
    std::size_t bytes = 0;
 };
 
@@ -782,6 +784,30 @@ std::shared_ptr< const void > store::memo( const std::string& key, const std::fu
    }
    c->memos[ key ] = value;
    return value;
+}
+
+std::shared_ptr< const void > store::find_answer( const std::string& key )
+{
+   auto c = current();
+   std::lock_guard< std::mutex > lock( m_state );
+   const auto it = c->answers.find( key );
+   return it == c->answers.end() ? nullptr : it->second;
+}
+
+void store::keep_answer( const std::string& key, std::shared_ptr< const void > answer, std::size_t bytes )
+{
+   constexpr std::size_t budget = 32u << 20;
+   auto c = current();
+   std::lock_guard< std::mutex > lock( m_state );
+   if( bytes > budget / 8 ) {
+      return;
+   }
+   if( c->answer_bytes + bytes > budget ) {
+      c->answers.clear();
+      c->answer_bytes = 0;
+   }
+   c->answer_bytes += bytes + key.size();
+   c->answers[ key ] = std::move( answer );
 }
 
 void store::refresh()

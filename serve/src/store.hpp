@@ -135,6 +135,10 @@ public:
    // A value computed once per key and kept with the caches (dropped with them when a
    // PostgreSQL database changes); `make` runs under a lock, one at a time.
    std::shared_ptr< const void > memo( const std::string& key, const std::function< std::shared_ptr< const void >() >& make );
+   // Finished answers (a plot in one format for one state), kept with the caches up to
+   // 32 MB in all (then dropped and collected again): nullptr when not kept.
+   std::shared_ptr< const void > find_answer( const std::string& key );
+   void keep_answer( const std::string& key, std::shared_ptr< const void > answer, std::size_t bytes );
    // Bytes held by the caches (for tests and the bench).
    [[nodiscard]] std::size_t cache_bytes();
 
