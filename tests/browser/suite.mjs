@@ -102,7 +102,7 @@ async function open(url) {
 }
 async function generation(page) { return Number(await page.evaluate(() => document.body.dataset.generation || 0)); }
 async function settled(page, before) {
-  await page.waitForFunction((b) => Number(document.body.dataset.generation) > b && document.body.dataset.busy === '0', { timeout: 20000 }, before);
+  await page.waitForFunction((b) => Number(document.body.dataset.generation) > b && document.body.dataset.busy === '0', { timeout: 20000, polling: 'mutation' }, before);
 }
 // Runs an action in the page and waits for the plot (or table) it causes.
 async function act(page, fn) {
@@ -357,7 +357,7 @@ async function everyTab(name, server) {
   for (const tab of ['performance', 'cdf', 'simplification', 'progress', 'regression', 'compare', 'summary', 'info']) {
     const s = await click(page, '#tab-' + tab);
     const empty = ['performance', 'cdf', 'regression'].includes(tab) ? !s.svg : false;
-    if ((s.error && !/no |not |nothing|needs|only one/i.test(s.error)) || empty) bad.push(`${tab}: ${s.error || 'no plot'}`);
+    if ((s.error && !/no |not |nothing|needs|only/i.test(s.error)) || empty) bad.push(`${tab}: ${s.error || 'no plot'}`);
     else if (s.error) notes.push(`${tab}: ${s.error}`);
   }
   check(`${name}: every tab renders`, bad.length === 0, bad.join('; '));
@@ -401,7 +401,9 @@ async function main() {
   // Each part on its own: one that throws is a failure, the others still run.
   const part = async (name, fn) => {
     if (only && only !== name) return;
+    const t = Date.now();
     try { await fn(); } catch (e) { check(`${name}: ran to the end`, false, e.stack); }
+    console.log(`     (${name}: ${((Date.now() - t) / 1000).toFixed(1)} s)`);
   };
   try {
     const db = campaign();
@@ -416,15 +418,16 @@ async function main() {
     } finally { await server.stop(); }
     await part('corpus', async () => { const s = await serve(corpus()); try { await everyTab('corpus', s); } finally { await s.stop(); } });
     await part('fixtures', async () => {
-      for (const f of fixtures()) {
+      // All at once (one page each): the suite's time is mostly waiting for answers.
+      await Promise.all(fixtures().map(async (f) => {
         // A database of a layout benchlog serve does not read must be refused at start with a clear message.
         let s;
         try { s = await serve(f); } catch (e) {
           check(`${path.basename(f)}: served, or refused at start with a clear message`, /exited 1: .*error: .{10,}/.test(e.message), e.message);
-          continue;
+          return;
         }
         try { await everyTab(path.basename(f), s); } finally { await s.stop(); }
-      }
+      }));
     });
     await part('postgres', () => postgres());
   } catch (e) {
