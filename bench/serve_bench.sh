@@ -31,7 +31,7 @@ if [[ ! -s $db ]]; then
   start=$(date +%s.%N)
   "$benchlog" merge -q -d "$db.part" "$work"/logs/*.log
   mv "$db.part" "$db"
-  echo "merged in $(echo "$(date +%s.%N) - $start" | bc) s" >&2
+  echo "merged in $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s" >&2
   rm -rf "$work/logs"
 fi
 db_bytes=$(stat -c %s "$db")
@@ -98,6 +98,7 @@ end
 """)
 EOF
 
+less() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }   # decimal a < b
 rows=()
 worst95=0
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
@@ -110,15 +111,15 @@ for kind in performance cdf simplification progress regression missing summary c
     wrk -t"$threads" -c"$clients" -d"${duration}s" --timeout 10s -s "$work/$kind.lua" "$url" > "$work/wrk-$kind-$clients.txt" 2> "$work/wrk-$kind-$clients.err" || true
     read -r _ requests errors p50 p95 max < <(grep '^RESULT' "$work/wrk-$kind-$clients.err" || echo "RESULT 0 0 0 0 0")
     line="$line | $p50 | $p95 | $(( requests / duration )) req/s, $errors errors"
-    if [[ $clients == 8 ]] && (( $(echo "$p95 > $worst95" | bc) )); then worst95=$p95; fi
+    if [[ $clients == 8 ]] && less "$worst95" "$p95"; then worst95=$p95; fi
   done
   rows+=("$line |")
 done
 hwm_kb=$(awk '/^VmHWM/ { print $2 }' "/proc/$pid/status")
 stop
 
-mb() { echo "scale=1; $1 / 1048576" | bc; }
-ratio=$(echo "scale=2; $hwm_kb * 1024 / $db_bytes" | bc)
+mb() { awk -v x="$1" 'BEGIN { printf "%.1f", x / 1048576 }'; }
+ratio=$(awk -v a="$hwm_kb" -v b="$db_bytes" 'BEGIN { printf "%.2f", a * 1024 / b }')
 echo "benchlog serve on $db_runs runs, $db_progress progress rows, $db_experiments experiments: $(mb "$db_bytes") MiB SQLite file"
 echo "load average $load_before before the latency runs, $(cut -d' ' -f1-3 /proc/loadavg) after; $(nproc) cores; wrk ${duration} s per cell"
 echo
@@ -127,8 +128,8 @@ echo "|---|---|---|---|---|---|---|---|"
 printf '%s\n' "${rows[@]}"
 echo
 echo "start-up until the first page: $startup ms (target < 1000 ms: $( (( startup < 1000 )) && echo met || echo MISSED))"
-echo "worst p95 at 8 clients: $worst95 ms (target < 100 ms: $( (( $(echo "$worst95 < 100" | bc) )) && echo met || echo MISSED))"
-echo "peak memory (VmHWM): $(mb $((hwm_kb * 1024))) MiB = ${ratio}x the database file (target < 2x: $( (( $(echo "$ratio < 2" | bc) )) && echo met || echo MISSED))"
+echo "worst p95 at 8 clients: $worst95 ms (target < 100 ms: $(less "$worst95" 100 && echo met || echo MISSED))"
+echo "peak memory (VmHWM): $(mb $((hwm_kb * 1024))) MiB = ${ratio}x the database file (target < 2x: $(less "$ratio" 2 && echo met || echo MISSED))"
 echo "TABLE|serve: start-up until the first page ($db_runs runs)|$startup ms|-|-"
 echo "TABLE|serve: worst plot p95 at 8 clients|$worst95 ms|-|-"
 echo "TABLE|serve: peak memory / database file|${ratio}x ($(mb $((hwm_kb * 1024))) MiB / $(mb "$db_bytes") MiB)|-|-"
