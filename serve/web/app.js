@@ -306,6 +306,17 @@
         fs.append(el('label', { for: c.id }, c, ' ', v), ' ');
       });
       box.append(fs);
+    } else if (t === 'progress') {
+      // Planner Arena's individual measurements, with their opacity.
+      const points = el('input', { type: 'checkbox', id: 'w-points' });
+      points.checked = state.get('points') !== '0';
+      points.addEventListener('change', () => { setState('points', points.checked ? null : '0'); buildTabOptions(); render(); });
+      box.append(el('p', {}, points, ' ', el('label', { for: 'w-points', text: 'show measurements' })));
+      const opacity = el('input', { type: 'range', id: 'w-opacity', min: '0.05', max: '1', step: '0.05' });
+      opacity.value = state.get('opacity') || '0.15';
+      opacity.disabled = !points.checked;
+      opacity.addEventListener('change', () => { setState('opacity', opacity.value === '0.15' ? null : opacity.value); render(); });
+      box.append(el('p', {}, el('label', { for: 'w-opacity', text: 'opacity ' }), opacity));
     } else if (t === 'compare') {
       const options = [];
       for (const v of problemVersions()) options.push(['version:' + v, 'version ' + v]);

@@ -220,6 +220,11 @@ async function widgets(page, server, db) {
   check('simplification: before and after in one plot', z.kind === 'simplification' && !z.error && z.svg.length > 500, z.error);
   z = await click(page, '#tab-progress');
   check('progress: mean, 95 % band, points, counts', z.kind === 'progress' && z.mean > 0 && z.band > 0 && z.points > 0 && z.counts > 0, JSON.stringify([z.mean, z.band, z.points, z.counts, z.error]));
+  const opaque = await act(page, () => page.$eval('#w-opacity', (e) => { e.value = '0.6'; e.dispatchEvent(new Event('change')); }));
+  check('progress: the opacity of the measurements is settable', /opacity=0.6/.test(opaque.url) && differs(opaque, z) && opaque.points === z.points, opaque.url);
+  const nopoints = await click(page, '#w-points');
+  check('progress: measurements can be hidden', nopoints.points === 0 && nopoints.mean > 0 && /points=0/.test(nopoints.url), JSON.stringify([nopoints.points, nopoints.url]));
+  await click(page, '#w-points');
   z = await click(page, '#tab-regression');
   check('regression: bars per version with intervals', z.kind === 'regression' && z.versions.length === 2 && z.ci > 0, JSON.stringify([z.versions, z.ci, z.error]));
   z = await click(page, '#w-rversion-0');
