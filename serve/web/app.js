@@ -271,6 +271,7 @@
     const list = $('tabs');
     list.replaceChildren();
     const current = tab().id;
+    $('view').setAttribute('aria-labelledby', 'tab-' + current);
     for (const t of TABS) {
       const b = el('button', { type: 'button', role: 'tab', id: 'tab-' + t.id, text: t.title });
       b.setAttribute('aria-selected', String(t.id === current));

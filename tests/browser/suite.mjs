@@ -155,6 +155,11 @@ async function widgets(page, server, db) {
   check('campaign: one option per problem', (await options(page, 'w-problem')).length === info.problems.length);
   check('campaign: one checkbox per planner', (await page.$$('#w-planner-list input')).length === info.planners.length);
   check('campaign: a missing-data table under the plot', s.missingCells > 0);
+  const unlabelled = await page.evaluate(() => [...document.querySelectorAll('select, input, button')]
+    .filter((e) => !(e.labels && e.labels.length) && !e.getAttribute('aria-label') && !e.textContent.trim()).map((e) => e.id || e.outerHTML.slice(0, 60)));
+  check('accessibility: every control has a label', unlabelled.length === 0, unlabelled.join(', '));
+  const wide = await page.evaluate(() => document.documentElement.scrollWidth);
+  check('readable at 1280 px: no horizontal scrolling', wide <= 1280, `${wide} px wide`);
 
   // Planners: unchecking one removes its box.
   const first = info.planners[0].label;
