@@ -608,6 +608,9 @@ server::server( const server_options& options, std::ostream& out, std::ostream& 
    m->temp = t;
    const unsigned threads = std::max( 1u, options.threads );
    m->http.new_task_queue = [ threads ] { return new httplib::ThreadPool( threads ); };
+   // Answers go out in two writes (headers, body): without TCP_NODELAY the second waits
+   // for the client's delayed ACK, 40 ms on Linux (measured: every answer of 1-30 KB took 44 ms).
+   m->http.set_tcp_nodelay( true );
    m->http.set_read_timeout( 5 );
    m->http.set_write_timeout( 10 );
    m->http.set_keep_alive_timeout( 5 );

@@ -45,57 +45,9 @@ double nice_step( double range, int target )
    return nice * magnitude;
 }
 
-std::string tick_label( double v, bool percent )
-{
-   if( percent ) {
-      return format_number( v * 100, 3 ) + "%";
-   }
-   return format_number( v, 3 );
-}
-
 }  // namespace
 
-std::vector< double > scale::ticks() const
-{
-   std::vector< double > out;
-   if( log ) {
-      const int first = static_cast< int >( std::ceil( std::log10( lo ) - 1e-9 ) );
-      const int last = static_cast< int >( std::floor( std::log10( hi ) + 1e-9 ) );
-      const bool minor = last - first < 2;
-      for( int e = first - 1; e <= last; ++e ) {
-         for( double m : { 1.0, 2.0, 5.0 } ) {
-            if( m != 1 && !minor ) {
-               continue;
-            }
-            const double v = m * std::pow( 10, e );
-            if( v >= lo * ( 1 - 1e-9 ) && v <= hi * ( 1 + 1e-9 ) ) {
-               out.push_back( v );
-            }
-         }
-      }
-      return out;
-   }
-   const double first = std::ceil( lo / step - 1e-9 );
-   for( double k = first; k * step <= hi + step * 1e-9; k += 1 ) {
-      out.push_back( std::abs( k ) < 1e-12 ? 0 : k * step );
-   }
-   return out;
-}
-
-double scale::operator()( double v ) const
-{
-   double t = 0;
-   if( log ) {
-      v = std::max( v, lo );
-      t = ( std::log10( v ) - std::log10( lo ) ) / ( std::log10( hi ) - std::log10( lo ) );
-   }
-   else {
-      t = ( v - lo ) / ( hi - lo );
-   }
-   t = std::clamp( t, -0.02, 1.02 );
-   return px0 + t * ( px1 - px0 );
-}
-
+// Outside the anonymous namespace from here to y_axis: benchlog serve's charts use them (plots.hpp).
 // log_threshold: use a log scale when all values are positive and hi/lo exceeds it (0: never).
 scale make_scale( double lo, double hi, double px0, double px1, double log_threshold, bool from_zero )
 {
@@ -132,6 +84,14 @@ scale make_scale( double lo, double hi, double px0, double px1, double log_thres
       s.hi = s.lo + s.step;
    }
    return s;
+}
+
+std::string tick_label( double v, bool percent )
+{
+   if( percent ) {
+      return format_number( v * 100, 3 ) + "%";
+   }
+   return format_number( v, 3 );
 }
 
 // Vertical grid lines and tick labels of a horizontal value axis.

@@ -3,6 +3,8 @@
 // outlier mark per pixel, ECDFs one step per pixel column).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,8 +28,46 @@ struct scale {
    double px1 = 1;
    double step = 0.25;
 
-   [[nodiscard]] double operator()( double v ) const;
-   [[nodiscard]] std::vector< double > ticks() const;
+   [[nodiscard]] double operator()( double v ) const
+   {
+      double t = 0;
+      if( log ) {
+         v = std::max( v, lo );
+         t = ( std::log10( v ) - std::log10( lo ) ) / ( std::log10( hi ) - std::log10( lo ) );
+      }
+      else {
+         t = ( v - lo ) / ( hi - lo );
+      }
+      t = std::clamp( t, -0.02, 1.02 );
+      return px0 + t * ( px1 - px0 );
+   }
+
+   [[nodiscard]] std::vector< double > ticks() const
+   {
+      std::vector< double > out;
+      if( log ) {
+         const int first = static_cast< int >( std::ceil( std::log10( lo ) - 1e-9 ) );
+         const int last = static_cast< int >( std::floor( std::log10( hi ) + 1e-9 ) );
+         const bool minor = last - first < 2;
+         for( int e = first - 1; e <= last; ++e ) {
+            for( double m : { 1.0, 2.0, 5.0 } ) {
+               if( m != 1 && !minor ) {
+                  continue;
+               }
+               const double v = m * std::pow( 10, e );
+               if( v >= lo * ( 1 - 1e-9 ) && v <= hi * ( 1 + 1e-9 ) ) {
+                  out.push_back( v );
+               }
+            }
+         }
+         return out;
+      }
+      const double first = std::ceil( lo / step - 1e-9 );
+      for( double k = first; k * step <= hi + step * 1e-9; k += 1 ) {
+         out.push_back( std::abs( k ) < 1e-12 ? 0 : k * step );
+      }
+      return out;
+   }
 };
 
 // log_threshold: use a log scale when all values are positive and hi/lo exceeds it (0: never).
