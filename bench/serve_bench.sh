@@ -5,7 +5,7 @@
 #   run) with `benchlog merge`, then measures `benchlog serve` on it in one run:
 #   - start-up: from the exec until GET / answers (best of 3 starts);
 #   - latency of each plot request, p50 and p95, with 1 and with 8 concurrent clients (Debian's
-#     wrk, a Lua script rotating through the plot URLs of every problem, DURATION s each);
+#     wrk, a Lua script rotating through 5 states of every problem, DURATION s each, default 5);
 #   - peak memory (VmHWM of /proc/PID/status) against the database file's size.
 #   Prints a table, the targets (first page within 1 s, p95 < 100 ms at 8 clients, memory < 2x
 #   the file) and `TABLE|job|benchlog|-|-` lines for bench/run_all.sh. The database is kept in
@@ -76,10 +76,17 @@ names = [a["name"] for a in info["attributes"]]
 twins = [n for n in names if ("simplified_" + n) in names or ("simplified " + n) in names]
 kinds = {"performance": "time", "cdf": "time", "simplification": twins[0] if twins else "time", "progress": progress[0] if progress else "time",
          "regression": "time", "missing": "time", "summary": "time", "compare": "time"}
+# Per problem five states (all planners, three planners, a parameter's value, its values as
+# panels, log scale), so that the rotation is not one cached answer.
+planners = ",".join(p["label"] for p in info["planners"][:3])
+param = info["experiment_parameters"][0] if info["experiment_parameters"] else None
+variants = [{}, {"planners": planners}, {"log": "1"}]
+if param:
+    variants += [{"e." + param["name"]: param["values"][0]}, {"e." + param["name"]: "*separate"}]
 for kind, attribute in kinds.items():
     urls = []
-    for p in info["problems"]:
-        q = {"problem": p["label"], "attribute": attribute}
+    for p, v in ((p, v) for v in variants for p in info["problems"]):
+        q = {"problem": p["label"], "attribute": attribute, **v}
         if kind == "compare" and len(versions) >= 2:
             q.update(baseline="version:" + versions[-2], candidate="version:" + versions[-1])
         fmt = "html" if kind in ("missing", "summary", "compare") else "svg"
