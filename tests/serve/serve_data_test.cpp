@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "serve_support.hpp"
@@ -239,6 +240,27 @@ TEST( ServeData, SeparatePanelsAndProgress )
    const auto filtered = parse_csv( render( s, { { "version", "OMPL 1.5.2" }, { "p.range", "0.5" } }, "progress", "csv" ).body );
    EXPECT_GT( filtered.size(), 1u );
    EXPECT_THROW( render( s, { { "p.range", "7" } }, "progress", "svg" ), detail::bad_request );
+}
+
+// The summary table against the runs, and the compare verdict from compare::compare.
+TEST( ServeData, SummaryAndCompare )
+{
+   const auto db = named_db( "summary.db", "maze", "geometric_RRT" );
+   store s( db.string(), default_limits(), true );
+   const auto csv = parse_csv( render( s, { { "version", "OMPL 1.10.0" } }, "summary", "csv" ).body );
+   ASSERT_EQ( csv.size(), 3u );
+   EXPECT_EQ( csv[ 0 ][ 0 ], "planner" );
+   EXPECT_EQ( csv[ 1 ][ 0 ], "RRT" );
+   EXPECT_EQ( csv[ 1 ][ 1 ], "2" );     // runs
+   EXPECT_EQ( csv[ 1 ][ 2 ], "100" );   // solved %
+   EXPECT_EQ( csv[ 1 ][ 4 ], "0.5" );   // median time of 0.25 and 0.75
+   const auto json = nlohmann::json::parse( render( s, { { "baseline", "version:OMPL 1.5.2" }, { "candidate", "version:OMPL 1.10.0" } }, "compare", "json" ).body );
+   ASSERT_TRUE( json.contains( "groups" ) ) << json.dump();
+   EXPECT_EQ( json[ "groups" ].size(), 2u );   // maze / RRT and maze / PRM
+   const auto html = render( s, { { "baseline", "version:OMPL 1.5.2" }, { "candidate", "version:OMPL 1.10.0" }, { "planners", "PRM" } }, "compare", "html" ).body;
+   EXPECT_NE( html.find( "maze / PRM" ), std::string::npos ) << html;
+   EXPECT_EQ( html.find( "maze / RRT" ), std::string::npos );
+   EXPECT_THROW( render( s, { { "baseline", "nonsense" }, { "candidate", "version:OMPL 1.10.0" } }, "compare", "json" ), detail::bad_request );
 }
 
 TEST( ServeData, BadStateNamesWhatExists )
