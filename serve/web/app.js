@@ -126,7 +126,10 @@
     const doc = new DOMParser().parseFromString(text, 'text/html');
     const box = el('div');
     copyHtml(doc.body, box);
-    for (const td of box.querySelectorAll('td')) if (/^\s*[-+]?[\d.,]+(e[-+]?\d+)?\s*%?\s*$/i.test(td.textContent)) td.classList.add('num');
+    for (const td of box.querySelectorAll('td')) {
+      if (/^\s*[-+]?[\d.,]+(e[-+]?\d+)?\s*%?\s*$/i.test(td.textContent)) td.classList.add('num');
+      if (td.textContent.length <= 12) td.classList.add('short');   // "24 / 24", "3.51e+03" stay whole
+    }
     return box;
   }
 
@@ -405,7 +408,7 @@
     const t = el('table');
     t.append(el('thead', {}, el('tr', {}, ...headers.map((h) => el('th', { scope: 'col', text: h })))));
     const body = el('tbody');
-    for (const r of rows) body.append(el('tr', {}, ...r.map((c) => (c instanceof Node ? el('td', {}, c) : el('td', { text: c === null || c === undefined ? '' : String(c), class: typeof c === 'number' ? 'num' : '' })))));
+    for (const r of rows) body.append(el('tr', {}, ...r.map((c) => (c instanceof Node ? el('td', {}, c) : el('td', { text: c === null || c === undefined ? '' : String(c), class: typeof c === 'number' ? 'num short' : 'short' })))));
     t.append(body);
     return t;
   }
