@@ -26,6 +26,7 @@ add_library(benchlog_serve
   src/convert.cpp
   src/render.cpp
   src/server.cpp
+  src/sources.cpp
   src/store.cpp
   src/views.cpp
   ${benchlog_assets_cpp}
