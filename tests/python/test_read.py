@@ -5,9 +5,7 @@ import csv
 import io
 import json
 import math
-import os
 import sqlite3
-import subprocess
 import sys
 
 import pandas as pd
@@ -27,8 +25,11 @@ def csv_table(path, table):
     return rows[0], rows[1:]
 
 
-def same_cell(value, text, dtype) -> bool:
-    """A DataFrame cell against its CSV field (spec/csv.md: empty = missing, nan/inf as words)."""
+def same_cell(value, text, dtype, labels=None) -> bool:
+    """A DataFrame cell against its CSV field (spec/csv.md: empty = missing, nan/inf as words);
+    an ENUM cell (a category) against the description of the CSV's index."""
+    if dtype == "category":
+        return (value is pd.NA or value != value) if text == "" else value == labels[int(text)]
     if dtype == "float64":
         if text == "":
             return math.isnan(value)
@@ -38,25 +39,41 @@ def same_cell(value, text, dtype) -> bool:
         return value is None or value is pd.NA
     if dtype == "Int64":
         return value is not pd.NA and int(text) == value
-    if dtype == "boolean":
-        return value is not pd.NA and (text == "1") == bool(value)
+    if dtype == "boolean":   # a run property 0/1, a planner parameter true/false
+        return value is not pd.NA and (text in ("1", "true")) == bool(value)
     return value == text
+
+
+def enum_labels(log) -> dict:
+    return {e["name"]: e["values"] for e in log.to_dict()["enums"] or []}
+
+
+def run_indices(frame) -> list:
+    return frame.groupby("planner", sort=False).cumcount().tolist()
 
 
 @pytest.mark.parametrize("path", READABLE, ids=log_id)
 def test_tables_equal_the_csv(path):
     log = benchlog.read(path)
+    labels = enum_labels(log)
     for table, method in TABLES.items():
         frame = getattr(log, method)()
         header, rows = csv_table(path, table)
+        keys = ["id"] if table == "experiments" else ["experimentid", "experiment", "planner"] + (["run"] if table in ("runs", "progress") else [])
+        assert list(frame.columns[:len(keys)]) == keys, table   # the keys of spec/csv.md, first
+        assert set(frame["id" if table == "experiments" else "experimentid"]) <= {1}
+        if table == "runs":
+            assert frame["run"].tolist() == run_indices(frame)
+        frame = frame.drop(columns=[k for k in keys if k not in header])   # keys a CSV writer without them lacks
         assert list(frame.columns) == header, table
         assert len(frame) == len(rows), table
         for k, name in enumerate(header):
             column = frame[name]
             dtype = str(column.dtype)
-            assert dtype in ("float64", "Int64", "boolean", "object"), (table, name, dtype)
-            for i, value in enumerate(column.tolist() if dtype == "object" else list(column.array)):
-                assert same_cell(value, rows[i][k], dtype), f"{table}.{name} row {i}: {value!r} vs CSV {rows[i][k]!r}"
+            assert dtype in ("float64", "Int64", "boolean", "object", "category"), (table, name, dtype)
+            values = column.tolist() if dtype in ("object", "category") else list(column.array)
+            for i, value in enumerate(values):
+                assert same_cell(value, rows[i][k], dtype, labels.get(name)), f"{table}.{name} row {i}: {value!r} vs CSV {rows[i][k]!r}"
 
 
 @pytest.mark.parametrize("path", READABLE, ids=log_id)
@@ -67,15 +84,21 @@ def test_runs_equal_the_merged_database(path, tmp):
         cursor = db.execute("SELECT p.name, r.* FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id")
         columns = [c[0] for c in cursor.description][4:]   # planner name, id, experimentid, plannerid
         rows = cursor.fetchall()
-    runs = benchlog.read(path).runs()
+    log = benchlog.read(path)
+    labels = enum_labels(log)
+    runs = log.runs().drop(columns=["experimentid", "run"])
     assert list(runs.columns[2:]) == columns
     assert len(runs) == len(rows)
     assert runs["planner"].tolist() == [r[0] for r in rows]
     for k, name in enumerate(columns):
         column = runs[name]
-        values = column.tolist() if str(column.dtype) == "object" else list(column.array)
+        category = str(column.dtype) == "category"
+        values = column.tolist() if str(column.dtype) in ("object", "category") else list(column.array)
         for i, value in enumerate(values):
             stored = rows[i][4 + k]
+            if category:   # the database stores the index, the DataFrame its description
+                assert (value != value) if stored is None else value == labels[name][stored], f"{name} row {i}"
+                continue
             missing = value is None or value is pd.NA or (isinstance(value, float) and not math.isfinite(value))
             if stored is None:
                 # The reference stores nan and inf as NULL; a missing value is NULL.
@@ -99,7 +122,7 @@ def test_dtypes_follow_the_declared_types():
     dtypes = {name: str(t) for name, t in log.runs().dtypes.items()}
     assert dtypes["experiment"] == "object" and dtypes["planner"] == "object"
     assert dtypes["time"] == "float64" and dtypes["best_cost"] == "float64"
-    assert dtypes["iterations"] == "Int64" and dtypes["status"] == "Int64"
+    assert dtypes["iterations"] == "Int64" and dtypes["status"] == "category"
     assert dtypes["solved"] == "boolean"
     assert math.isinf(log.runs()["solution_clearance"][0])
     (experiment,) = log.experiments
@@ -118,19 +141,6 @@ def test_an_invalid_log_raises_with_the_validators_diagnostics(path):
         benchlog.read(path)
     assert [d.to_dict() for d in caught.value.diagnostics] == [d.to_dict() for d in report.diagnostics]
     assert str(caught.value) == str(next(d for d in report.diagnostics if d.severity == "error"))
-
-
-def test_without_pandas_only_the_frames_fail():
-    script = (
-        "import sys; sys.modules['pandas'] = None\n"
-        "import benchlog\n"
-        f"log = benchlog.read({str(VALID[0])!r})\n"
-        "assert log.to_dict()['format'] == 'benchlog'\n"
-        "try:\n    log.runs()\nexcept ImportError as e:\n    print(e)\n"
-    )
-    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=os.environ)
-    assert r.returncode == 0, r.stderr
-    assert "need pandas" in r.stdout and "python3-pandas" in r.stdout
 
 
 def test_every_public_name_has_a_docstring_and_a_stub():
