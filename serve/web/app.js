@@ -211,7 +211,11 @@
     return out;
   }
   function buildPlanners() {
-    const chosen = state.has('planners') ? new Set(state.get('planners').split(',')) : null;
+    // Labels the database does not have (an old link) are dropped; none left means all.
+    const known = new Set((info.planners || []).map((p) => p.label));
+    const wanted = state.has('planners') ? state.get('planners').split(',').filter((x) => known.has(x)) : [];
+    if (wanted.length) state.set('planners', wanted.join(',')); else state.delete('planners');
+    const chosen = wanted.length ? new Set(wanted) : null;
     const list = $('w-planner-list');
     list.replaceChildren();
     (info.planners || []).forEach((p, i) => {
@@ -296,7 +300,9 @@
     const t = tab().id;
     if (t === 'regression') {
       const versions = problemVersions();
-      const chosen = state.has('versions') ? new Set(state.get('versions').split(',')) : null;
+      const wanted = state.has('versions') ? state.get('versions').split(',').filter((v) => versions.includes(v)) : [];
+      if (wanted.length) state.set('versions', wanted.join(',')); else state.delete('versions');
+      const chosen = wanted.length ? new Set(wanted) : null;
       const fs = el('fieldset', { id: 'w-versions' }, el('legend', { text: 'Versions' }));
       versions.forEach((v, i) => {
         const c = el('input', { type: 'checkbox', id: 'w-rversion-' + i, value: v });

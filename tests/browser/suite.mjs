@@ -314,6 +314,10 @@ async function reload(page, server) {
   const widgetsNow = await page.evaluate(() => [document.getElementById('w-problem').value, document.getElementById('w-log').checked,
     document.getElementById('w-planner-1').checked, document.querySelector('#w-eparams select').value, document.querySelector('[role=tab][aria-selected=true]').id]);
   check('reload: the widgets show the state', JSON.stringify(widgetsNow) === JSON.stringify([problems[2], true, false, '*separate', 'tab-cdf']), JSON.stringify(widgetsNow));
+  const stale = await open(server.url + '?problem=no+such+problem&attribute=no_such_attribute&planners=nobody&e.density=42');
+  const st = await snapshot(stale);
+  check('a link with values the database does not have: defaults, no error', st.kind === 'performance' && st.attribute === 'time' && !st.error && /problem=bookshelf/.test(st.url), JSON.stringify([st.url, st.error]));
+  await stale.close();
   const other = await open(url);
   const shared = await snapshot(other);
   check('a shared link shows the same view in a new tab', shared.svg === before.svg);
@@ -355,6 +359,9 @@ async function uploads(page, server) {
   await act(page, () => page.click('#u-submit'));
   const status = await page.$eval('#u-status', (e) => [e.textContent, e.dataset.error]);
   check('oversized upload: the page shows the server\'s message', status[1] === '1' && message && status[0].includes(message), JSON.stringify(status));
+  const back = await click(page, '#u-reset');
+  const backOpts = await page.$$eval('#w-problem option', (os) => os.map((o) => o.textContent));
+  check('upload: "back to the served database" leaves the upload', !/[?&]db=/.test(back.url) && !backOpts.some((o) => o.includes('uploaded')) && back.kind === 'performance', back.url);
   const limitText = await page.$eval('#u-limit', (e) => e.textContent);
   check('upload: the page shows the size limit', limitText.includes(String(UPLOAD_LIMIT)), limitText);
 }
