@@ -55,7 +55,8 @@ function fixtures() {
   const dir = path.join(args.source, 'fixtures', 'db');
   return fs.readdirSync(dir).filter((f) => f.endsWith('.sql')).map((f) => {
     const db = work(f.replace(/\.sql$/, '.db'));
-    execFileSync('sqlite3', [db], { input: fs.readFileSync(path.join(dir, f)) });
+    // No journal, no fsync: a scratch copy (with them, loading takes seconds on a busy disk).
+    execFileSync('sqlite3', [db], { input: Buffer.concat([Buffer.from('PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF;\n'), fs.readFileSync(path.join(dir, f))]) });
     return db;
   });
 }
@@ -71,6 +72,13 @@ function freePort() {
     s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
   });
 }
+// SIGTERM, without waiting: the server ends when the browser's idle keep-alive connections time
+// out (5 s); main() waits for every server before it reports.
+const exits = [];
+function stopping(proc) {
+  exits.push(new Promise((r) => { if (proc.exitCode !== null) r(); else proc.once('exit', r); }));
+  proc.kill('SIGTERM');
+}
 async function serve(db, extra = []) {
   const port = await freePort();
   const log = fs.openSync(work(`server-${port}.log`), 'w');
@@ -79,7 +87,7 @@ async function serve(db, extra = []) {
   const deadline = Date.now() + 20000;
   while (Date.now() < deadline) {
     if (proc.exitCode !== null) throw new Error(`benchlog serve exited ${proc.exitCode}: ${fs.readFileSync(work(`server-${port}.log`), 'utf8')}`);
-    try { if ((await fetch(url)).ok) return { url, proc, port, stop: () => new Promise((r) => { proc.once('exit', r); proc.kill('SIGTERM'); }) }; } catch (_) { /* not up yet */ }
+    try { if ((await fetch(url)).ok) return { url, proc, port, stop: () => stopping(proc) }; } catch (_) { /* not up yet */ }
     await new Promise((r) => setTimeout(r, 50));
   }
   proc.kill('SIGKILL');
@@ -96,6 +104,7 @@ async function open(url) {
   // A 4xx of the API is an answer the page shows (checked where it matters); a 5xx is a server fault.
   page.on('console', (m) => { if (m.type() === 'error' && !/^Failed to load resource: the server responded with a status of 4\d\d/.test(m.text())) pageErrors.push(m.text()); });
   page.on('response', (r) => { if (r.status() >= 500) pageErrors.push(`HTTP ${r.status()} for ${r.url()}`); });
+  if (url === 'about:blank') return page;
   await page.goto(url, { waitUntil: 'load' });
   await settled(page, 0);
   return page;
@@ -367,8 +376,11 @@ async function uploads(page, server) {
 }
 
 // Every tab of a database renders without an error.
-async function everyTab(name, server) {
-  const page = await open(server.url);
+async function everyTab(name, server, reuse) {
+  // A page of its own, or one navigated from database to database (a new page costs seconds
+  // of renderer start on a loaded machine).
+  const page = reuse || await open(server.url);
+  if (reuse) { await page.goto(server.url, { waitUntil: 'load' }); await settled(page, 0); }
   const bad = [];
   const notes = [];
   for (const tab of ['performance', 'cdf', 'simplification', 'progress', 'regression', 'compare', 'summary', 'info']) {
@@ -379,7 +391,7 @@ async function everyTab(name, server) {
   }
   check(`${name}: every tab renders`, bad.length === 0, bad.join('; '));
   if (notes.length) console.log(`     ${name}: tabs that explain why they draw nothing: ${notes.join('; ')}`);
-  await page.close();
+  if (!reuse) await page.close();
 }
 
 async function postgres(server0) {
@@ -435,22 +447,24 @@ async function main() {
     } finally { await server.stop(); }
     await part('corpus', async () => { const s = await serve(corpus()); try { await everyTab('corpus', s); } finally { await s.stop(); } });
     await part('fixtures', async () => {
-      // All at once (one page each): the suite's time is mostly waiting for answers.
-      await Promise.all(fixtures().map(async (f) => {
+      const shared = await open('about:blank');
+      for (const f of fixtures()) {
         // A database of a layout benchlog serve does not read must be refused at start with a clear message.
         let s;
         try { s = await serve(f); } catch (e) {
           check(`${path.basename(f)}: served, or refused at start with a clear message`, /exited 1: .*error: .{10,}/.test(e.message), e.message);
-          return;
+          continue;
         }
-        try { await everyTab(path.basename(f), s); } finally { await s.stop(); }
-      }));
+        try { await everyTab(path.basename(f), s, shared); } finally { await s.stop(); }
+      }
+      await shared.close();
     });
     await part('postgres', () => postgres());
   } catch (e) {
     check('suite ran to the end', false, e.stack);
   } finally {
     await browser.close();
+    await Promise.all(exits);
   }
   check('no JavaScript error in any page', pageErrors.length === 0, [...new Set(pageErrors)].join(' | '));
   console.log(`${passed} passed, ${failed} failed`);
