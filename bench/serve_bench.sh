@@ -8,8 +8,9 @@
 #     wrk, a Lua script rotating through 5 states of every problem, DURATION s each, default 5);
 #   - peak memory (VmHWM of /proc/PID/status) against the database file's size.
 #   Prints a table, the targets (first page within 1 s, p95 < 100 ms at 8 clients, memory < 2x
-#   the file) and `TABLE|job|benchlog|-|-` lines for bench/run_all.sh. The database is kept in
-#   $WORK (default a temporary folder) and reused when it exists with the same size parameter.
+#   the file) and `TABLE|job|benchlog|-|-` lines for bench/run_all.sh. With WORK=DIR the database
+#   is kept there and reused by the next run of the same size; without, a temporary folder is
+#   used and removed.
 set -euo pipefail
 
 build=$(cd "${1:-build}" && pwd)
@@ -17,7 +18,9 @@ runs=${2:-5000}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 benchlog=$build/bin/benchlog
 duration=${DURATION:-5}
-work=${WORK:-$(mktemp -d "${TMPDIR:-/tmp}/benchlog-serve-bench-XXXXXX")}
+scratch=
+if [[ -z ${WORK:-} ]]; then scratch=$(mktemp -d "${TMPDIR:-/tmp}/benchlog-serve-bench-XXXXXX"); fi
+work=${WORK:-$scratch}
 mkdir -p "$work"
 [[ -x $benchlog ]] || { echo "no $benchlog (cmake --build $build --target benchlog)" >&2; exit 2; }
 command -v wrk >/dev/null || { echo "wrk is not installed (apt-get install wrk)" >&2; exit 2; }
@@ -43,7 +46,9 @@ port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0
 url=http://127.0.0.1:$port
 pid=
 stop() { if [[ -n $pid ]]; then kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; pid=; fi; }
-trap stop EXIT
+# The database (200+ MB) is kept only in a WORK folder given by the caller.
+finish() { stop; if [[ -n $scratch ]]; then rm -rf "$scratch"; fi; }
+trap finish EXIT
 
 # Start-up: best of 3 (the first start also warms the page cache for the later two).
 startup=
