@@ -15,4 +15,4 @@ set_tests_properties(browser_npm_ci PROPERTIES FIXTURES_SETUP browser_npm LABELS
 
 add_test(NAME browser_suite COMMAND node ${browser_node}/suite.mjs --benchlog $<TARGET_FILE:benchlog>
   --source ${PROJECT_SOURCE_DIR} --shared ${BENCHLOG_SHARED_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(browser_suite PROPERTIES FIXTURES_REQUIRED browser_npm LABELS "browser;no_sanitize" TIMEOUT 300)
+set_tests_properties(browser_suite PROPERTIES FIXTURES_REQUIRED browser_npm LABELS "browser;no_sanitize" TIMEOUT 300 SKIP_RETURN_CODE 77)

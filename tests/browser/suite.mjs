@@ -423,8 +423,13 @@ async function postgres(server0) {
 }
 
 async function main() {
+  const chromium = process.env.BENCHLOG_CHROMIUM || '/usr/bin/chromium';
+  if (!fs.existsSync(chromium)) {
+    console.log(`skip: no ${chromium} (apt-get install chromium, or set BENCHLOG_CHROMIUM)`);
+    process.exit(77);
+  }
   browser = await puppeteer.launch({
-    executablePath: process.env.BENCHLOG_CHROMIUM || '/usr/bin/chromium', headless: true,
+    executablePath: chromium, headless: true,
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', `--user-data-dir=${work('profile')}`],
   });
   // Each part on its own: one that throws is a failure, the others still run.
