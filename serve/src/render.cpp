@@ -686,12 +686,6 @@ compare::selection side( const context& x, const std::string& key )
    }
    compare::selection s;
    s.where.emplace_back( text.substr( 0, colon ), text.substr( colon + 1 ) );
-   for( auto p : x.sel.planners ) {
-      s.planners.push_back( x.cat->planners[ p ].label );
-   }
-   if( s.planners.size() == x.cat->planners.size() ) {
-      s.planners.clear();
-   }
    return s;
 }
 
@@ -708,11 +702,8 @@ table compare_table( context& x, std::string& json )
    const compare::input candidate{ x.db.target(), side( x, "candidate" ), x.params.at( "candidate" ) };
    const compare::options o;
    const auto whole = std::static_pointer_cast< const compare::result >( x.db.memo( "compare\n" + baseline.label + "\n" + candidate.label, [ & ] {
-      compare::input b = baseline, c = candidate;
-      b.select.planners.clear();
-      c.select.planners.clear();
       try {
-         return std::static_pointer_cast< const void >( std::make_shared< const compare::result >( compare::compare( b, c, o ) ) );
+         return std::static_pointer_cast< const void >( std::make_shared< const compare::result >( compare::compare( baseline, candidate, o ) ) );
       }
       catch( const compare::compare_error& e ) {
          throw bad_request( e.what() );
@@ -727,7 +718,9 @@ table compare_table( context& x, std::string& json )
    r.groups.clear();
    r.tests = r.regressions = r.improvements = 0;
    for( const auto& g : whole->groups ) {
-      if( g.experiment != experiment || ( planners.count( g.baseline_planner ) == 0 && planners.count( g.candidate_planner ) == 0 ) ) {
+      // compare labels experiments of one name that differ (limits, parameters) "name (...)".
+      const bool same = g.experiment == experiment || g.experiment.rfind( experiment + " (", 0 ) == 0;
+      if( !same || ( planners.count( g.baseline_planner ) == 0 && planners.count( g.candidate_planner ) == 0 ) ) {
          continue;
       }
       for( const auto& a : g.attributes ) {

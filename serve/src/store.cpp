@@ -16,6 +16,7 @@
 #include "benchlog/backends.hpp"
 #include "benchlog/sqlite_connection.hpp"
 #include "benchlog/storage.hpp"
+#include "identity.hpp"
 #include "statistics.hpp"
 #include "text.hpp"
 
@@ -132,34 +133,6 @@ attribute_kind kind_of_type( const std::string& declared, bool has_enum )
       return attribute_kind::text;
    }
    return attribute_kind::numeric;
-}
-
-// plannerConfigs.settings: "key = value" items separated by newlines and ';'.
-std::map< std::string, std::string > parse_settings( const std::string& text )
-{
-   std::map< std::string, std::string > out;
-   std::size_t start = 0;
-   while( start < text.size() ) {
-      std::size_t end = text.find_first_of( "\n;", start );
-      if( end == std::string::npos ) {
-         end = text.size();
-      }
-      const std::string item = text.substr( start, end - start );
-      const auto eq = item.find( '=' );
-      if( eq != std::string::npos ) {
-         auto trim = []( std::string s ) {
-            const auto a = s.find_first_not_of( " \t\r" );
-            const auto b = s.find_last_not_of( " \t\r" );
-            return a == std::string::npos ? std::string() : s.substr( a, b - a + 1 );
-         };
-         const std::string key = trim( item.substr( 0, eq ) );
-         if( !key.empty() && key.size() < 200 ) {
-            out[ key ] = trim( item.substr( eq + 1 ) );
-         }
-      }
-      start = end + 1;
-   }
-   return out;
 }
 
 double to_number_or_nan( const std::optional< std::string >& s )
@@ -279,7 +252,7 @@ std::shared_ptr< store::caches > store::current()
          p.names.push_back( name );
       }
       p.config_ids.push_back( r.integer( 0 ) );
-      p.settings.push_back( parse_settings( r.text( 2 ) ) );
+      p.settings.push_back( report::detail::planner_settings( r.text( 2 ) ) );
       for( const auto& [ k, v ] : p.settings.back() ) {
          planner_parameters.insert( k );
       }
