@@ -12,6 +12,14 @@
 #include "text.hpp"
 #include "views.hpp"
 
+// fontconfig's font caches live as long as the process (pango, inside librsvg, holds
+// them): LeakSanitizer reports them at exit in the sanitizer pass (checked with a
+// 20-line program that only draws an SVG to PDF). They are not benchlog's leaks.
+extern "C" const char* __lsan_default_suppressions()
+{
+   return "leak:libfontconfig.so\n";
+}
+
 namespace benchlog::serve::test {
 namespace {
 
