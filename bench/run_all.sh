@@ -28,6 +28,7 @@ benchmarks=(
   "compare_scaling.sh $build"
   "compare_aa.sh $build"
   "export_memory.sh $build"
+  "serve_bench.sh $build"
 )
 
 load() { cut -d' ' -f1-3 /proc/loadavg; }
