@@ -219,6 +219,9 @@ case "$mode" in
     if "$build/bin/benchlog" report "$out/benchmark.db" -o "$out/report.html" 2>/dev/null; then
       echo "report: $out/report.html" >&2
     fi
+    if "$build/bin/benchlog" serve --help >/dev/null 2>&1; then
+      echo "explore in the browser: $build/bin/benchlog serve $out/benchmark.db" >&2
+    fi
     if $python_module; then
       begin_phase "read the log from Python (PYTHONPATH=$(basename "$build")/python)"
       PYTHONPATH="$build/python" /usr/bin/python3 -c "import benchlog, sys; runs = benchlog.read(sys.argv[1]).runs(); print(runs.shape); print(runs.groupby('planner')['time'].median())" "$out/benchmark.log"
