@@ -59,10 +59,12 @@ int main( int argc, char** argv )
 
    toyplan::problem problem{ toyplan::grid_map::two_walls( 24, 24 ), { 2.5, 2.5 }, { 21.5, 21.5 } };
    const configuration configurations[] = {
-      { "toy_AStar", 1.0 },
-      { "toy_AStar", 2.0 },   // the same planner with other settings: a parameter sweep
-      { "toy_RandomWalk", 1.0, { 0.05, 400000, 2000 }, true },
-      { "toy_RandomWalk", 1.0, { 0.1, 20000, 500 }, true },
+      // A parameter sweep: each configuration of a planner gets a name of its own, since
+      // two planners of one name in an experiment are refused (E218: readers would pool them).
+      { "toy_AStar_w1", 1.0 },
+      { "toy_AStar_w2", 2.0 },
+      { "toy_RandomWalk_long", 1.0, { 0.05, 400000, 2000 }, true },
+      { "toy_RandomWalk_short", 1.0, { 0.1, 20000, 500 }, true },
    };
 
    try {

@@ -412,10 +412,16 @@ async function postgres(server0) {
       const s = await snapshot(page);
       check('postgres: the page draws the live database', s.kind === 'performance' && s.boxes.length > 0 && !s.error, s.error);
       const before = (await page.$$('#w-problem option')).length;
-      merge(uri, files.slice(4, 12));
-      await reloaded(page);
-      const after = (await page.$$('#w-problem option')).length;
-      check('postgres: runs merged while serving appear without a restart', after > before, `${before} -> ${after} problems`);
+      const merged = run(args.benchlog, ['merge', '-d', uri, ...files.slice(4, 12)]);
+      // The server looks for new rows at most once a second (docs/serve-api.md): reload
+      // until they show, for up to 5 s.
+      let after = before;
+      for (const started = Date.now(); after <= before && Date.now() - started < 5000;) {
+        await new Promise((resolve) => setTimeout(resolve, 300));
+        await reloaded(page);
+        after = (await page.$$('#w-problem option')).length;
+      }
+      check('postgres: runs merged while serving appear without a restart', after > before, `${before} -> ${after} problems; merge exit ${merged.status}: ${merged.stderr.trim()}`);
       await page.close();
       await everyTab('postgres', server);
     } finally { await server.stop(); }
