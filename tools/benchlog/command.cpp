@@ -6,7 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <iostream>
-#include <sqlite3.h>
+#include "benchlog/sqlite_connection.hpp"
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -189,16 +189,14 @@ int check_input( const std::string& path, input_kind kind, const char* program, 
    if( sqlite && kind != input_kind::log ) {
       // The two tables every reader of a benchmark database needs; the rest (enums,
       // progress, the layout's details) is for the command to judge.
-      sqlite3* db = nullptr;
+      // Opened as every reader opens a stranger's file (the one SQLite layer).
       int tables = -1;
-      if( sqlite3_open_v2( path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr ) == SQLITE_OK ) {
-         sqlite3_stmt* statement = nullptr;
-         if( sqlite3_prepare_v2( db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('experiments', 'runs')", -1, &statement, nullptr ) == SQLITE_OK && sqlite3_step( statement ) == SQLITE_ROW ) {
-            tables = sqlite3_column_int( statement, 0 );
-         }
-         sqlite3_finalize( statement );
+      try {
+         const sqlite::connection db( path, sqlite::untrusted_read_only() );
+         tables = int( sqlite::has_table( db.get(), "experiments" ) ) + int( sqlite::has_table( db.get(), "runs" ) );
       }
-      sqlite3_close( db );
+      catch( const std::exception& ) {   // unreadable or locked: for the command to report
+      }
       if( tables >= 0 && tables < 2 ) {   // -1: unreadable or locked, for the command to report
          return fail( failure::not_a_database, "an SQLite database, but not a benchmark database layout that benchlog knows (no table experiments and runs)" );
       }
