@@ -20,6 +20,13 @@ extern "C" const char* __lsan_default_suppressions()
    return "leak:libfontconfig.so\n";
 }
 
+// Without this, LeakSanitizer prints the suppressions it used at exit into the report
+// files, which the CI's sanitizer pass counts as a report.
+extern "C" const char* __lsan_default_options()
+{
+   return "print_suppressions=0";
+}
+
 namespace benchlog::serve::test {
 namespace {
 
