@@ -1,5 +1,9 @@
 // The comparison: reading both sides, matching experiments and planners, one row
 // per attribute, the correction over the family and the verdicts.
+// Long because the three tests' row builders (rate, time, numeric) share the side's
+// run selection and the verdict rules kept here in one anonymous namespace; the
+// statistics themselves are in ranks/survival/proportions.cpp. The next split is the
+// row builders into their own file behind a detail header.
 #include "benchlog/compare.hpp"
 
 #include <algorithm>
