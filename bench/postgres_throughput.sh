@@ -4,7 +4,7 @@
 #   bench/postgres_throughput.sh [BENCHLOG] [LOGS] [RUNS_PER_LOG]
 # BENCHLOG defaults to build/bin/benchlog; 16 logs of 20000 runs (and 10 progress
 # samples per run) by default. It starts its own throwaway cluster (durable
-# settings: fsync on) through tests/postgres/cluster.sh and removes it at the end.
+# settings: fsync on) through tests/database/postgres/cluster.sh and removes it at the end.
 # Each figure is the best of 2 rounds, each into a fresh database (WARM=1: see below).
 set -euo pipefail
 
@@ -14,9 +14,9 @@ logs="${2:-16}"
 runs="${3:-20000}"
 work="$(mktemp -d /tmp/benchlog-pgbench.XXXXXX)"
 state="$work/cluster.state"
-trap 'sh "$root/tests/postgres/cluster.sh" stop "$state" || true; rm -rf "$work"' EXIT
+trap 'sh "$root/tests/database/postgres/cluster.sh" stop "$state" || true; rm -rf "$work"' EXIT
 
-sh "$root/tests/postgres/cluster.sh" start "$state" fsync=on full_page_writes=on synchronous_commit=on max_wal_size=4GB >/dev/null
+sh "$root/tests/database/postgres/cluster.sh" start "$state" fsync=on full_page_writes=on synchronous_commit=on max_wal_size=4GB >/dev/null
 socket="$(sed -n 1p "$state")"
 user="$(sed -n 2p "$state")"
 admin() { PGOPTIONS='-c client_min_messages=warning' psql -X -q -h "$socket" -p 5432 -U "$user" -d postgres -c "$1" >/dev/null; }

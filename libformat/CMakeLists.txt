@@ -1,34 +1,4 @@
 # benchlog::format: grammar, data model, streaming parser, validator, writer.
-add_library(benchlog_format
-  src/atomic_file.cpp
-  src/cell_check.cpp
-  src/plain_rows.cpp
-  src/plain_progress_rows.cpp
-  src/columns.cpp
-  src/reference_schema.cpp
-  src/diagnostic.cpp
-  src/dialect.cpp
-  src/input_files.cpp
-  src/inputs.cpp
-  src/document.cpp
-  src/parser.cpp
-  src/parser_input.cpp
-  src/validator.cpp
-  src/validator_headers.cpp
-  src/validator_rows.cpp
-  src/value.cpp
-  src/writer.cpp
-  src/log_writer.cpp
-  src/log_writer_output.cpp
-  src/log_writer_rules.cpp
-)
-add_library(benchlog::format ALIAS benchlog_format)
-set_target_properties(benchlog_format PROPERTIES OUTPUT_NAME benchlog_format EXPORT_NAME format)
-target_include_directories(benchlog_format PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE src)
-target_compile_features(benchlog_format PUBLIC cxx_std_17)
 # PEGTL and fmt are implementation details: no public header includes them.
 # fmt is used header-only (six files of this library), so that no program links
 # libfmt.so, installed consumers need neither, and the command line can carry
@@ -43,7 +13,28 @@ else()
   set(BENCHLOG_FORMAT_NEEDS_FMT OFF PARENT_SCOPE)
   set(benchlog_fmt $<BUILD_INTERFACE:fmt::fmt-header-only>)
 endif()
-target_link_libraries(benchlog_format PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> ${benchlog_fmt} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog_warnings>)
-
-install(TARGETS benchlog_format EXPORT benchlog-targets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+benchlog_add_library(format
+  SOURCES
+    src/atomic_file.cpp
+    src/cell_check.cpp
+    src/plain_rows.cpp
+    src/plain_progress_rows.cpp
+    src/columns.cpp
+    src/reference_schema.cpp
+    src/diagnostic.cpp
+    src/dialect.cpp
+    src/input_files.cpp
+    src/inputs.cpp
+    src/document.cpp
+    src/parser.cpp
+    src/parser_input.cpp
+    src/validator.cpp
+    src/validator_headers.cpp
+    src/validator_rows.cpp
+    src/value.cpp
+    src/writer.cpp
+    src/log_writer.cpp
+    src/log_writer_output.cpp
+    src/log_writer_rules.cpp
+  # Its headers are installed as a folder (cmake/install.cmake).
+  PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> ${benchlog_fmt} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -36,7 +36,7 @@ set_target_properties(benchlog_serve PROPERTIES OUTPUT_NAME benchlog_serve EXPOR
 target_include_directories(benchlog_serve PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE src ${PROJECT_SOURCE_DIR}/converters/report/src)
+  PRIVATE src ${PROJECT_SOURCE_DIR}/analysis/report/src)
 target_compile_features(benchlog_serve PUBLIC cxx_std_17)
 target_link_libraries(benchlog_serve
   PRIVATE benchlog_report benchlog_compare benchlog::backends benchlog::storage benchlog::sqlite SQLite::SQLite3 nlohmann_json::nlohmann_json

@@ -16,7 +16,7 @@ function(benchlog_add_test name)
   # Under the sanitizers the suites' own code is compiled at -O0, still with both
   # sanitizers: the code under test keeps the tree's -O1, and gtest's assertions,
   # std::regex and nlohmann-json cost about half as much to instrument unoptimised
-  # (tests/format/cli_test.cpp: 14 s instead of 25 s).
+  # (tests/tools/validate_test.cpp: 14 s instead of 25 s).
   if(BENCHLOG_SANITIZE)
     target_compile_options(${name} PRIVATE -O0)
   endif()
@@ -26,7 +26,10 @@ function(benchlog_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS "${arg_LABELS}")
 endfunction()
 
-foreach(part IN ITEMS format cli database convert migrate produce report postgres robustness durability compare python readers browser serve_hostile serve)
+# Mirroring the tree: format (libformat), formats, database, analysis, tools (the command line
+# and benchlog-produce), serve, python; then the suites that cross modules: robustness,
+# durability, readers (pandas, polars, DuckDB, R, Node), browser (Chromium).
+foreach(part IN ITEMS format formats database analysis tools robustness durability python readers browser serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

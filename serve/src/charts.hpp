@@ -1,5 +1,5 @@
 // The SVG charts of benchlog serve, drawn with the report's SVG writer, scales,
-// axes and palette (converters/report/src), with the markers of docs/serve-api.md
+// axes and palette (analysis/report/src), with the markers of docs/serve-api.md
 // (class and data- attributes) that the page and the browser tests read. Every
 // text from the database goes through svg_writer, which escapes it.
 #pragma once

@@ -3,7 +3,7 @@
 # downloads a browser) against `benchlog serve` on a generated campaign, the corpus, the
 # fixtures/db databases and a PostgreSQL cluster of its own. Needs node >= 18, npm, chromium,
 # sqlite3, pdfinfo/pdffonts (poppler-utils). Label no_sanitize: a second run under the
-# sanitizers would double its time for little (tests/serve_hostile runs the server under
+# sanitizers would double its time for little (tests/serve/hostile runs the server under
 # them), and chromium itself is not instrumented.
 set(browser_node ${CMAKE_CURRENT_BINARY_DIR}/node)
 foreach(file package.json package-lock.json suite.mjs)

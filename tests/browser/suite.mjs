@@ -396,7 +396,7 @@ async function everyTab(name, server, reuse) {
 
 async function postgres(server0) {
   const state = work('pg.state');
-  const cluster = path.join(args.source, 'tests', 'postgres', 'cluster.sh');
+  const cluster = path.join(args.source, 'tests', 'database', 'postgres', 'cluster.sh');
   const r = run('sh', [cluster, 'start', state]);
   if (r.status === 77) { console.log('skip postgres: no PostgreSQL server binaries (' + r.stderr.trim() + ')'); return; }
   if (!check('postgres: cluster started', r.status === 0, r.stderr)) return;

@@ -20,3 +20,6 @@ benchlog_add_test(database_export_stream_test SOURCES export_stream_test.cpp LIB
 add_test(NAME database_export_identical
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_identical.sh $<TARGET_FILE:benchlog> ${PROJECT_SOURCE_DIR} ${BENCHLOG_SHARED_DIR})
 set_tests_properties(database_export_identical PROPERTIES LABELS "database" TIMEOUT 300)
+
+add_subdirectory(migrate)
+add_subdirectory(postgres)

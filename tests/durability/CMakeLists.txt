@@ -30,11 +30,11 @@ foreach(suite IN ITEMS sqlite files)
 endforeach()
 
 # The PostgreSQL server killed under concurrent writers (its own throwaway cluster,
-# tests/postgres/cluster.sh; skipped without server binaries). No preload: it runs
+# tests/database/postgres/cluster.sh; skipped without server binaries). No preload: it runs
 # under the sanitizers too.
 if(TARGET benchlog::postgres)
   benchlog_add_test(durability_postgres_test SOURCES postgres_crash_test.cpp LIBRARIES PostgreSQL::PostgreSQL SQLite::SQLite3 Threads::Threads LABELS durability TIMEOUT 600)
-  target_include_directories(durability_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/postgres ${PROJECT_SOURCE_DIR}/tests/robustness)
+  target_include_directories(durability_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/database/postgres ${PROJECT_SOURCE_DIR}/tests/robustness)
   add_dependencies(durability_postgres_test benchlog_crash_preload)
   target_compile_definitions(durability_postgres_test PRIVATE ${durability_defs})
 endif()

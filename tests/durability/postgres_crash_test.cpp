@@ -9,7 +9,7 @@
 //     an error, and every log it did not name as "not merged" is there;
 //   - after the re-runs, the database (exported to SQLite, compared as a set of runs
 //     with their experiment, planner and progress) equals the uncrashed result.
-// The throwaway cluster runs with fsync=off (tests/postgres/cluster.sh): a killed
+// The throwaway cluster runs with fsync=off (tests/database/postgres/cluster.sh): a killed
 // server loses nothing the kernel has, so this is a server crash, not a power cut.
 // Skipped where no PostgreSQL server binaries exist (CI has them).
 #include <gtest/gtest.h>

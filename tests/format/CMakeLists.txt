@@ -1,6 +1,6 @@
 # The format test suite (spec/format.md, spec/errors.md): grammar rules, fixtures
-# with their expected diagnostics, round trips, `benchlog validate`, the reference
-# reader, and the spec documents against the code. Fast: well under a minute.
+# with their expected diagnostics, round trips, the reference reader, and the spec
+# documents against the code (`benchlog validate` itself: tests/tools/validate_test.cpp). Fast: well under a minute.
 set(format_test_sources
   grammar_test.cpp
   grammar_tokens_test.cpp
@@ -8,7 +8,6 @@ set(format_test_sources
   grammar_planner_test.cpp
   fixtures_test.cpp
   roundtrip_test.cpp
-  cli_test.cpp
   fast_path_test.cpp
   plain_rows_test.cpp
   reference_test.cpp)
@@ -22,3 +21,6 @@ benchlog_add_test(format_test
   TIMEOUT 120)
 # grammar.hpp is an implementation header of libformat.
 target_include_directories(format_test PRIVATE ${PROJECT_SOURCE_DIR}/libformat/src)
+
+# The writer API for outside libraries (benchlog/log_writer.hpp).
+benchlog_add_test(log_writer_test SOURCES log_writer_test.cpp LIBRARIES benchlog::format SQLite::SQLite3)

@@ -1,4 +1,4 @@
-"""merge() into PostgreSQL (a throwaway cluster of tests/postgres/cluster.sh): the same runs
+"""merge() into PostgreSQL (a throwaway cluster of tests/database/postgres/cluster.sh): the same runs
 as `benchlog merge` into SQLite, idempotent, and refused logs leave nothing behind."""
 
 import csv
@@ -11,7 +11,7 @@ import pytest
 import benchlog
 from conftest import CORPUS, INVALID, SOURCE_DIR, VALID, cli
 
-CLUSTER = SOURCE_DIR / "tests" / "postgres" / "cluster.sh"
+CLUSTER = SOURCE_DIR / "tests" / "database" / "postgres" / "cluster.sh"
 LOGS = [p for p in VALID if p.name.startswith(("ompl-1.", "moveit", "robowflex"))][:6] + CORPUS[:3]
 
 

@@ -81,7 +81,7 @@ def runs_and_progress(db):
         runs_of[planner] = index + 1
         index_of_run[rid] = (exp_name.get(eid), planner_name.get(pid), index)
         runs.append([exp_name.get(eid), planner_name.get(pid), index] + [_value(v, k) for v, k in zip(row[3:], kinds)])
-    # experimentid is checked by tests/cli/csv_identity.py (a log's JSON Lines number it from 1).
+    # experimentid is checked by tests/tools/csv_identity.py (a log's JSON Lines number it from 1).
     run_table = table([("experiment", "text"), ("planner", "text"), ("run", "integer")] + [(n, k) for (n, _), k in zip(props, kinds)], runs)
 
     prog_cols = _columns(db, "progress")

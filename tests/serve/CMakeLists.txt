@@ -8,7 +8,7 @@ benchlog_add_test(serve_test
   SOURCES serve_data_test.cpp serve_http_test.cpp
   LIBRARIES benchlog::serve benchlog_report SQLite::SQLite3 nlohmann_json::nlohmann_json PkgConfig::BENCHLOG_HTTPLIB
   LABELS serve TIMEOUT 120)
-target_include_directories(serve_test PRIVATE ${PROJECT_SOURCE_DIR}/serve/src ${PROJECT_SOURCE_DIR}/converters/report/src)
+target_include_directories(serve_test PRIVATE ${PROJECT_SOURCE_DIR}/serve/src ${PROJECT_SOURCE_DIR}/analysis/report/src)
 
 # On a live PostgreSQL database (a cluster of its own, as the postgres suite's test
 # program run alone; skips without server binaries).
@@ -17,5 +17,7 @@ if(TARGET benchlog::postgres)
     SOURCES serve_postgres_test.cpp
     LIBRARIES benchlog::serve PostgreSQL::PostgreSQL SQLite::SQLite3
     LABELS "serve;postgres" TIMEOUT 180)
-  target_include_directories(serve_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/serve/src ${PROJECT_SOURCE_DIR}/tests/postgres)
+  target_include_directories(serve_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/serve/src ${PROJECT_SOURCE_DIR}/tests/database/postgres)
 endif()
+
+add_subdirectory(hostile)

@@ -16,7 +16,7 @@ set_target_properties(benchlog_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_S
 target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(benchlog_cli PUBLIC benchlog_cli_base benchlog::format CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
   PRIVATE benchlog_warnings)
-# Libraries of converters/ that exist are linked in; a command uses only what it needs.
+# Libraries of formats/, database/, analysis/ and serve/ that exist are linked in; a command uses only what it needs.
 foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::backends benchlog::postgres benchlog::json benchlog::csv benchlog::convert benchlog::migrate benchlog::report benchlog::compare benchlog::serve)
   if(TARGET ${lib})
     target_link_libraries(benchlog_cli PUBLIC ${lib})
