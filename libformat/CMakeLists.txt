@@ -13,6 +13,14 @@ else()
   set(BENCHLOG_FORMAT_NEEDS_FMT OFF PARENT_SCOPE)
   set(benchlog_fmt $<BUILD_INTERFACE:fmt::fmt-header-only>)
 endif()
+# benchlog::format_detail: the one row scanner (detail/benchlog/detail/: the byte
+# masks of a row, its cells and their number class) and the output helpers of
+# the writers, shared by the validator and the converters. Headers only, for this
+# build tree: never installed, linked PRIVATE (as $<BUILD_INTERFACE:...>).
+add_library(benchlog_format_detail INTERFACE)
+add_library(benchlog::format_detail ALIAS benchlog_format_detail)
+target_include_directories(benchlog_format_detail INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/detail>)
+
 benchlog_add_library(format
   SOURCES
     src/atomic_file.cpp
@@ -37,4 +45,5 @@ benchlog_add_library(format
     src/log_writer_output.cpp
     src/log_writer_rules.cpp
   # Its headers are installed as a folder (cmake/install.cmake).
-  PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> ${benchlog_fmt} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> ${benchlog_fmt} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+    $<BUILD_INTERFACE:benchlog::format_detail>)

@@ -2,4 +2,5 @@
 benchlog_add_library(csv
   SOURCES src/csv.cpp src/scan_planners.cpp
   HEADERS csv.hpp
-  PUBLIC benchlog::format benchlog::json)
+  PUBLIC benchlog::format
+  PRIVATE $<BUILD_INTERFACE:benchlog::format_detail>)

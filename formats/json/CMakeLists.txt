@@ -8,6 +8,6 @@ benchlog_add_library(json
     src/lines_writer.cpp
     src/planner_reader.cpp
     src/replay.cpp
-  HEADERS json.hpp detail/output_buffer.hpp detail/number_text.hpp detail/row_scan.hpp detail/row_masks.hpp
+  HEADERS json.hpp
   PUBLIC benchlog::format
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:benchlog::format_detail>)

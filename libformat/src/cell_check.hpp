@@ -13,18 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "benchlog/detail/byte_masks.hpp"
 #include "benchlog/value.hpp"
-
-#if defined( __SSE2__ )
-#include <emmintrin.h>
-#endif
-
-// Inlined into the row loops: a call per cell costs more than the check.
-#if defined( __GNUC__ )
-#define BENCHLOG_ALWAYS_INLINE inline __attribute__( ( always_inline ) )
-#else
-#define BENCHLOG_ALWAYS_INLINE inline
-#endif
 
 namespace benchlog::detail {
 
@@ -73,14 +63,6 @@ struct column_rule {
    std::size_t enum_size = 0;   // ENUM: the number of values, 0 = not declared
 };
 
-BENCHLOG_ALWAYS_INLINE const char* skip_digits( const char* p, const char* end ) noexcept
-{
-   while( p < end && static_cast< unsigned char >( *p - '0' ) < 10 ) {
-      ++p;
-   }
-   return p;
-}
-
 // Consumes a cell of a BOOLEAN, INTEGER, ENUM or REAL column at p when it has
 // a form check_cell certainly calls ok: 0|1; [+-]digits; at most 9 digits below
 // the enum's size; [-](digits[.digits]|.digits) or (digits[.digits]|.digits)
@@ -101,11 +83,11 @@ BENCHLOG_ALWAYS_INLINE bool plain_number( const char*& p, const char* end, const
             ++p;
          }
          const char* const digits = p;
-         p = skip_digits( p, end );
+         p = byte_mask::skip_digits( p, end );
          return p > digits;
       }
       case value_kind::enum_index: {
-         p = skip_digits( p, end );
+         p = byte_mask::skip_digits( p, end );
          const std::size_t n = std::size_t( p - start );
          if( n == 0 || n > 9 ) {
             return false;
@@ -125,11 +107,11 @@ BENCHLOG_ALWAYS_INLINE bool plain_number( const char*& p, const char* end, const
             ++p;
          }
          const char* const mantissa = p;
-         p = skip_digits( p, end );
+         p = byte_mask::skip_digits( p, end );
          std::size_t digits = std::size_t( p - mantissa );
          if( p < end && *p == '.' ) {
             const char* const fraction = ++p;
-            p = skip_digits( p, end );
+            p = byte_mask::skip_digits( p, end );
             digits += std::size_t( p - fraction );
          }
          if( digits == 0 || ( p - mantissa >= 5 && std::memcmp( mantissa, "1.797", 5 ) == 0 ) ) {
@@ -145,7 +127,7 @@ BENCHLOG_ALWAYS_INLINE bool plain_number( const char*& p, const char* end, const
                ++p;
             }
             const char* const exponent = p;
-            p = skip_digits( p, end );
+            p = byte_mask::skip_digits( p, end );
             return p > exponent;
          }
          return true;
@@ -167,10 +149,10 @@ BENCHLOG_ALWAYS_INLINE int quick_number( const char* p, const char* readable_end
    if( readable_end - p < 16 ) {
       return -1;
    }
-   const __m128i v = _mm_loadu_si128( reinterpret_cast< const __m128i* >( p ) );
-   const __m128i d = _mm_sub_epi8( v, _mm_set1_epi8( '0' ) );
-   const auto digits = unsigned( _mm_movemask_epi8( _mm_cmpeq_epi8( _mm_min_epu8( d, _mm_set1_epi8( 9 ) ), d ) ) );
-   const auto stops = unsigned( _mm_movemask_epi8( _mm_cmpeq_epi8( v, _mm_set1_epi8( stop ) ) ) );
+   byte_mask::word m{};
+   byte_mask::add_16< byte_mask::digit_bytes | byte_mask::separator_bytes >( m, p, 0, stop );
+   const auto digits = unsigned( m.digit );
+   const auto stops = unsigned( m.separator );
    if( stops == 0 ) {
       return -1;
    }
@@ -198,7 +180,9 @@ BENCHLOG_ALWAYS_INLINE int quick_number( const char* p, const char* readable_end
          if( other == 0 ) {
             return length;
          }
-         const auto dots = unsigned( _mm_movemask_epi8( _mm_cmpeq_epi8( v, _mm_set1_epi8( '.' ) ) ) );
+         byte_mask::word points{};
+         byte_mask::add_16< byte_mask::point_bytes >( points, p, 0, stop );
+         const auto dots = unsigned( points.point );
          // One point and digits, at least one of them; nothing that starts like DBL_MAX.
          if( ( other & ( other - 1 ) ) == 0 && ( other & dots ) != 0 && length > 1 && !( length >= 5 && std::memcmp( p, "1.797", 5 ) == 0 ) ) {
             return length;
@@ -228,6 +212,13 @@ BENCHLOG_ALWAYS_INLINE bool skip_plain_number( const char*& p, const char* end, 
       return true;
    }
    return plain_number( p, end, c );
+}
+
+// The cell [start, stop) of a row that the masks did not settle, checked exactly.
+inline bool plain_cell( const char* row, std::size_t start, std::size_t stop, const column_rule& c ) noexcept
+{
+   const char* p = row + start;
+   return plain_number( p, row + stop, c ) && p == row + stop;
 }
 
 inline bool is_text_kind( value_kind k ) noexcept

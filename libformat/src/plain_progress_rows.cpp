@@ -1,7 +1,7 @@
 #include <cstring>
 
 #include "plain_rows.hpp"
-#include "byte_masks.hpp"
+#include "benchlog/detail/byte_masks.hpp"
 
 namespace benchlog::detail {
 
@@ -62,9 +62,9 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
    std::uint64_t one_byte_point = 0;   // ... with '.'
    for( std::size_t w = 0; w < words; ++w ) {
       const std::size_t base = 64 * w;
-      const std::uint64_t comma = m.separator[ w ];
-      const std::uint64_t semicolon = m.semicolon[ w ];
-      const std::uint64_t point = m.point[ w ];
+      const std::uint64_t comma = m.words[ w ].separator;
+      const std::uint64_t semicolon = m.words[ w ].semicolon;
+      const std::uint64_t point = m.words[ w ].point;
       const std::uint64_t in_row = low_bits( unsigned( size - base ) );
       if( ( semicolon & ~( ( comma << 1 ) | comma_carry ) ) != 0 ) {
          return false;   // a ';' not right after ','
@@ -98,7 +98,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
          return false;
       }
       // A BOOLEAN value is one byte, 0 or 1; no value is a lone '.'.
-      const std::uint64_t bit_values = _pext_u64( ( ( starts & m.bit[ w ] ) << 1 ) | one_byte_bit, comma );
+      const std::uint64_t bit_values = _pext_u64( ( ( starts & m.words[ w ].bit ) << 1 ) | one_byte_bit, comma );
       if( ( r.boolean[ first ] & low_bits( n ) & ~bit_values ) != 0 ) {
          return false;
       }
@@ -109,7 +109,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
          return false;
       }
       // Signs, exponents and anything else: those values exactly.
-      std::uint64_t other = in_row & ~( m.digit[ w ] | point | marks );
+      std::uint64_t other = in_row & ~( m.words[ w ].digit | point | marks );
       while( other != 0 ) {
          const unsigned at = unsigned( __builtin_ctzll( other ) );
          const std::uint64_t ends_after = comma & ~low_bits( at );
@@ -120,7 +120,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
          const std::size_t stop = base + std::size_t( __builtin_ctzll( ends_after ) );
          const std::size_t start = marks_before == 0 ? 0 : base + std::size_t( 64 - __builtin_clzll( marks_before ) );
          const std::size_t k = ( first + std::size_t( _mm_popcnt_u64( comma & low_bits( at ) ) ) ) % p;
-         if( !byte_mask::plain_cell( row, start, stop, r.columns[ k ] ) ) {
+         if( !plain_cell( row, start, stop, r.columns[ k ] ) ) {
             return false;
          }
          other &= ~low_bits( unsigned( stop - base ) );
@@ -153,7 +153,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_progress_r
       }
       comma_carry = comma >> 63;
       start_carry = marks >> 63;
-      one_byte_bit = ( starts & m.bit[ w ] ) >> 63;
+      one_byte_bit = ( starts & m.words[ w ].bit ) >> 63;
       one_byte_point = ( starts & point ) >> 63;
    }
    return commas_in_sample == 0 && samples > 0 && row[ size - 1 ] == ';';

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "byte_masks.hpp"
+#include "benchlog/detail/byte_masks.hpp"
 
 namespace benchlog::detail {
 
@@ -82,9 +82,9 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
    std::uint64_t point_before = 0;     // the last '.' or ';' before this word was a '.'
    for( std::size_t w = 0; w < words; ++w ) {
       const std::size_t base = 64 * w;
-      const std::uint64_t semicolon = m.semicolon[ w ];
-      const std::uint64_t space = m.separator[ w ];
-      const std::uint64_t point = m.point[ w ];
+      const std::uint64_t semicolon = m.words[ w ].semicolon;
+      const std::uint64_t space = m.words[ w ].separator;
+      const std::uint64_t point = m.words[ w ].point;
       // Every ';' followed by ' ', every ' ' after a ';': the cells are the spans between.
       if( space != ( ( semicolon << 1 ) | semicolon_carry ) ) {
          return false;
@@ -112,7 +112,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
          return false;
       }
       // A BOOLEAN cell is one byte, 0 or 1; no cell is a lone '.'.
-      const std::uint64_t bit_cells = _pext_u64( ( ( starts & m.bit[ w ] ) << 1 ) | one_byte_bit, semicolon );
+      const std::uint64_t bit_cells = _pext_u64( ( ( starts & m.words[ w ].bit ) << 1 ) | one_byte_bit, semicolon );
       if( ( column_bits( r.boolean, cells, n ) & ~bit_cells ) != 0 ) {
          return false;
       }
@@ -124,7 +124,7 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
       }
       // Bytes that are no digit, point or separator (signs, exponents): their cells
       // exactly, as cell_check.hpp's scanner does.
-      std::uint64_t other = in_row & ~( m.digit[ w ] | point | semicolon | space );
+      std::uint64_t other = in_row & ~( m.words[ w ].digit | point | semicolon | space );
       while( other != 0 ) {
          const unsigned at = unsigned( __builtin_ctzll( other ) );
          const std::uint64_t ends_after = semicolon & ~low_bits( at );
@@ -164,11 +164,11 @@ __attribute__( ( target( BENCHLOG_MASK_TARGET ) ) ) inline bool check_row( const
       }
       semicolon_carry = semicolon >> 63;
       space_carry = space >> 63;
-      one_byte_bit = ( starts & m.bit[ w ] ) >> 63;
+      one_byte_bit = ( starts & m.words[ w ].bit ) >> 63;
       one_byte_point = ( starts & point ) >> 63;
    }
    // Each ';' had its ' ', so a row that ends with ' ' ends with "; ".
-   return semicolon_carry == 0 && cells == columns && ( m.separator[ words - 1 ] >> ( ( size - 1 ) % 64 ) & 1 ) != 0;
+   return semicolon_carry == 0 && cells == columns && ( m.words[ words - 1 ].separator >> ( ( size - 1 ) % 64 ) & 1 ) != 0;
 }
 
 __attribute__( ( target( BENCHLOG_AVX512_TARGET ) ) ) bool masked_row_avx512( const char* row, std::size_t size, const run_row_rules& r ) noexcept

@@ -16,7 +16,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/spec_test.cpp)
 endif()
 benchlog_add_test(format_test
   SOURCES ${format_test_sources}
-  LIBRARIES benchlog::format taocpp::pegtl nlohmann_json::nlohmann_json SQLite::SQLite3
+  LIBRARIES benchlog::format benchlog::format_detail taocpp::pegtl nlohmann_json::nlohmann_json SQLite::SQLite3
   LABELS format
   TIMEOUT 120)
 # grammar.hpp is an implementation header of libformat.

@@ -12,7 +12,6 @@
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
 #include "benchlog/detail/row_scan.hpp"
-#include "benchlog/json.hpp"
 #include "benchlog/value.hpp"
 
 namespace benchlog::csv {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "benchlog/csv.hpp"
-#include "benchlog/detail/row_masks.hpp"
+#include "benchlog/detail/byte_masks.hpp"
 #include "benchlog/value.hpp"
 
 namespace benchlog::csv {
@@ -35,7 +35,7 @@ bool skip_lines( std::string_view input, std::size_t& at, std::uint64_t n )
 {
    // Whole blocks while the n-th line end lies past them, then a memchr per line.
    while( n > 64 && input.size() - std::min( at, input.size() ) >= 64 ) {
-      const unsigned ends = benchlog::detail::line_ends_in_block( input.data() + at );
+      const unsigned ends = benchlog::detail::byte_mask::line_ends_in_block( input.data() + at );
       if( ends >= n ) {
          break;
       }

@@ -1,11 +1,12 @@
-// A row's cells found and classified for the converters: the parser does not
-// split the rows for them (wants_cells() false), since a writer that knows the
-// separator and the number syntax at once copies a number cell without a
-// second look. The cuts are the parser's (spec/format.md): a run row
-// "v1; v2; ...; vK; " at each "; " (an empty row has no cells), a progress row
-// "a,b,;a,b,;" at each ';', then at each ','. The cuts and the bytes that are
-// not digits come from bit masks of the row (row_masks.hpp); scan_number
-// decides the few cells the masks leave open.
+// A row's cells found and classified for the converters (JSON, JSON Lines,
+// CSV): the parser does not split the rows for them (wants_cells() false), since
+// a writer that knows the separator and the number syntax at once copies a
+// number cell without a second look. The cuts are the parser's (spec/format.md):
+// a run row "v1; v2; ...; vK; " at each "; " (an empty row has no cells), a
+// progress row "a,b,;a,b,;" at each ';', then at each ','. The cuts and the bytes
+// that are not digits are bit masks of the row (row_masks, from byte_masks.hpp,
+// the masks the validator checks); scan_number decides the few cells the masks
+// leave open. Private to this build tree (benchlog::format_detail).
 #pragma once
 
 #include <cstddef>
@@ -18,17 +19,98 @@
 #include "benchlog/limits.hpp"
 #include "benchlog/parser.hpp"
 #include "benchlog/detail/output_buffer.hpp"
-#include "benchlog/detail/row_masks.hpp"
+#include "benchlog/detail/byte_masks.hpp"
 #include "benchlog/value.hpp"
 
-// Inlined into the row loop: a call per cell cost a fifth of the scan.
-#if defined( __GNUC__ )
-#define BENCHLOG_ROW_SCAN_INLINE inline __attribute__( ( always_inline ) )
-#else
-#define BENCHLOG_ROW_SCAN_INLINE inline
-#endif
-
 namespace benchlog::detail {
+
+// Where a row is cut: a run row at each "; ", a progress row at each ',' and ';'.
+enum class cut_kind : unsigned char { run, progress };
+
+class row_masks {
+public:
+   // The masks of the n bytes at p. A block is read in place when its 64
+   // bytes and the one after are in the row, or before `readable` (the end of
+   // the memory that holds the row, when the caller knows it); else from a
+   // zeroed copy. Bits past the row are cleared either way.
+   template< cut_kind kind >
+   void build( const char* p, std::size_t n, const char* readable = nullptr )
+   {
+      m_words = ( n + 63 ) / 64;
+      if( m_cut.size() < m_words + 1 ) {
+         m_cut.resize( m_words + 1 );
+         m_odd.resize( m_words + 1 );
+      }
+      const std::size_t in_place = readable != nullptr && readable >= p + n ? std::size_t( readable - p ) : n;
+      // A "; " starts before the row's last byte; a ',' or ';' anywhere in it.
+      const std::size_t cut_limit = kind == cut_kind::run && n > 0 ? n - 1 : n;
+      std::uint64_t space_at_0 = 0;   // the ' ' of a "; " at the previous block's byte 63
+      for( std::size_t w = 0; w < m_words; ++w ) {
+         const std::size_t base = w * 64;
+         const char* q = p + base;
+         alignas( 16 ) char tail[ 80 ];
+         if( base + 65 > in_place ) {
+            std::memset( tail, 0, sizeof( tail ) );
+            std::memcpy( tail, q, n - base );
+            q = tail;
+         }
+         std::uint64_t cut;
+         std::uint64_t other;
+         block< kind >( q, cut, other );
+         cut &= below( cut_limit - base );
+         m_cut[ w ] = cut;
+         m_odd[ w ] = other & ~cut & ~( kind == cut_kind::run ? ( cut << 1 ) | space_at_0 : 0 ) & below( n - base );
+         space_at_0 = cut >> 63;
+      }
+      m_cut[ m_words ] = 0;
+      m_odd[ m_words ] = 0;
+   }
+
+   std::size_t words() const noexcept { return m_words; }
+   // Bit i of word w: byte 64 w + i starts a cut ("; ", ',' or ';').
+   std::uint64_t cut_word( std::size_t w ) const noexcept { return m_cut[ w ]; }
+   // Bit i of word w: byte 64 w + i is neither a digit nor part of a cut.
+   std::uint64_t odd_word( std::size_t w ) const noexcept { return m_odd[ w ]; }
+
+   // The first cut at or after byte s (s <= n), or n.
+   std::size_t next_cut( std::size_t s, std::size_t n ) const noexcept
+   {
+      std::size_t w = s >> 6;
+      std::uint64_t bits = m_cut[ w ] & ( ~std::uint64_t( 0 ) << ( s & 63 ) );
+      while( bits == 0 ) {
+         if( ++w >= m_words ) {
+            return n;
+         }
+         bits = m_cut[ w ];
+      }
+      return w * 64 + std::size_t( __builtin_ctzll( bits ) );
+   }
+
+private:
+   // The bits below k.
+   static std::uint64_t below( std::size_t k ) noexcept { return k >= 64 ? ~std::uint64_t( 0 ) : ( std::uint64_t( 1 ) << k ) - 1; }
+
+   // 64 bytes at q (and q[64] for a "; " at byte 63): the cut and the not-a-digit bits.
+   template< cut_kind kind >
+   static void block( const char* q, std::uint64_t& cut, std::uint64_t& other ) noexcept
+   {
+      using namespace byte_mask;
+      if constexpr( kind == cut_kind::run ) {
+         const word m = word_of_64< digit_bytes | semicolon_then_separator >( q, ' ' );
+         cut = m.cut;
+         other = ~m.digit;
+      }
+      else {
+         const word m = word_of_64< digit_bytes | semicolon_or_separator >( q, ',' );
+         cut = m.cut;
+         other = ~m.digit;
+      }
+   }
+
+   std::vector< std::uint64_t > m_cut;
+   std::vector< std::uint64_t > m_odd;
+   std::size_t m_words = 0;
+};
 
 // How a converter may copy a cell's text: `integer` and `decimal` follow JSON's
 // number grammar, stay below 1e309 (no reader overflows) and are not "-0".
@@ -62,32 +144,8 @@ struct number_scan {
    bool long_digits = false;
 };
 
-// The end of the run of digits at p: eight bytes at a time while they are in
-// [p, end) (a byte is a digit when its high nibble is 3 and adding 6 keeps it so).
-BENCHLOG_ROW_SCAN_INLINE const char* skip_digits( const char* p, const char* end ) noexcept
-{
-   constexpr std::uint64_t high = 0xF0F0F0F0F0F0F0F0u;
-   constexpr std::uint64_t threes = 0x3030303030303030u;
-   constexpr std::uint64_t sixes = 0x0606060606060606u;
-   while( end - p >= 8 ) {
-      std::uint64_t x;
-      std::memcpy( &x, p, 8 );
-      // Little-endian: the lowest set bit is the first byte that is not a digit.
-      // (A carry of +6 only reaches bytes after a non-digit.)
-      const std::uint64_t other = ( ( x & high ) ^ threes ) | ( ( ( x + sixes ) & high ) ^ threes );
-      if( other != 0 ) {
-         return p + ( __builtin_ctzll( other ) >> 3 );
-      }
-      p += 8;
-   }
-   while( p < end && static_cast< unsigned char >( *p - '0' ) < 10 ) {
-      ++p;
-   }
-   return p;
-}
-
 // The number that starts at p: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
-BENCHLOG_ROW_SCAN_INLINE number_scan scan_number( const char* p, const char* end ) noexcept
+BENCHLOG_ALWAYS_INLINE number_scan scan_number( const char* p, const char* end ) noexcept
 {
    number_scan r;
    const char* const start = p;
@@ -102,7 +160,7 @@ BENCHLOG_ROW_SCAN_INLINE number_scan scan_number( const char* p, const char* end
       ++p;
    }
    else if( static_cast< unsigned char >( *p - '0' ) < 10 ) {
-      p = skip_digits( p + 1, end );
+      p = byte_mask::skip_digits( p + 1, end );
    }
    else {
       return r;
@@ -112,7 +170,7 @@ BENCHLOG_ROW_SCAN_INLINE number_scan scan_number( const char* p, const char* end
    const char* fraction = p;
    if( p < end && *p == '.' ) {
       fraction = ++p;
-      p = skip_digits( p, end );
+      p = byte_mask::skip_digits( p, end );
       if( p == fraction ) {
          return r;
       }
@@ -207,7 +265,7 @@ inline std::size_t bit_count( std::uint64_t x ) noexcept
 // the last at `last`): digits, or digits around one '.', after an optional
 // '-', are decided here; anything else (an exponent, a long fraction of "0.")
 // by scan_number, the same rules.
-BENCHLOG_ROW_SCAN_INLINE void classify_odd( scanned_cell& c, const char* s, std::size_t len, std::size_t odd, std::size_t last ) noexcept
+BENCHLOG_ALWAYS_INLINE void classify_odd( scanned_cell& c, const char* s, std::size_t len, std::size_t odd, std::size_t last ) noexcept
 {
    c.data = s;
    c.size = std::uint32_t( len );
@@ -353,7 +411,7 @@ void with_moves( std::string_view line, const char* readable, Loop&& loop )
 // Copies a cell that is written as it is: in one 16-byte move under
 // with_moves' std::true_type (`to` has 16 bytes to spare), else exactly.
 template< typename Whole >
-BENCHLOG_ROW_SCAN_INLINE char* put_cell( char* to, const scanned_cell& cell, Whole whole ) noexcept
+BENCHLOG_ALWAYS_INLINE char* put_cell( char* to, const scanned_cell& cell, Whole whole ) noexcept
 {
    if( whole && cell.size <= 16 ) {
       std::memcpy( to, cell.data, 16 );
@@ -365,7 +423,7 @@ BENCHLOG_ROW_SCAN_INLINE char* put_cell( char* to, const scanned_cell& cell, Who
 // ".0" after a REAL column's integer (digits only would make readers type the
 // column as integers), without a branch: both kinds alternate there. `to` has
 // two bytes to spare either way.
-BENCHLOG_ROW_SCAN_INLINE char* put_point_zero_if( char* to, bool integer_in_real ) noexcept
+BENCHLOG_ALWAYS_INLINE char* put_point_zero_if( char* to, bool integer_in_real ) noexcept
 {
    to[ 0 ] = '.';
    to[ 1 ] = '0';
