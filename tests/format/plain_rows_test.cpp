@@ -2,13 +2,17 @@
 // against the cell-by-cell scanners of cell_check.hpp: the same verdict on every
 // run and progress row, with SSE2 and with AVX-512 masks (each where the CPU has
 // it), on rows made at random from plain values, near misses and damage, of
-// every length up to past the masks' limit.
+// every length up to past the masks' limit. And the one table of byte masks
+// (benchlog/detail/byte_masks.hpp) that these checks and the converters' row
+// scan read, by every way it is built, against a byte loop.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "benchlog/detail/byte_masks.hpp"
 #include "plain_rows.hpp"
 
 namespace benchlog::test {
@@ -229,6 +233,87 @@ TEST( plain_rows, progress_samples )
    EXPECT_FALSE( plain( "0.05,13.02,;" ) );                  // a point in an INTEGER
    EXPECT_TRUE( plain( "5.8779e-05,-3,;" ) );
    EXPECT_EQ( detail::make_progress_row_rules( { { value_kind::text, 0 } }, 1 ).masks, row_masks_with::none );
+}
+
+// The classes of byte i (of a row of `size` bytes in `text`) as the masks hold them.
+detail::byte_mask::word classes_by_bytes( const std::string& text, std::size_t first, std::size_t size, char separator )
+{
+   detail::byte_mask::word m{};
+   for( std::size_t i = 0; i < 64 && first + i < size; ++i ) {
+      const char x = text[ first + i ];
+      const std::uint64_t at = std::uint64_t( 1 ) << i;
+      m.digit |= x >= '0' && x <= '9' ? at : 0;
+      m.bit |= x == '0' || x == '1' ? at : 0;
+      m.one |= x == '1' ? at : 0;
+      m.point |= x == '.' ? at : 0;
+      m.semicolon |= x == ';' ? at : 0;
+      m.separator |= x == separator ? at : 0;
+      const char next = first + i + 1 < text.size() ? text[ first + i + 1 ] : '\0';
+      m.cut |= x == ';' && next == separator ? at : 0;
+   }
+   return m;
+}
+
+void expect_classes( const detail::byte_mask::word& got, const detail::byte_mask::word& want, const std::string& row, std::size_t w )
+{
+   EXPECT_EQ( got.digit, want.digit ) << row << " word " << w;
+   EXPECT_EQ( got.bit, want.bit ) << row << " word " << w;
+   EXPECT_EQ( got.one, want.one ) << row << " word " << w;
+   EXPECT_EQ( got.point, want.point ) << row << " word " << w;
+   EXPECT_EQ( got.semicolon, want.semicolon ) << row << " word " << w;
+   EXPECT_EQ( got.separator, want.separator ) << row << " word " << w;
+}
+
+TEST( byte_masks, every_way_gives_the_classes_of_a_byte_loop )
+{
+   using namespace detail::byte_mask;
+   std::mt19937 random( 23 );
+   const std::string alphabet = "0123456789.;, -+eE1x\n\xff";
+   const row_masks_with cpu = detail::row_masks_of_this_cpu();
+   for( int round = 0; round < 3000; ++round ) {
+      const std::size_t size = 1 + random() % 200 + ( round % 10 == 0 ? 300 : 0 );
+      std::string text( size + 80, '\0' );   // readable past the row: 16-byte loads, a 65th byte
+      for( std::size_t i = 0; i < size; ++i ) {
+         text[ i ] = alphabet[ random() % alphabet.size() ];
+      }
+      const std::string row = text.substr( 0, size );
+      const char separator = round % 2 == 0 ? ' ' : ',';
+      const std::size_t words = ( size + 63 ) / 64;
+      // The converters' blocks: all 64 bytes (past the row too), and the cuts.
+      for( std::size_t w = 0; w < words; ++w ) {
+         const word all = word_of_64< all_bytes | semicolon_then_separator >( text.data() + 64 * w, separator );
+         const word want = classes_by_bytes( text, 64 * w, 64 * w + 64, separator );
+         expect_classes( all, want, row, w );
+         EXPECT_EQ( all.cut, want.cut ) << row << " word " << w;
+         const word marks = word_of_64< semicolon_or_separator >( text.data() + 64 * w, separator );
+         EXPECT_EQ( marks.cut, want.semicolon | want.separator ) << row << " word " << w;
+         EXPECT_EQ( marks.digit | marks.point | marks.semicolon | marks.separator | marks.bit | marks.one, 0u ) << "classes not asked for";
+      }
+#if defined( BENCHLOG_MASKED_ROWS )
+      if( size > 64 * max_words ) {
+         continue;
+      }
+      // The validator's rows: nothing past the row, a word of zeros after it.
+      const auto check = [ & ]( const byte_masks& m ) {
+         for( std::size_t w = 0; w < words; ++w ) {
+            expect_classes( m.words[ w ], classes_by_bytes( text, 64 * w, size, separator ), row, w );
+         }
+         expect_classes( m.words[ words ], word{}, row, words );
+      };
+      if( cpu != row_masks_with::none ) {
+         byte_masks m;
+         fill_sse2( m, text.data(), size, words, separator );
+         check( m );
+      }
+      if( cpu == row_masks_with::avx512 ) {
+         byte_masks m;
+         fill_avx512( m, text.data(), size, words, separator );
+         check( m );
+      }
+#else
+      ( void )cpu;
+#endif
+   }
 }
 
 }  // namespace
