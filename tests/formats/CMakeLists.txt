@@ -5,9 +5,8 @@ benchlog_add_test(convert_test
   TIMEOUT 300)  # the reference exports and re-merges several databases (85 s at load 10)
 target_compile_definitions(convert_test PRIVATE BENCHLOG_CONVERT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# The converters' row scan (benchlog::format_detail) against the parser's split (a private libformat header).
+# The converters' row scan against the parser's cuts (both benchlog::format_detail, private to the build tree).
 benchlog_add_test(row_scan_test
   SOURCES row_scan_test.cpp
   LIBRARIES benchlog::format benchlog::format_detail
   LABELS convert)
-target_include_directories(row_scan_test PRIVATE ${PROJECT_SOURCE_DIR}/libformat/src)

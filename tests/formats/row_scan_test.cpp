@@ -1,5 +1,5 @@
 // The converters' own row scan (benchlog/detail/row_scan.hpp) against the
-// parser's split (libformat/src/text.hpp) and the one-cell number_shape rules
+// parser's cuts (benchlog/detail/row_cuts.hpp) and the one-cell number_shape rules
 // the writers applied before: random rows of separator, number and other bytes.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/row_scan.hpp"
-#include "text.hpp"
+#include "benchlog/detail/row_cuts.hpp"
 
 namespace {
 
@@ -142,7 +142,6 @@ TEST( RowScan, ProgressSamplesAsTheParser )
 {
    std::mt19937 rng( 7 );
    std::vector< std::vector< std::string_view > > expected;
-   std::vector< std::vector< std::string_view > > scanned;
    benchlog::detail::progress_cells cells;
    benchlog::detail::row_masks masks;
    for( int k = 0; k < 40000; ++k ) {
@@ -150,8 +149,6 @@ TEST( RowScan, ProgressSamplesAsTheParser )
       const placed_row placed( text, k % 3 == 0 ? std::string() : random_text( rng, 80 ) );
       const std::string_view row = placed.row;
       expected.resize( benchlog::detail::split_progress_row( row, expected ) );
-      benchlog::detail::scan_progress_row( row, scanned );
-      ASSERT_EQ( scanned, expected ) << '"' << row << '"';
       benchlog::detail::scan_progress_cells( row, cells, masks, placed.end );
       ASSERT_EQ( cells.ends.size(), expected.size() ) << '"' << row << '"';
       std::size_t at = 0;

@@ -11,6 +11,7 @@
 
 #include "benchlog/detail/number_text.hpp"
 #include "benchlog/detail/output_buffer.hpp"
+#include "benchlog/detail/row_cuts.hpp"
 #include "benchlog/detail/row_scan.hpp"
 #include "benchlog/value.hpp"
 
@@ -606,7 +607,7 @@ void writer::on_progress_run( const progress_run_view& row )
    const std::string run = std::to_string( m->block_base + row.index );
    const std::size_t n = m->columns.size();
    if( row.samples == nullptr ) {
-      benchlog::detail::scan_progress_row( row.line, m->samples );
+      m->samples.resize( benchlog::detail::split_progress_row( row.line, m->samples ) );
    }
    for( const auto& sample : row.samples != nullptr ? *row.samples : m->samples ) {
       out.put( m->experiment_id_text );

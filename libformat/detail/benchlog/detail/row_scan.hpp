@@ -430,38 +430,6 @@ BENCHLOG_ALWAYS_INLINE char* put_point_zero_if( char* to, bool integer_in_real )
    return to + 2 * std::size_t( integer_in_real );
 }
 
-// The samples of a progress row, each a list of values; `samples` keeps the
-// capacity of earlier rows and is resized to this row's samples.
-inline void scan_progress_row( std::string_view row, std::vector< std::vector< std::string_view > >& samples )
-{
-   std::size_t count = 0;
-   for( std::size_t start = 0; start < row.size(); ) {
-      std::size_t semi = row.find( ';', start );
-      if( semi == std::string_view::npos ) {
-         semi = row.size();
-      }
-      std::string_view sample = row.substr( start, semi - start );
-      start = semi + 1;
-      if( count == samples.size() ) {
-         samples.emplace_back();
-      }
-      auto& values = samples[ count++ ];
-      values.clear();
-      if( !sample.empty() && sample.back() == ',' ) {
-         sample.remove_suffix( 1 );
-      }
-      for( std::size_t v = 0;; ) {
-         const std::size_t comma = sample.find( ',', v );
-         values.push_back( sample.substr( v, comma == std::string_view::npos ? std::string_view::npos : comma - v ) );
-         if( comma == std::string_view::npos ) {
-            break;
-         }
-         v = comma + 1;
-      }
-   }
-   samples.resize( count );
-}
-
 // A progress row's values, classified, sample after sample: sample k is
 // values[ ends[ k - 1 ] ] .. values[ ends[ k ] - 1 ] (ends[ -1 ] = 0).
 struct progress_cells {
