@@ -44,7 +44,7 @@ public:
    // experiments.id; by default the experiments are numbered 1, 2, ... in order.
    void set_experiment_id( std::int64_t id );
 
-   // The writer splits the rows itself (benchlog/detail/row_scan.hpp).
+   // The writer splits the rows itself (libformat's row scanner, row_scan.hpp).
    bool wants_cells() const override { return false; }
    void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;

@@ -31,7 +31,7 @@ public:
    document_writer( const document_writer& ) = delete;
    document_writer& operator=( const document_writer& ) = delete;
 
-   // The writer splits the rows itself (benchlog/detail/row_scan.hpp).
+   // The writer splits the rows itself (libformat's row scanner, row_scan.hpp).
    bool wants_cells() const override { return false; }
    void on_begin( std::string_view name, std::string_view input ) override;
    void on_preamble( const preamble& pre, dialect detected ) override;
