@@ -24,10 +24,9 @@ bool iequals( std::string_view a, std::string_view b ) noexcept;
 std::string upper( std::string_view s );
 bool contains_column( const std::vector< column_info >& columns, std::string_view name ) noexcept;
 
-// benchlog::sqlite's schema functions, with their errors turned into ours. The
-// user_version is put back as it was: only the last step stamps the layout.
+// benchlog::sqlite's create_schema, with the user_version put back as it was:
+// only the last step stamps the layout.
 void create_current_tables( sqlite3* db );
-void create_reference_views( sqlite3* db );
 
 inline constexpr const char* migrations_table = "benchlog_migrations";
 inline constexpr const char* logs_table = "benchlog_logs";
@@ -59,7 +58,7 @@ void register_functions( sqlite3* db );
 // makes ALTER TABLE RENAME fail, and the 12-step rebuild recreates them).
 std::vector< schema_object > drop_views( sqlite3* db );
 // Recreates the views; with verify, a view that no longer compiles is dropped and
-// reported in notes. The reference's two views are skipped (create_reference_views).
+// reported in notes. The reference's two views are skipped (benchlog::sqlite::create_views).
 void restore_views( sqlite3* db, const std::vector< schema_object >& saved, bool verify, std::vector< std::string >& notes );
 
 std::int64_t sequence_of( sqlite3* db, const std::string& table );

@@ -77,15 +77,7 @@ int exit_code( error::kind k ) noexcept
 
 bool is_sqlite_file( const std::string& path )
 {
-   static constexpr char magic[ 16 ] = { 'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f', 'o', 'r', 'm', 'a', 't', ' ', '3', '\0' };
-   std::FILE* f = std::fopen( path.c_str(), "rb" );
-   if( f == nullptr ) {
-      return false;
-   }
-   char header[ 16 ] = {};
-   const std::size_t n = std::fread( header, 1, sizeof( header ), f );
-   std::fclose( f );
-   return n == sizeof( header ) && std::equal( header, header + 16, magic );
+   return benchlog::sqlite::is_sqlite_file( path );
 }
 
 namespace detail {
@@ -115,9 +107,9 @@ const current_columns& current()
       const connection db( ":memory:" );
       benchlog::sqlite::create_schema( db.get() );
       current_columns c;
-      c.experiments = table_info( db.get(), "experiments" );
-      c.runs = table_info( db.get(), "runs" );
-      c.progress = table_info( db.get(), "progress" );
+      c.experiments = table_columns( db.get(), "experiments" );
+      c.runs = table_columns( db.get(), "runs" );
+      c.progress = table_columns( db.get(), "progress" );
       return c;
    }();
    return columns;
@@ -126,23 +118,8 @@ const current_columns& current()
 void create_current_tables( sqlite3* db )
 {
    const int version = user_version( db );
-   try {
-      benchlog::sqlite::create_schema( db );
-   }
-   catch( const benchlog::storage::database_error& e ) {
-      throw error( error::kind::io, e.what() );
-   }
+   benchlog::sqlite::create_schema( db );
    exec( db, "PRAGMA user_version = " + std::to_string( version ) );
-}
-
-void create_reference_views( sqlite3* db )
-{
-   try {
-      benchlog::sqlite::create_views( db );
-   }
-   catch( const benchlog::storage::database_error& e ) {
-      throw error( error::kind::io, e.what() );
-   }
 }
 
 }  // namespace detail
@@ -181,7 +158,7 @@ std::string names_of( const std::vector< column_info >& columns, std::size_t cou
 }  // namespace
 
 detected_layout detect( sqlite3* db )
-{
+try {
    detected_layout d;
    d.user_version = user_version( db );
    const std::vector< std::string > tables = table_names( db );
@@ -205,9 +182,9 @@ detected_layout detect( sqlite3* db )
       d.kind = layout::ompl_per_planner;
    }
    else if( five ) {
-      const auto experiments = table_info( db, "experiments" );
-      const auto runs = table_info( db, "runs" );
-      const auto progress = table_info( db, "progress" );
+      const auto experiments = table_columns( db, "experiments" );
+      const auto runs = table_columns( db, "runs" );
+      const auto progress = table_columns( db, "progress" );
       const auto& now = current();
       if( !starts_with_columns( runs, now.runs, false ) ) {
          d.kind = layout::unknown;
@@ -264,6 +241,9 @@ detected_layout detect( sqlite3* db )
       d.partially_migrated = false;
    }
    return d;
+}
+catch( ... ) {
+   rethrow( "" );
 }
 
 detected_layout detect_file( const std::string& path )

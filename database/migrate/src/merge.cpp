@@ -77,8 +77,8 @@ std::string src( const char* table )
 // whitelisted declared type. Returns the source's columns.
 std::vector< column_info > add_columns( sqlite3* db, const char* table, merge_report& out )
 {
-   const auto source = table_info( db, table, source_schema );
-   auto target = table_info( db, table, "main" );
+   const auto source = table_columns( db, table, source_schema );
+   auto target = table_columns( db, table, "main" );
    for( const auto& c : source ) {
       if( contains_column( target, c.name ) ) {
          continue;
@@ -232,7 +232,7 @@ void merge_rows( sqlite3* db, const merge_options& opts, merge_report& out )
    // The source's merged-log hashes, so that merging one of its logs into the
    // target later is recognised as a duplicate.
    if( has_table( db, logs_table, source_schema ) && has_table( db, logs_table, "main" ) ) {
-      const auto columns = table_info( db, logs_table, source_schema );
+      const auto columns = table_columns( db, logs_table, source_schema );
       if( contains_column( columns, "hash" ) && contains_column( columns, "file" ) && contains_column( columns, "merged_at" ) && contains_column( columns, "experimentid" ) ) {
          exec( db, std::string( "INSERT OR IGNORE INTO main." ) + logs_table + " (hash, file, merged_at, experimentid) SELECT l.hash, l.file, l.merged_at, e.new FROM " + src( logs_table ) + " AS l JOIN temp.benchlog_merge_experiments AS e ON e.old = l.experimentid ORDER BY l.rowid" );
       }
@@ -246,7 +246,7 @@ void merge_rows( sqlite3* db, const merge_options& opts, merge_report& out )
 }  // namespace
 
 merge_report merge_database( sqlite3* target, const std::string& source_path, const merge_options& opts )
-{
+try {
    merge_report out;
    out.source = source_path;
    const detected_layout t = detect( target );
@@ -270,32 +270,30 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
       out.migration = migrate( scratch.get(), o );
       out.migration.before = d;
    }
-   catch( const error& e ) {
-      throw error( e.error_kind(), source_path + ": " + e.what() );
+   catch( ... ) {
+      rethrow( source_path + ": " );
    }
 
    try {
       const attached guard( target, copy.path() );
       transaction tr( target );
       if( t.kind == layout::empty ) {
-         try {
-            benchlog::sqlite::create_schema( target );
-         }
-         catch( const benchlog::storage::database_error& e ) {
-            throw error( error::kind::io, e.what() );
-         }
+         benchlog::sqlite::create_schema( target );
       }
       merge_rows( target, opts, out );
       // Merging a database again adds nothing and writes nothing.
       if( t.kind == layout::empty || out.experiments > 0 || out.planners_added > 0 || out.enums_added > 0 || !out.columns_added.empty() ) {
-         create_reference_views( target );
+         benchlog::sqlite::create_views( target );
          tr.commit();
       }
    }
-   catch( const error& e ) {
-      throw error( e.error_kind(), "merging " + source_path + ": " + e.what() + " (nothing of it was merged)" );
+   catch( ... ) {
+      rethrow( "merging " + source_path + ": ", " (nothing of it was merged)" );
    }
    return out;
+}
+catch( ... ) {
+   rethrow( "" );
 }
 
 merge_report merge_database_file( const std::string& target_path, const std::string& source_path, const merge_options& opts )
@@ -313,8 +311,8 @@ merge_report merge_database_file( const std::string& target_path, const std::str
             try {
                target_migration = migrate( db.get(), o );
             }
-            catch( const error& e ) {
-               throw error( e.error_kind(), target_path + ": " + e.what() );
+            catch( ... ) {
+               rethrow( target_path + ": " );
             }
          }
       }

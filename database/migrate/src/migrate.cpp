@@ -95,7 +95,7 @@ void quick_check( sqlite3* db, const std::string& path )
 }  // namespace
 
 report migrate( sqlite3* db, const options& opts )
-{
+try {
    report r;
    r.before = detect( db );
    refuse( r.before, "database" );
@@ -132,15 +132,18 @@ report migrate( sqlite3* db, const options& opts )
          t.commit();
          r.steps.push_back( { step.number, step.name, std::move( changes ) } );
       }
-      catch( const error& e ) {
-         throw error( e.error_kind(), "step " + std::to_string( step.number ) + " (" + step.name + ") failed and was rolled back: " + e.what() );
+      catch( ... ) {
+         rethrow( "step " + std::to_string( step.number ) + " (" + step.name + ") failed and was rolled back: " );
       }
    }
    return r;
 }
+catch( ... ) {
+   rethrow( "" );
+}
 
 report migrate_file( const std::string& path, const options& opts )
-{
+try {
    {
       // A database that needs nothing is only read, so that a read-only file
       // in the current layout is not an error.
@@ -161,13 +164,16 @@ report migrate_file( const std::string& path, const options& opts )
    try {
       return migrate( db.get(), opts );
    }
-   catch( const error& e ) {
-      throw error( e.error_kind(), path + ": " + e.what() );
+   catch( ... ) {
+      rethrow( path + ": " );
    }
+}
+catch( ... ) {
+   rethrow( "" );
 }
 
 report check_file( const std::string& path, const options& opts )
-{
+try {
    const connection source = open_database( path, open_mode::read_only );
    const detected_layout d = detect( source.get() );
    refuse( d, path );
@@ -183,15 +189,18 @@ report check_file( const std::string& path, const options& opts )
    try {
       r = migrate( copy.get(), plain );
    }
-   catch( const error& e ) {
-      throw error( e.error_kind(), path + ": " + e.what() );
+   catch( ... ) {
+      rethrow( path + ": " );
    }
    r.before = d;
    return r;
 }
+catch( ... ) {
+   rethrow( "" );
+}
 
 std::vector< applied_migration > history( sqlite3* db )
-{
+try {
    std::vector< applied_migration > out;
    if( !has_table( db, migrations_table ) ) {
       return out;
@@ -201,6 +210,9 @@ std::vector< applied_migration > history( sqlite3* db )
       out.push_back( { int( s.int64( 0 ) ), s.text( 1 ), s.text( 2 ), s.text( 3 ) } );
    }
    return out;
+}
+catch( ... ) {
+   rethrow( "" );
 }
 
 }  // namespace benchlog::migrate

@@ -1,12 +1,11 @@
-// Small RAII helpers over the SQLite C API for the migration code.
+// Migrate's use of the one SQLite layer (benchlog/sqlite_connection.hpp): its
+// statements, transactions and schema queries, plus what only migrate needs
+// (opening with its file checks, its error kinds, the views and triggers it saves).
 #pragma once
 
 #include <sqlite3.h>
 
-#include <cstdint>
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "benchlog/migrate.hpp"
@@ -14,62 +13,37 @@
 
 namespace benchlog::migrate::detail {
 
-// "name" with every " doubled: the only identifier quoting used.
-std::string quote( std::string_view identifier );
-// 'text' with every ' doubled, for the few places where SQL cannot bind (DDL defaults).
-std::string quote_literal( std::string_view text );
+using benchlog::sqlite::connection;
+using benchlog::sqlite::create_sql;
+using benchlog::sqlite::exec;
+using benchlog::sqlite::has_table;
+using benchlog::sqlite::query_int;
+using benchlog::sqlite::query_text;
+using benchlog::sqlite::quote;
+using benchlog::sqlite::quote_literal;
+using benchlog::sqlite::statement;
+using benchlog::sqlite::table_columns;
+using benchlog::sqlite::table_names;
+using benchlog::sqlite::transaction;
+using benchlog::sqlite::user_version;
+using column_info = benchlog::sqlite::table_column;
 
-// Throws error (kind from the SQLite result code) with the connection's message.
-[[noreturn]] void fail( sqlite3* db, int rc, const std::string& context );
+// Called in a catch block: rethrows the current exception as migrate's error with
+// prefix before its message and suffix after it. An error of the SQLite layer becomes not_a_database
+// (SQLITE_NOTADB) or io; any other exception (a test hook's) leaves unchanged.
+[[noreturn]] void rethrow( const std::string& prefix, const std::string& suffix = {} );
 
-class statement {
-public:
-   statement( sqlite3* db, const std::string& sql );
-   ~statement();
-   statement( const statement& ) = delete;
-   statement& operator=( const statement& ) = delete;
-
-   // True while there is a row; false when done.
-   bool step();
-   void reset();
-
-   statement& bind( int index, std::int64_t value );
-   statement& bind( int index, double value );
-   statement& bind( int index, std::string_view value );
-   statement& bind_null( int index );
-   statement& bind_value( int index, const sqlite3_value* value );
-
-   int columns() const noexcept;
-   bool is_null( int index ) const noexcept;
-   std::int64_t int64( int index ) const noexcept;
-   double real( int index ) const noexcept;
-   std::string text( int index ) const;
-   sqlite3_value* value( int index ) const noexcept;
-   sqlite3_stmt* get() const noexcept { return m_stmt; }
-
-private:
-   sqlite3* m_db;
-   sqlite3_stmt* m_stmt = nullptr;
-   std::string m_sql;
-};
-
-void exec( sqlite3* db, const std::string& sql );
-std::int64_t query_int( sqlite3* db, const std::string& sql );
-std::optional< std::string > query_text( sqlite3* db, const std::string& sql );
-
-struct column_info {
-   std::string name;
-   std::string type;   // as declared
-   bool not_null = false;
-   int pk = 0;
-};
-
-// Tables of a schema ("main", "src", ...), without SQLite's own, in creation order.
-std::vector< std::string > table_names( sqlite3* db, const std::string& schema = "main" );
-bool has_table( sqlite3* db, const std::string& table, const std::string& schema = "main" );
-std::vector< column_info > table_info( sqlite3* db, const std::string& table, const std::string& schema = "main" );
-std::optional< std::string > create_sql( sqlite3* db, const std::string& name, const std::string& schema = "main" );
-int user_version( sqlite3* db, const std::string& schema = "main" );
+// Calls f(); what it throws leaves as migrate's error (rethrow), with prefix.
+template< typename F >
+auto guarded( const std::string& prefix, F&& f ) -> decltype( f() )
+{
+   try {
+      return f();
+   }
+   catch( ... ) {
+      rethrow( prefix );
+   }
+}
 
 // The views (and their SQL) of main, in creation order.
 struct schema_object {
@@ -78,9 +52,6 @@ struct schema_object {
 };
 std::vector< schema_object > views( sqlite3* db );
 std::vector< schema_object > triggers_and_indexes_of( sqlite3* db, const std::string& table );
-
-// The connection of the one SQLite layer (benchlog/sqlite_connection.hpp).
-using connection = benchlog::sqlite::connection;
 
 enum class open_mode { read_only, read_write, create };
 
@@ -94,19 +65,5 @@ connection open_temporary();
 
 // Copies a whole database (the backup API) from one connection to another.
 void copy_database( sqlite3* from, sqlite3* to, const std::string& context );
-
-// Rolls back on destruction unless committed.
-class transaction {
-public:
-   explicit transaction( sqlite3* db, bool immediate = true );
-   ~transaction();
-   transaction( const transaction& ) = delete;
-   transaction& operator=( const transaction& ) = delete;
-   void commit();
-
-private:
-   sqlite3* m_db;
-   bool m_open = false;
-};
 
 }  // namespace benchlog::migrate::detail

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 
+#include "benchlog/sqlite.hpp"
 #include "benchlog/storage.hpp"
 #include "benchlog/value.hpp"
 #include "internal.hpp"
@@ -131,13 +132,13 @@ std::vector< std::string > per_planner_tables( step_context& ctx )
       if( !starts_with( t, "planner_" ) || iequals( t, "planner_configs" ) ) {
          continue;
       }
-      auto columns = table_info( db, t );
+      auto columns = table_columns( db, t );
       if( contains_column( columns, "experimentid" ) && contains_column( columns, "plannerid" ) ) {
          planners.push_back( { t, t.substr( 8 ), std::move( columns ) } );
       }
    }
    for( const auto& t : tables ) {
-      if( !ends_with( t, "_planner_progress" ) || !contains_column( table_info( db, t ), "runid" ) ) {
+      if( !ends_with( t, "_planner_progress" ) || !contains_column( table_columns( db, t ), "runid" ) ) {
          continue;
       }
       const std::string owner = "planner_" + t.substr( 0, t.size() - 17 );
@@ -201,11 +202,11 @@ std::vector< std::string > per_planner_tables( step_context& ctx )
 
    // OMPL 0.14's per-planner progress tables refer to their planner table's runid.
    if( !progress_tables.empty() ) {
-      std::vector< column_info > progress_columns = table_info( db, "progress" );
+      std::vector< column_info > progress_columns = table_columns( db, "progress" );
       std::int64_t rows = 0;
       std::int64_t copied = 0;
       for( const auto& [ table, k ] : progress_tables ) {
-         const auto columns = table_info( db, table );
+         const auto columns = table_columns( db, table );
          std::string names = "runid";
          std::string values = "m.new_id";
          for( const auto& c : columns ) {
@@ -252,7 +253,7 @@ std::vector< std::string > experiment_columns( step_context& ctx )
       return {};   // an empty database: the last step creates the tables
    }
    const auto& fixed = current().experiments;
-   const auto columns = table_info( db, "experiments" );
+   const auto columns = table_columns( db, "experiments" );
    const std::string sql = upper( create_sql( db, "experiments" ).value_or( "" ) );
    const bool on_conflict = sql.find( "ON CONFLICT" ) != std::string::npos;
    bool in_order = columns.size() >= fixed.size() && sql.find( "AUTOINCREMENT" ) != std::string::npos;
@@ -370,7 +371,7 @@ std::vector< std::string > all_experiments( step_context& ctx )
    // original (id - 1), so try that first and fall back to any run.
    std::string same;
    std::string values;
-   for( const auto& c : table_info( db, "runs" ) ) {
+   for( const auto& c : table_columns( db, "runs" ) ) {
       if( iequals( c.name, "id" ) || iequals( c.name, "experimentid" ) ) {
          continue;
       }
@@ -500,7 +501,7 @@ std::vector< std::string > values( step_context& ctx )
       return {};
    }
    for( const target t : { target{ "experiments", 1 }, target{ "runs", 3 }, target{ "progress", 1 } } ) {
-      const auto columns = table_info( db, t.table );
+      const auto columns = table_columns( db, t.table );
       for( std::size_t i = t.skip; i < columns.size(); ++i ) {
          const auto& c = columns[ i ];
          const value_kind kind = kind_of_type( c.type );
@@ -558,7 +559,7 @@ std::vector< std::string > benchlog_layout( step_context& ctx )
    }
    std::vector< std::string > changes;
    create_current_tables( db );
-   create_reference_views( db );
+   benchlog::sqlite::create_views( db );
    exec( db, "PRAGMA user_version = " + std::to_string( current_version() ) );
    if( !logs ) {
       changes.push_back( std::string( logs_table ) + " created (content hashes of merged logs)" );

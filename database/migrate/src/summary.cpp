@@ -38,7 +38,7 @@ std::vector< column > properties_of( const std::vector< column_info >& columns, 
 
 void read_experiments( sqlite3* db, database_summary& s, const std::map< std::int64_t, std::size_t >& runs )
 {
-   const auto columns = table_info( db, "experiments" );
+   const auto columns = table_columns( db, "experiments" );
    const std::string version = contains_column( columns, "version" ) ? "version" : "NULL";
    statement e( db, "SELECT id, name, " + version + ", date FROM main.experiments ORDER BY id" );
    while( e.step() ) {
@@ -60,7 +60,7 @@ void read_planners( sqlite3* db, database_summary& s, const std::string& table, 
 }  // namespace
 
 database_summary summarize_file( const std::string& path, const options& opts )
-{
+try {
    database_summary s;
    {
       const connection db = open_database( path, open_mode::read_only );
@@ -73,8 +73,8 @@ database_summary summarize_file( const std::string& path, const options& opts )
          read_planners( d, s, "plannerConfigs", "name", counts_by( d, "runs", "plannerid" ) );
          s.runs = std::size_t( query_int( d, "SELECT count(*) FROM main.runs" ) );
          s.progress = std::size_t( query_int( d, "SELECT count(*) FROM main.progress" ) );
-         s.run_properties = properties_of( table_info( d, "runs" ), 3 );
-         s.progress_properties = properties_of( table_info( d, "progress" ), 2 );
+         s.run_properties = properties_of( table_columns( d, "runs" ), 3 );
+         s.progress_properties = properties_of( table_columns( d, "progress" ), 2 );
          statement e( d, "SELECT name, count(*) FROM main.enums GROUP BY name ORDER BY min(rowid)" );
          while( e.step() ) {
             s.enums.push_back( e.text( 0 ) + " (" + std::to_string( e.int64( 1 ) ) + " values)" );
@@ -87,7 +87,7 @@ database_summary summarize_file( const std::string& path, const options& opts )
          std::vector< column_info > properties;
          for( const auto& t : s.tables ) {
             if( t.size() > 8 && iequals( std::string_view( t ).substr( 0, 8 ), "planner_" ) && !iequals( t, "planner_configs" ) ) {
-               const auto columns = table_info( d, t );
+               const auto columns = table_columns( d, t );
                if( !contains_column( columns, "experimentid" ) || !contains_column( columns, "plannerid" ) ) {
                   continue;
                }
@@ -121,6 +121,9 @@ database_summary summarize_file( const std::string& path, const options& opts )
       s.plan.before = s.layout;
    }
    return s;
+}
+catch( ... ) {
+   rethrow( "" );
 }
 
 }  // namespace benchlog::migrate
