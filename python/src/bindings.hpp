@@ -29,6 +29,9 @@ py::str text( std::string_view s );
 // (so they equal `benchlog validate --format json`, invalid UTF-8 replaced).
 py::list to_python( const std::vector< diagnostic >& diagnostics );
 
+// "1 run", "2 runs": the counts of the reprs.
+std::string plural( std::size_t n, const char* word );
+
 // A path argument: str or os.PathLike.
 std::string path_argument( const py::handle& path );
 

@@ -22,7 +22,8 @@ struct py_log_result {
    std::uint64_t progress_rows = 0;
    std::uint64_t progress_duplicates = 0;
    py::list diagnostics;
-   std::size_t warnings = 0;
+   py::list warnings;               // the diagnostics of severity "warning"
+   std::size_t warning_count = 0;   // all the validator's warnings, also those not kept
 };
 
 struct py_merge_summary {
@@ -96,7 +97,12 @@ py_log_result log_result_of( const storage::log_result& l )
    p.progress_rows = l.progress_rows;
    p.progress_duplicates = l.progress_duplicates;
    p.diagnostics = to_python( l.diagnostics );
-   p.warnings = l.warnings;
+   for( std::size_t k = 0; k < l.diagnostics.size(); ++k ) {
+      if( l.diagnostics[ k ].level == severity::warning ) {
+         p.warnings.append( p.diagnostics[ k ] );
+      }
+   }
+   p.warning_count = l.warnings;
    return p;
 }
 
@@ -129,7 +135,9 @@ file; outcome ("merged", "duplicate": already in the database, "rejected":
 invalid or unreadable, nothing added, "not_merged": the merge stopped at a
 database failure first); sha256; experiment_id; runs and progress_rows added;
 progress_duplicates dropped as the reference drops them; diagnostics (why it
-was rejected, or values stored differently from the log's text); warnings.)doc" )
+was rejected, or values stored differently from the log's text); warnings (the
+diagnostics of severity "warning", a list like Report's); warning_count (all the
+validator's warnings, also those not kept in diagnostics).)doc" )
       .def_readonly( "file", &py_log_result::file )
       .def_readonly( "outcome", &py_log_result::outcome )
       .def_readonly( "sha256", &py_log_result::sha256 )
@@ -139,7 +147,8 @@ was rejected, or values stored differently from the log's text); warnings.)doc" 
       .def_readonly( "progress_duplicates", &py_log_result::progress_duplicates )
       .def_readonly( "diagnostics", &py_log_result::diagnostics )
       .def_readonly( "warnings", &py_log_result::warnings )
-      .def( "__repr__", []( const py_log_result& r ) { return "<benchlog.LogResult " + r.file + ": " + r.outcome + ", " + std::to_string( r.runs ) + " runs>"; } );
+      .def_readonly( "warning_count", &py_log_result::warning_count )
+      .def( "__repr__", []( const py_log_result& r ) { return "<benchlog.LogResult " + r.file + ": " + r.outcome + ", " + plural( r.runs, "run" ) + ">"; } );
 
    py::class_< py_merge_summary >( m, "MergeSummary", R"doc(What merge() did: merged, skipped (already in the database), rejected
 (invalid logs: nothing of them added), runs added, and logs (a LogResult per
@@ -154,7 +163,7 @@ path, in the order given). replaced: replace=True and the new database is in pla
       .def_readonly( "database_error", &py_merge_summary::database_error )
       .def_readonly( "replaced", &py_merge_summary::replaced )
       .def( "__repr__", []( const py_merge_summary& s ) {
-         return "<benchlog.MergeSummary " + s.database + ": " + std::to_string( s.merged ) + " merged (" + std::to_string( s.runs ) + " runs), " + std::to_string( s.skipped ) + " skipped, " + std::to_string( s.rejected ) + " rejected>";
+         return "<benchlog.MergeSummary " + s.database + ": " + std::to_string( s.merged ) + " merged (" + plural( s.runs, "run" ) + "), " + std::to_string( s.skipped ) + " skipped, " + std::to_string( s.rejected ) + " rejected>";
       } );
 
    m.def(

@@ -14,6 +14,11 @@
 
 namespace benchlog::python {
 
+std::string plural( std::size_t n, const char* word )
+{
+   return std::to_string( n ) + " " + word + ( n == 1 ? "" : "s" );
+}
+
 namespace {
 
 struct py_diagnostic {
@@ -74,11 +79,6 @@ validate_options options_for( const std::optional< std::string >& dialect_name, 
       }
    }
    return options;
-}
-
-std::string plural( std::size_t n, const char* word )
-{
-   return std::to_string( n ) + " " + word + ( n == 1 ? "" : "s" );
 }
 
 // A log given as bytes (its content) or as a path.

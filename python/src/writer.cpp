@@ -113,11 +113,6 @@ struct py_writer {
    std::vector< planner_recorder > planners;   // for repr's run count
 };
 
-std::string plural( std::size_t n, const char* word )
-{
-   return std::to_string( n ) + " " + word + ( n == 1 ? "" : "s" );
-}
-
 std::string writer_repr( const py_writer& w )
 {
    std::size_t runs = 0;

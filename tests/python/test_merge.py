@@ -91,3 +91,26 @@ def test_a_database_input_is_merged_whole(tmp):
     summary = benchlog.merge(tmp / "b.db", [database])
     assert (summary.merged, summary.runs) == (1, first.runs)
     assert summary.logs[0].file == str(database) and summary.logs[0].outcome == "merged"
+
+def test_log_result_warnings_are_a_list_like_reports(tmp):
+    # Three comma decimals (W408): stored as numbers, said in the LogResult as in the Report.
+    log = SOURCE_DIR / "fixtures" / "valid" / "edge-comma-decimal.log"
+    summary = benchlog.merge(tmp / "a.db", [log])
+    (result,) = summary.logs
+    report = benchlog.validate(log)
+    assert [d.code for d in result.warnings] == ["W408"] * 3
+    assert all(d.severity == "warning" for d in result.warnings)
+    assert result.warnings == [d for d in result.diagnostics if d.severity == "warning"]
+    assert result.warning_count == report.warning_count >= len(result.warnings)
+
+
+def test_reprs_count_runs_in_words(tmp):
+    one = benchlog.LogWriter("plural")
+    one.add_planner("geometric_RRT").add_run({"time": 0.5, "solved": True})
+    path = tmp / "one.log"
+    one.write(path)
+    summary = benchlog.merge(tmp / "a.db", [path])
+    assert repr(summary.logs[0]) == f"<benchlog.LogResult {path}: merged, 1 run>"
+    assert repr(summary) == f"<benchlog.MergeSummary {tmp / 'a.db'}: 1 merged (1 run), 0 skipped, 0 rejected>"
+    again = benchlog.merge(tmp / "b.db", [path, VALID[0]])
+    assert f"merged ({again.runs} runs)" in repr(again) and again.runs != 1
