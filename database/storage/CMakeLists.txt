@@ -12,5 +12,5 @@ benchlog_add_library(storage
     src/schema_evolution.cpp
     src/sha256.cpp
     src/value_rules.cpp
-  HEADERS storage.hpp postgres_summary.hpp
+  HEADERS storage.hpp database_contents.hpp postgres_summary.hpp
   PUBLIC benchlog::format Threads::Threads)

@@ -25,12 +25,12 @@ std::map< std::int64_t, std::size_t > counts_by( sqlite3* db, const std::string&
    return into;
 }
 
-std::vector< column > properties_of( const std::vector< column_info >& columns, std::size_t skip, const std::vector< column_info >& exclude = {} )
+std::vector< database_summary::column > properties_of( const std::vector< column_info >& columns, std::size_t skip, const std::vector< column_info >& exclude = {} )
 {
-   std::vector< column > out;
+   std::vector< database_summary::column > out;
    for( std::size_t i = skip; i < columns.size(); ++i ) {
       if( !contains_column( exclude, columns[ i ].name ) ) {
-         out.push_back( { columns[ i ].name, columns[ i ].type } );
+         out.push_back( { columns[ i ].name, columns[ i ].type, {} } );
       }
    }
    return out;

@@ -90,13 +90,51 @@ std::string listed( const std::string& head, const std::vector< std::string >& i
    return wrapped( "  " + head + ": ", items, terminal_width(), 4 );
 }
 
-std::vector< std::string > column_texts( const std::vector< benchlog::migrate::column >& columns )
+// "name REAL", and PostgreSQL's type after it: "name REAL (double precision)".
+std::vector< std::string > column_texts( const std::vector< storage::database_contents::column >& columns )
 {
    std::vector< std::string > out;
    for( const auto& c : columns ) {
-      out.push_back( c.name + ( c.type.empty() ? "" : " " + c.type ) );
+      out.push_back( c.name + ( c.declared_type.empty() ? "" : " " + c.declared_type ) + ( c.stored_type.empty() ? "" : " (" + c.stored_type + ")" ) );
    }
    return out;
+}
+
+// The part of a database's JSON object that SQLite and PostgreSQL share, added to `to`.
+void add_contents( json& to, const storage::database_contents& s )
+{
+   json experiments = json::array();
+   for( const auto& e : s.experiments ) {
+      experiments.push_back( { { "id", e.id }, { "name", e.name }, { "version", e.version }, { "date", e.date }, { "runs", e.runs } } );
+   }
+   json planners = json::array();
+   for( const auto& p : s.planners ) {
+      planners.push_back( { { "id", p.id }, { "name", p.name }, { "runs", p.runs } } );
+   }
+   to[ "experiments" ] = std::move( experiments );
+   to[ "planners" ] = std::move( planners );
+   to[ "runs" ] = s.runs;
+   to[ "progress" ] = s.progress;
+   to[ "experiment_properties" ] = column_texts( s.experiment_properties );
+   to[ "run_properties" ] = column_texts( s.run_properties );
+   to[ "progress_properties" ] = column_texts( s.progress_properties );
+}
+
+// The text lines that SQLite and PostgreSQL share; `counts` follows the progress rows.
+void print_contents( std::ostream& out, const storage::database_contents& s, const std::string& counts = {} )
+{
+   out << "  experiments: " << s.experiments.size() << '\n';
+   for( const auto& e : s.experiments ) {
+      out << "    " << e.id << " " << e.name << " (" << ( e.version.empty() ? "no version" : e.version ) << ", " << e.date << "): " << count( std::size_t( e.runs ), "run", "runs" ) << '\n';
+   }
+   out << "  planners: " << s.planners.size() << '\n';
+   for( const auto& p : s.planners ) {
+      out << "    " << p.id << " " << p.name << ": " << count( std::size_t( p.runs ), "run", "runs" ) << '\n';
+   }
+   out << "  runs: " << s.runs << ", progress rows: " << s.progress << counts << '\n'
+       << listed( "experiment properties", column_texts( s.experiment_properties ) )
+       << listed( "run properties (" + std::to_string( s.run_properties.size() ) + ")", column_texts( s.run_properties ) )
+       << listed( "progress properties", column_texts( s.progress_properties ) );
 }
 
 int describe_log( const std::string& file, bool as_json, std::ostream& out, std::ostream& err )
@@ -162,14 +200,6 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
    }
    const bool known = s.layout.kind != m::layout::unknown && s.layout.kind != m::layout::benchlog_newer;
    if( as_json ) {
-      json experiments = json::array();
-      for( const auto& e : s.experiments ) {
-         experiments.push_back( { { "id", e.id }, { "name", e.name }, { "version", e.version }, { "date", e.date }, { "runs", e.runs } } );
-      }
-      json planners = json::array();
-      for( const auto& p : s.planners ) {
-         planners.push_back( { { "id", p.id }, { "name", p.name }, { "runs", p.runs } } );
-      }
       json migrations = json::array();
       for( const auto& a : s.migrations ) {
          migrations.push_back( { { "step", a.step }, { "name", a.name }, { "applied_at", a.applied_at }, { "summary", a.summary } } );
@@ -178,14 +208,15 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
       for( const auto& step : s.plan.steps ) {
          plan.push_back( { { "step", step.number }, { "name", step.name }, { "changes", step.changes } } );
       }
-      out << json{ { "file", file }, { "kind", "database" }, { "layout", m::to_string( s.layout.kind ) }, { "description", m::describe( s.layout.kind ) },
-                   { "user_version", s.layout.user_version }, { "partially_migrated", s.layout.partially_migrated }, { "notes", s.layout.notes },
-                   { "tables", s.tables }, { "experiments", experiments }, { "planners", planners }, { "runs", s.runs }, { "progress", s.progress },
-                   { "experiment_properties", column_texts( s.experiment_properties ) }, { "run_properties", column_texts( s.run_properties ) },
-                   { "progress_properties", column_texts( s.progress_properties ) }, { "enums", s.enums }, { "migrations", migrations },
-                   { "migrate", plan }, { "migrate_notes", s.plan.notes }, { "migrate_error", s.plan_error } }
-                 .dump()
-          << '\n';
+      json o{ { "file", file }, { "kind", "database" }, { "layout", m::to_string( s.layout.kind ) }, { "description", m::describe( s.layout.kind ) },
+              { "user_version", s.layout.user_version }, { "partially_migrated", s.layout.partially_migrated }, { "notes", s.layout.notes }, { "tables", s.tables } };
+      add_contents( o, s );
+      o[ "enums" ] = s.enums;
+      o[ "migrations" ] = std::move( migrations );
+      o[ "migrate" ] = std::move( plan );
+      o[ "migrate_notes" ] = s.plan.notes;
+      o[ "migrate_error" ] = s.plan_error;
+      out << o.dump() << '\n';
       return known ? exit_ok : exit_invalid;
    }
    out << file << ": SQLite database, layout " << m::to_string( s.layout.kind ) << ( s.layout.partially_migrated ? " (partially migrated)" : "" ) << ", user_version " << s.layout.user_version << '\n'
@@ -197,19 +228,8 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
       out << listed( "tables", s.tables );
       return exit_invalid;
    }
-   out << "  experiments: " << s.experiments.size() << '\n';
-   for( const auto& e : s.experiments ) {
-      out << "    " << e.id << " " << e.name << " (" << ( e.version.empty() ? "no version" : e.version ) << ", " << e.date << "): " << count( std::size_t( e.runs ), "run", "runs" ) << '\n';
-   }
-   out << "  planners: " << s.planners.size() << '\n';
-   for( const auto& p : s.planners ) {
-      out << "    " << p.id << " " << p.name << ": " << count( std::size_t( p.runs ), "run", "runs" ) << '\n';
-   }
-   out << "  runs: " << s.runs << ", progress rows: " << s.progress << '\n'
-       << listed( "experiment properties", column_texts( s.experiment_properties ) )
-       << listed( "run properties (" + std::to_string( s.run_properties.size() ) + ")", column_texts( s.run_properties ) )
-       << listed( "progress properties", column_texts( s.progress_properties ) )
-       << listed( "enums", s.enums );
+   print_contents( out, s );
+   out << listed( "enums", s.enums );
    if( !s.migrations.empty() ) {
       out << "  migrations applied:\n";
       for( const auto& a : s.migrations ) {
@@ -252,56 +272,21 @@ int describe_postgres( const std::string& database, bool as_json, std::ostream& 
       err << "benchlog info: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
       return exit_io;
    }
-   const auto texts = []( const std::vector< storage::postgres_summary::column >& columns ) {
-      std::vector< std::string > t;
-      for( const auto& c : columns ) {
-         t.push_back( c.name + ( c.declared_type.empty() ? "" : " " + c.declared_type ) + " (" + c.pg_type + ")" );
-      }
-      return t;
-   };
    const int current = storage::postgres_current_layout();
    const bool known = s.layout > 0 && s.layout <= current;
    if( as_json ) {
-      json experiments = json::array();
-      for( const auto& e : s.experiments ) {
-         experiments.push_back( { { "id", e.id }, { "name", e.name }, { "version", e.version }, { "date", e.date }, { "runs", e.runs } } );
-      }
-      json planners = json::array();
-      for( const auto& p : s.planners ) {
-         planners.push_back( { { "id", p.id }, { "name", p.name }, { "runs", p.runs } } );
-      }
-      out << json{ { "file", s.database }, { "kind", "postgresql" }, { "server_version", s.server_version }, { "layout", s.layout }, { "experiments", experiments },
-                   { "planners", planners }, { "runs", s.runs }, { "progress", s.progress }, { "logs", s.logs },
-                   { "experiment_properties", texts( s.experiment_properties ) }, { "run_properties", texts( s.run_properties ) },
-                   { "progress_properties", texts( s.progress_properties ) } }
-                .dump()
-          << '\n';
+      json o{ { "file", s.database }, { "kind", "postgresql" }, { "server_version", s.server_version }, { "layout", s.layout } };
+      add_contents( o, s );
+      o[ "logs" ] = s.logs;
+      out << o.dump() << '\n';
       return known ? exit_ok : exit_invalid;
    }
-   const auto joined = []( const std::vector< std::string >& items ) {
-      std::string o;
-      for( const auto& i : items ) {
-         o += ( o.empty() ? "" : ", " ) + i;
-      }
-      return o.empty() ? std::string( "(none)" ) : o;
-   };
    out << s.database << ": PostgreSQL " << s.server_version << " database, benchlog layout " << s.layout
        << ( s.layout == 0 ? " (no benchlog tables: benchlog merge or migrate creates them)" : s.layout > current ? " (newer than this benchlog)" : "" ) << '\n';
    if( !known ) {
       return exit_invalid;
    }
-   out << "  experiments: " << s.experiments.size() << '\n';
-   for( const auto& e : s.experiments ) {
-      out << "    " << e.id << " " << e.name << " (" << ( e.version.empty() ? "no version" : e.version ) << ", " << e.date << "): " << e.runs << " runs\n";
-   }
-   out << "  planners: " << s.planners.size() << '\n';
-   for( const auto& p : s.planners ) {
-      out << "    " << p.id << " " << p.name << ": " << p.runs << " runs\n";
-   }
-   out << "  runs: " << s.runs << ", progress rows: " << s.progress << ", logs merged: " << s.logs << '\n'
-       << "  experiment properties: " << joined( texts( s.experiment_properties ) ) << '\n'
-       << "  run properties (" << s.run_properties.size() << "): " << joined( texts( s.run_properties ) ) << '\n'
-       << "  progress properties: " << joined( texts( s.progress_properties ) ) << '\n';
+   print_contents( out, s, ", logs merged: " + std::to_string( s.logs ) );
    return exit_ok;
 }
 

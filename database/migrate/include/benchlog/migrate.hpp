@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "benchlog/database_contents.hpp"
+
 struct sqlite3;
 
 namespace benchlog::migrate {
@@ -162,35 +164,11 @@ merge_report merge_database_file( const std::string& target_path, const std::str
 
 // --- describing a database (benchlog info) ----------------------------------
 
-struct column {
-   std::string name;
-   std::string type;
-};
-
-struct experiment_summary {
-   std::int64_t id = 0;
-   std::string name;
-   std::string version;
-   std::string date;
-   std::size_t runs = 0;
-};
-
-struct planner_summary {
-   std::int64_t id = 0;
-   std::string name;
-   std::size_t runs = 0;
-};
-
-struct database_summary {
+// The experiments, planners, counts and property columns (storage::database_contents,
+// shared with PostgreSQL's summary), and what only an SQLite file has.
+struct database_summary : storage::database_contents {
    detected_layout layout;
    std::vector< applied_migration > migrations;
-   std::vector< experiment_summary > experiments;
-   std::vector< planner_summary > planners;
-   std::size_t runs = 0;
-   std::size_t progress = 0;
-   std::vector< column > experiment_properties;
-   std::vector< column > run_properties;
-   std::vector< column > progress_properties;
    std::vector< std::string > enums;    // "status (10 values)"
    std::vector< std::string > tables;   // every table, for unknown layouts
    report plan;                         // what migrate would do

@@ -5,39 +5,16 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
+
+#include "benchlog/database_contents.hpp"
 
 namespace benchlog::storage {
 
-struct postgres_summary {
-   struct column {
-      std::string name;
-      std::string declared_type;
-      std::string pg_type;
-   };
-   struct experiment {
-      std::int64_t id = 0;
-      std::string name;
-      std::string version;
-      std::string date;
-      std::uint64_t runs = 0;
-   };
-   struct planner {
-      std::int64_t id = 0;
-      std::string name;
-      std::uint64_t runs = 0;
-   };
+struct postgres_summary : database_contents {
    std::string server_version;
    std::string database;
    int layout = 0;   // 0: no benchlog tables
-   std::vector< experiment > experiments;
-   std::vector< planner > planners;
-   std::uint64_t runs = 0;
-   std::uint64_t progress = 0;
    std::uint64_t logs = 0;
-   std::vector< column > experiment_properties;   // after the 12 fixed columns
-   std::vector< column > run_properties;          // after id, experimentid, plannerid
-   std::vector< column > progress_properties;     // after runid
 };
 
 }  // namespace benchlog::storage
