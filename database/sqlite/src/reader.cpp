@@ -12,6 +12,7 @@
 #include <sqlite3.h>
 
 #include "benchlog/document.hpp"
+#include "benchlog/reference_schema.hpp"
 #include "benchlog/sqlite_connection.hpp"
 #include "benchlog/value.hpp"
 
@@ -383,10 +384,9 @@ struct document_reader::impl {
          else if( name == "version" ) {
             // "<library> <version>"; "OMPL version" is the reference's reading of an empty version.
             if( !null ) {
-               const std::size_t space = value.rfind( ' ' );
-               pre.library = text_line{ space == std::string::npos ? value : value.substr( 0, space ), {} };
-               const std::string v = space == std::string::npos ? std::string() : value.substr( space + 1 );
-               pre.version = text_line{ v == "version" ? std::string() : v, {} };
+               reference_schema::version_parts parts = reference_schema::parse_version_text( value );
+               pre.library = text_line{ std::move( parts.library ), {} };
+               pre.version = text_line{ std::move( parts.version ), {} };
             }
          }
          else if( name == "hostname" ) {

@@ -180,17 +180,24 @@ private:
          date += date_tokens[ i ];
       }
 
-      m.fields.push_back( { "name", value::text( whole_name( pre.experiment, raw( pre.experiment.pos ) ) ) } );
-      m.fields.push_back( { "totaltime", header_number( pre.total_time.value ) } );
-      m.fields.push_back( { "timelimit", header_number( pre.time_limit.value ) } );
-      m.fields.push_back( { "memorylimit", std::move( memory ) } );
-      m.fields.push_back( { "runcount", value::integer( runcount ) } );
-      m.fields.push_back( { "version", value::text( version ) } );
-      m.fields.push_back( { "hostname", value::text( whole_name( pre.hostname, raw( pre.hostname.pos ) ) ) } );
-      m.fields.push_back( { "cpuinfo", std::move( cpuinfo ) } );
-      m.fields.push_back( { "date", value::text( date ) } );
-      m.fields.push_back( { "seed", std::move( seed ) } );
-      m.fields.push_back( { "setup", std::move( setup ) } );
+      // The fixed columns after id, in the order of reference_schema::experiments
+      // (name, totaltime, timelimit, memorylimit, runcount, version, hostname,
+      // cpuinfo, date, seed, setup): the names come from there.
+      value fixed[] = { value::text( whole_name( pre.experiment, raw( pre.experiment.pos ) ) ),
+                        header_number( pre.total_time.value ),
+                        header_number( pre.time_limit.value ),
+                        std::move( memory ),
+                        value::integer( runcount ),
+                        value::text( version ),
+                        value::text( whole_name( pre.hostname, raw( pre.hostname.pos ) ) ),
+                        std::move( cpuinfo ),
+                        value::text( date ),
+                        std::move( seed ),
+                        std::move( setup ) };
+      static_assert( std::size( fixed ) + 1 == reference_schema::experiments.size() );
+      for( std::size_t k = 0; k < std::size( fixed ); ++k ) {
+         m.fields.push_back( { reference_schema::experiments[ k + 1 ].name, std::move( fixed[ k ] ) } );
+      }
 
       // Experiment properties: the reference splits the stripped line on ' = ' and
       // its left part on ' '; the last word is the type, the others run together.
