@@ -127,6 +127,30 @@ void category_labels( svg_writer& svg, const std::vector< std::string >& labels,
    }
 }
 
+// One panel of a bar per planner on a 0..1 axis (share_chart, stack_chart):
+// bar( item, cx, slot, y, bottom ) draws an item's bar at the centre cx of its slot, and
+// the planners' names go under the bars.
+template< typename Item, typename Bar >
+void fraction_panel( figure& fig, std::size_t index, const panel< Item >& p, const std::string& axis, Bar&& bar )
+{
+   auto& svg = fig.svg();
+   fig.open_panel( index, p.value );
+   const double left = 62, right = fig.width() - 10, top = fig.top(), bottom = fig.height() - 40;
+   const scale y = make_scale( 0, 1, bottom, top, 0, true );
+   report::detail::y_axis( svg, y, left, right, axis, true );
+   const double slot = ( right - left ) / static_cast< double >( std::max< std::size_t >( 1, p.items.size() ) );
+   std::vector< std::string > labels;
+   std::vector< double > centres;
+   for( std::size_t k = 0; k < p.items.size(); ++k ) {
+      const double cx = left + slot * ( static_cast< double >( k ) + 0.5 );
+      labels.push_back( p.items[ k ].planner );
+      centres.push_back( cx );
+      bar( p.items[ k ], cx, slot, y, bottom );
+   }
+   category_labels( svg, labels, centres, slot, bottom + 16 );
+   fig.close_panel();
+}
+
 std::vector< legend_entry > planner_legend( const std::vector< std::pair< std::string, std::size_t > >& planners, bool line )
 {
    std::vector< legend_entry > out;
@@ -245,27 +269,13 @@ std::string share_chart( const chart_frame& f, const std::vector< panel< share_i
    figure fig( f, panels.size(), {}, 200, "share of runs with value true" );
    auto& svg = fig.svg();
    for( std::size_t pi = 0; pi < panels.size(); ++pi ) {
-      const auto& items = panels[ pi ].items;
-      fig.open_panel( pi, panels[ pi ].value );
-      const double left = 62, right = fig.width() - 10, top = fig.top(), bottom = fig.height() - 40;
-      const scale y = make_scale( 0, 1, bottom, top, 0, true );
-      report::detail::y_axis( svg, y, left, right, "runs with value true", true );
-      const double slot = ( right - left ) / static_cast< double >( std::max< std::size_t >( 1, items.size() ) );
-      std::vector< std::string > labels;
-      std::vector< double > centres;
-      for( std::size_t k = 0; k < items.size(); ++k ) {
-         const auto& i = items[ k ];
-         const double cx = left + slot * ( static_cast< double >( k ) + 0.5 );
-         labels.push_back( i.planner );
-         centres.push_back( cx );
+      fraction_panel( fig, pi, panels[ pi ], "runs with value true", [ & ]( const share_item& i, double cx, double slot, const scale& y, double bottom ) {
          const double share = i.values == 0 ? 0 : static_cast< double >( i.trues ) / static_cast< double >( i.values );
          svg.open( "g" ).tooltip( i.planner + ": " + format_number( share * 100, 3 ) + "% true (" + std::to_string( i.trues ) + " of " + std::to_string( i.values ) + " values, " + std::to_string( i.runs ) + " runs)" );
          svg.element( "rect", { { "class", "bar" }, { "data-planner", i.planner }, { "data-label", "true" }, { "data-share", report::detail::format_exact( share ) }, { "x", cx - slot * 0.3 }, { "y", y( share ) }, { "width", slot * 0.6 }, { "height", std::max( 0.0, bottom - y( share ) ) }, { "fill", planner_colour( i.colour ) }, { "fill-opacity", 0.85 } } );
          svg.text( cx, y( share ) - 4, i.values == 0 ? "no values" : format_number( share * 100, 3 ) + "%", { { "text-anchor", "middle" }, { "font-size", 10 } } );
          svg.close();
-      }
-      category_labels( svg, labels, centres, slot, bottom + 16 );
-      fig.close_panel();
+      } );
    }
    return fig.finish();
 }
@@ -279,19 +289,7 @@ std::string stack_chart( const chart_frame& f, const std::vector< panel< stack_i
    figure fig( f, panels.size(), legend, 200, "stacked bars of " + f.attribute );
    auto& svg = fig.svg();
    for( std::size_t pi = 0; pi < panels.size(); ++pi ) {
-      const auto& items = panels[ pi ].items;
-      fig.open_panel( pi, panels[ pi ].value );
-      const double left = 62, right = fig.width() - 10, top = fig.top(), bottom = fig.height() - 40;
-      const scale y = make_scale( 0, 1, bottom, top, 0, true );
-      report::detail::y_axis( svg, y, left, right, "share of runs", true );
-      const double slot = ( right - left ) / static_cast< double >( std::max< std::size_t >( 1, items.size() ) );
-      std::vector< std::string > labels;
-      std::vector< double > centres;
-      for( std::size_t k = 0; k < items.size(); ++k ) {
-         const auto& i = items[ k ];
-         const double cx = left + slot * ( static_cast< double >( k ) + 0.5 );
-         labels.push_back( i.planner );
-         centres.push_back( cx );
+      fraction_panel( fig, pi, panels[ pi ], "share of runs", [ & ]( const stack_item& i, double cx, double slot, const scale& y, double ) {
          std::size_t total = 0;
          for( auto c : i.counts ) {
             total += c;
@@ -307,9 +305,7 @@ std::string stack_chart( const chart_frame& f, const std::vector< panel< stack_i
             svg.close();
             start += share;
          }
-      }
-      category_labels( svg, labels, centres, slot, bottom + 16 );
-      fig.close_panel();
+      } );
    }
    return fig.finish();
 }
