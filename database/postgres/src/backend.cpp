@@ -62,7 +62,7 @@ void backend::commit()
       }
       catch( const error& e ) {
          // Deferred foreign keys are checked here: a deadlock may show only now.
-         PQclear( PQexec( m->pg(), "ROLLBACK" ) );
+         detail::rollback( m->pg() );
          m->pg_txn = false;
          if( attempt >= 4 || !detail::retryable( e.sqlstate() ) ) {
             m->clear_log();
@@ -77,7 +77,7 @@ void backend::commit()
 void backend::rollback() noexcept
 {
    if( m->pg_txn ) {
-      PQclear( PQexec( m->pg(), "ROLLBACK" ) );
+      detail::rollback( m->pg() );
    }
    m->clear_log();
 }
@@ -156,7 +156,7 @@ void backend::add_column( storage::table t, const std::string& name, const std::
          break;
       }
       catch( const error& e ) {
-         PQclear( PQexec( m->pg(), "ROLLBACK" ) );
+         detail::rollback( m->pg() );
          const bool again = attempt < 3 && ( detail::retryable( e.sqlstate() ) || ( m->conn.broken() && m->conn.reconnect() ) );
          if( !again ) {
             throw;
@@ -281,7 +281,7 @@ void backend::update_views()
          return;
       }
       catch( const error& e ) {
-         PQclear( PQexec( c, "ROLLBACK" ) );
+         detail::rollback( c );
          const bool again = attempt < 3 && ( detail::retryable( e.sqlstate() ) || ( m->conn.broken() && m->conn.reconnect() ) );
          if( !again ) {
             throw;

@@ -1,8 +1,12 @@
 // The connection, errors and the small helpers of detail.hpp.
+#include <poll.h>
+
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 
 #include "benchlog/value.hpp"
@@ -88,6 +92,20 @@ std::string display_of( const std::string& info, PGconn* c )
 
 void ignore_notice( void*, const char* ) {}
 
+// The value libpq uses for a connection setting ("" when none).
+std::string setting_of( PGconn* c, const char* keyword )
+{
+   std::string out;
+   PQconninfoOption* options = c != nullptr ? PQconninfo( c ) : nullptr;
+   for( auto* o = options; o != nullptr && o->keyword != nullptr; ++o ) {
+      if( std::strcmp( o->keyword, keyword ) == 0 && o->val != nullptr ) {
+         out = o->val;
+      }
+   }
+   PQconninfoFree( options );
+   return out;
+}
+
 }  // namespace
 
 error::error( const std::string& message, bool fatal, std::string sqlstate ) : storage::database_error( message, fatal ), m_sqlstate( std::move( sqlstate ) ) {}
@@ -107,9 +125,29 @@ std::string conninfo( std::string_view database )
 
 connection::connection( const std::string& database ) : m_conninfo( conninfo( database ) )
 {
-   m_conn = PQconnectdb( m_conninfo.c_str() );
+   // Defaults before dbname: the URI's or key=value settings (expand_dbname) and
+   // PGCONNECT_TIMEOUT take their place (spec/database.md, "Timeouts").
+   std::vector< const char* > keys;
+   std::vector< const char* > values;
+   if( std::getenv( "PGCONNECT_TIMEOUT" ) == nullptr ) {
+      keys.push_back( "connect_timeout" );
+      values.push_back( "10" );
+   }
+   // A host that vanished (network, power): found by the kernel, not by waiting.
+   for( const auto& [ key, value ] : { std::pair{ "keepalives_idle", "60" }, std::pair{ "keepalives_interval", "10" }, std::pair{ "keepalives_count", "6" }, std::pair{ "tcp_user_timeout", "120000" } } ) {
+      keys.push_back( key );
+      values.push_back( value );
+   }
+   keys.push_back( "dbname" );
+   values.push_back( m_conninfo.c_str() );
+   keys.push_back( nullptr );
+   values.push_back( nullptr );
+   m_conn = PQconnectdbParams( keys.data(), values.data(), 1 );
    if( m_conn == nullptr || PQstatus( m_conn ) != CONNECTION_OK ) {
-      const std::string why = m_conn != nullptr ? trimmed( PQerrorMessage( m_conn ) ) : "out of memory";
+      std::string why = m_conn != nullptr ? trimmed( PQerrorMessage( m_conn ) ) : "out of memory";
+      if( why.find( "timeout expired" ) != std::string::npos ) {
+         why += " (connect_timeout " + setting_of( m_conn, "connect_timeout" ) + " s: PGCONNECT_TIMEOUT or the URI's connect_timeout sets it)";
+      }
       const std::string where = display_of( m_conninfo, nullptr );
       PQfinish( m_conn );
       m_conn = nullptr;
@@ -126,21 +164,27 @@ connection::~connection()
 void connection::configure()
 {
    PQsetNoticeProcessor( m_conn, &ignore_notice, nullptr );
+   // Non-blocking: every wait for the server is a poll with a deadline (detail::wait).
+   if( PQsetnonblocking( m_conn, 1 ) != 0 ) {
+      throw error( "cannot make the connection non-blocking: " + trimmed( PQerrorMessage( m_conn ) ), true );
+   }
    // Bytes of a log go to the server unchanged; the server still checks them
    // against its encoding (a UTF8 database refuses invalid UTF-8: SQL_ASCII keeps all).
+   // (A SET, not PQsetClientEncoding, which waits without a deadline.)
    const char* server = PQparameterStatus( m_conn, "server_encoding" );
-   if( server != nullptr && PQsetClientEncoding( m_conn, server ) != 0 ) {
-      throw error( "cannot set the client encoding to " + std::string( server ) + ": " + trimmed( PQerrorMessage( m_conn ) ), true );
-   }
+   const std::string encoding = server != nullptr ? "SET client_encoding = " + detail::literal( m_conn, server ) + "; " : std::string();
    // Shortest exact text for doubles (PostgreSQL 12 and later), no notices, and
    // nothing of the session's search_path games: the tables are the first schema's.
-   execute( "SET extra_float_digits = 1; SET client_min_messages = warning; SET standard_conforming_strings = on" );
+   // A lock waited for longer than 120 s ends the statement (as SQLite's busy
+   // timeout), unless the session has its own lock_timeout (PGOPTIONS, ALTER ROLE).
+   execute( encoding + "SET extra_float_digits = 1; SET client_min_messages = warning; SET standard_conforming_strings = on; "
+            "SELECT set_config('lock_timeout', '120s', false) FROM pg_settings WHERE name = 'lock_timeout' AND source = 'default'" );
    m_display = display_of( m_conninfo, m_conn );
 }
 
 void connection::execute( const std::string& sql )
 {
-   detail::exec( m_conn, sql );
+   detail::exec( m_conn, sql, PGRES_COMMAND_OK, PGRES_TUPLES_OK );
 }
 
 bool connection::broken() const noexcept
@@ -219,10 +263,126 @@ void check( PGconn* c, const result& r, ExecStatusType expected1, ExecStatusType
    }
 }
 
-result exec( PGconn* c, const std::string& sql, ExecStatusType expected )
+double answer_timeout()
 {
-   result r( PQexec( c, sql.c_str() ) );
-   check( c, r, expected, "while running: " + sql );
+   static const double seconds = [] {
+      const char* v = std::getenv( "BENCHLOG_PG_TIMEOUT" );
+      if( v == nullptr || *v == '\0' ) {
+         return 300.0;
+      }
+      char* end = nullptr;
+      const double s = std::strtod( v, &end );
+      // Not a number of seconds: the default rather than no limit at all.
+      return ( *end != '\0' || !( s >= 0 ) ) ? 300.0 : s;
+   }();
+   return seconds;
+}
+
+void wait( PGconn* c, bool write, std::string_view doing )
+{
+   const double limit = answer_timeout();
+   const auto start = std::chrono::steady_clock::now();
+   for( ;; ) {
+      int ms = -1;
+      if( limit > 0 ) {
+         const double left = limit - std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
+         if( left <= 0 ) {
+            const char* host = PQhost( c );
+            const char* port = PQport( c );
+            char seconds[ 32 ];
+            std::snprintf( seconds, sizeof seconds, "%g", limit );
+            throw error( std::string( "no answer from the server at " ) + ( host != nullptr && *host != '\0' ? host : "localhost" ) + ":" + ( port != nullptr ? port : "" ) + " for " + seconds +
+                            " s (BENCHLOG_PG_TIMEOUT sets the limit) (" + std::string( doing.substr( 0, 200 ) ) + ")",
+                         true );
+         }
+         ms = int( left * 1000 ) + 1;
+      }
+      pollfd p{ PQsocket( c ), short( write ? POLLIN | POLLOUT : POLLIN ), 0 };
+      if( p.fd < 0 ) {
+         return;   // the connection is gone: libpq reports it
+      }
+      const int n = ::poll( &p, 1, ms );
+      if( n > 0 || ( n < 0 && errno != EINTR ) ) {
+         return;
+      }
+   }
+}
+
+void flush( PGconn* c, std::string_view doing )
+{
+   for( int rc = PQflush( c ); rc == 1; rc = PQflush( c ) ) {
+      wait( c, true, doing );
+      // Read what the server sends meanwhile, so that neither side waits for the other.
+      if( PQconsumeInput( c ) == 0 ) {
+         return;
+      }
+   }
+}
+
+PGresult* next_result( PGconn* c, std::string_view doing )
+{
+   flush( c, doing );
+   while( PQisBusy( c ) ) {
+      wait( c, false, doing );
+      if( PQconsumeInput( c ) == 0 ) {
+         break;   // lost: PQgetResult returns the error
+      }
+   }
+   return PQgetResult( c );
+}
+
+bool put_copy( PGconn* c, const char* bytes, std::size_t size, std::string_view doing )
+{
+   int rc = 0;
+   while( ( rc = PQputCopyData( c, bytes, int( size ) ) ) == 0 ) {
+      wait( c, true, doing );
+      PQconsumeInput( c );
+   }
+   return rc == 1;
+}
+
+void end_copy( PGconn* c, const char* failure, std::string_view doing )
+{
+   while( PQputCopyEnd( c, failure ) == 0 ) {
+      wait( c, true, doing );
+      PQconsumeInput( c );
+   }
+   flush( c, doing );
+}
+
+namespace {
+
+// PQexec's answer, every wait bounded: the first error, else the last result.
+result collect( PGconn* c, bool sent, std::string_view doing )
+{
+   if( !sent ) {
+      return result();
+   }
+   result last;
+   result failed;
+   while( PGresult* r = next_result( c, doing ) ) {
+      const auto status = PQresultStatus( r );
+      const bool bad = status == PGRES_BAD_RESPONSE || status == PGRES_NONFATAL_ERROR || status == PGRES_FATAL_ERROR;
+      if( bad && failed.get() == nullptr ) {
+         failed = result( r );
+      }
+      else {
+         last = result( r );
+      }
+      if( status == PGRES_COPY_IN || status == PGRES_COPY_OUT || status == PGRES_COPY_BOTH ) {
+         break;   // the caller sends or reads the data
+      }
+   }
+   return failed.get() != nullptr ? std::move( failed ) : std::move( last );
+}
+
+}  // namespace
+
+result exec( PGconn* c, const std::string& sql, ExecStatusType expected, ExecStatusType also )
+{
+   const std::string doing = "while running: " + sql;
+   result r = collect( c, PQsendQuery( c, sql.c_str() ) == 1, doing );
+   check( c, r, expected, also == PGRES_EMPTY_QUERY ? expected : also, doing );
    return r;
 }
 
@@ -233,9 +393,20 @@ result exec_params( PGconn* c, const std::string& sql, const std::vector< std::o
    for( const auto& p : params ) {
       values.push_back( p ? p->c_str() : nullptr );
    }
-   result r( PQexecParams( c, sql.c_str(), int( values.size() ), nullptr, values.data(), nullptr, nullptr, 0 ) );
-   check( c, r, expected, "while running: " + sql );
+   const std::string doing = "while running: " + sql;
+   result r = collect( c, PQsendQueryParams( c, sql.c_str(), int( values.size() ), nullptr, values.data(), nullptr, nullptr, 0 ) == 1, doing );
+   check( c, r, expected, doing );
    return r;
+}
+
+void rollback( PGconn* c ) noexcept
+{
+   try {
+      result r = collect( c, PQsendQuery( c, "ROLLBACK" ) == 1, "while running: ROLLBACK" );
+   }
+   catch( ... ) {
+      // No answer: the server rolls back when the connection closes.
+   }
 }
 
 std::string literal( PGconn* c, std::string_view text )

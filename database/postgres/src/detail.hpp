@@ -63,8 +63,26 @@ bool retryable( std::string_view sqlstate ) noexcept;
 void check( PGconn* c, const result& r, ExecStatusType expected, std::string_view doing );
 void check( PGconn* c, const result& r, ExecStatusType expected1, ExecStatusType expected2, std::string_view doing );
 
-// Runs SQL without parameters.
-result exec( PGconn* c, const std::string& sql, ExecStatusType expected = PGRES_COMMAND_OK );
+// Every wait for the server is bounded (the connection is non-blocking): when it
+// says nothing for answer_timeout() seconds (BENCHLOG_PG_TIMEOUT, default 300, 0 no
+// limit) the call throws error (fatal), naming the host. The connection then stays
+// busy, so that later statements fail at once instead of waiting again.
+double answer_timeout();
+// Waits until the socket can be read (or, with `write`, also written).
+void wait( PGconn* c, bool write, std::string_view doing );
+// Sends what libpq has buffered.
+void flush( PGconn* c, std::string_view doing );
+// PQgetResult with the deadline.
+PGresult* next_result( PGconn* c, std::string_view doing );
+// PQputCopyData and PQputCopyEnd with the deadline (put_copy: false when the connection failed).
+bool put_copy( PGconn* c, const char* bytes, std::size_t size, std::string_view doing );
+void end_copy( PGconn* c, const char* failure, std::string_view doing );
+// ROLLBACK, ignoring any failure (for the clean-up after one).
+void rollback( PGconn* c ) noexcept;
+
+// Runs SQL without parameters (several statements: the last one's result is
+// `expected` or `also`).
+result exec( PGconn* c, const std::string& sql, ExecStatusType expected = PGRES_COMMAND_OK, ExecStatusType also = PGRES_EMPTY_QUERY );
 
 // Runs SQL with text parameters (nullopt = NULL).
 result exec_params( PGconn* c, const std::string& sql, const std::vector< std::optional< std::string > >& params, ExecStatusType expected = PGRES_TUPLES_OK );

@@ -41,7 +41,8 @@ void for_each_row( PGconn* c, const std::string& sql, const std::vector< std::st
    PQsetSingleRowMode( c );
    result failed;
    std::exception_ptr thrown;
-   while( PGresult* r = PQgetResult( c ) ) {
+   const std::string doing = "while running: " + sql;
+   while( PGresult* r = detail::next_result( c, doing ) ) {
       result one( r );
       const auto status = PQresultStatus( r );
       if( status == PGRES_SINGLE_TUPLE ) {
@@ -436,7 +437,7 @@ export_summary export_to_sqlite( connection& from, const std::string& path, cons
          detail::exec( from.get(), "COMMIT" );
       }
       catch( ... ) {
-         PQclear( PQexec( from.get(), "ROLLBACK" ) );
+         detail::rollback( from.get() );
          throw;
       }
       db.execute( "COMMIT" );

@@ -143,7 +143,7 @@ std::int64_t backend::state::flush()
          return flush_once();
       }
       catch( const error& e ) {
-         PQclear( PQexec( pg(), "ROLLBACK" ) );
+         detail::rollback( pg() );
          pg_txn = false;
          const bool again = attempt < 4 && ( detail::retryable( e.sqlstate() ) || ( conn.broken() && conn.reconnect() ) );
          if( !again ) {
@@ -269,14 +269,12 @@ void backend::state::add_columns()
 
 void backend::state::copy( const std::string& command, const spool& data )
 {
-   {
-      result r( PQexec( pg(), command.c_str() ) );
-      detail::check( pg(), r, PGRES_COPY_IN, "while running: " + command );
-   }
-   const bool ok = data.replay( [ & ]( const char* bytes, std::size_t size ) { return PQputCopyData( pg(), bytes, int( size ) ) == 1; } );
-   PQputCopyEnd( pg(), ok ? nullptr : "benchlog: sending failed" );
+   const std::string doing = "while running: " + command;
+   detail::exec( pg(), command, PGRES_COPY_IN );
+   const bool ok = data.replay( [ & ]( const char* bytes, std::size_t size ) { return detail::put_copy( pg(), bytes, size, doing ); } );
+   detail::end_copy( pg(), ok ? nullptr : "benchlog: sending failed", doing );
    result failed;
-   while( PGresult* r = PQgetResult( pg() ) ) {
+   while( PGresult* r = detail::next_result( pg(), doing ) ) {
       if( PQresultStatus( r ) != PGRES_COMMAND_OK && failed.get() == nullptr ) {
          failed = result( r );
       }
@@ -285,7 +283,7 @@ void backend::state::copy( const std::string& command, const spool& data )
       }
    }
    if( failed.get() != nullptr ) {
-      detail::check( pg(), failed, PGRES_COMMAND_OK, "while running: " + command );
+      detail::check( pg(), failed, PGRES_COMMAND_OK, doing );
    }
    if( !ok ) {
       detail::check( pg(), result(), PGRES_COMMAND_OK, "while sending: " + command );

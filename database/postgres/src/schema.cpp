@@ -140,7 +140,7 @@ void create_schema( connection& conn )
       detail::exec( c, "COMMIT" );
    }
    catch( ... ) {
-      PQclear( PQexec( c, "ROLLBACK" ) );
+      detail::rollback( c );
       throw;
    }
 }

@@ -52,7 +52,7 @@ database_summary summarize( connection& conn )
       detail::exec( c, "COMMIT" );
    }
    catch( ... ) {
-      PQclear( PQexec( c, "ROLLBACK" ) );
+      detail::rollback( c );
       throw;
    }
    return s;

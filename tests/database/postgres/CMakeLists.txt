@@ -28,3 +28,16 @@ if(BENCHLOG_SANITIZE)
 endif()
 gtest_discover_tests(postgres_test DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 180 LABELS postgres FIXTURES_REQUIRED postgres_cluster ENVIRONMENT "BENCHLOG_TEST_PG_STATE=${state}")
+
+# Servers that never answer, stall or send garbage (sockets of the test itself):
+# no cluster needed, each command ends within seconds (spec/database.md, "Timeouts").
+add_executable(postgres_unresponsive_test unresponsive_test.cpp)
+target_link_libraries(postgres_unresponsive_test PRIVATE GTest::gtest GTest::gtest_main Threads::Threads benchlog_warnings PostgreSQL::PostgreSQL SQLite::SQLite3)
+target_include_directories(postgres_unresponsive_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(postgres_unresponsive_test PRIVATE
+  BENCHLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BENCHLOG_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  BENCHLOG_SHARED_DIR="${BENCHLOG_SHARED_DIR}"
+  BENCHLOG_EXE="$<TARGET_FILE:benchlog>")
+add_dependencies(postgres_unresponsive_test benchlog)
+gtest_discover_tests(postgres_unresponsive_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS postgres)
