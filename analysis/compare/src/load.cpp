@@ -1,10 +1,11 @@
-// One side's inputs as one SQLite database: `compare` and `report` take logs and
-// databases alike.
+// One side's inputs as one SQLite database: `compare` and `report` take logs,
+// SQLite databases and PostgreSQL databases (exported to the scratch file) alike.
 #include <filesystem>
 
 #include "benchlog/compare.hpp"
 #include "benchlog/diagnostic.hpp"
 #include "benchlog/migrate.hpp"
+#include "benchlog/postgres_tasks.hpp"
 #include "benchlog/sqlite.hpp"
 #include "benchlog/storage.hpp"
 
@@ -22,6 +23,18 @@ std::string load_side( const std::vector< std::string >& inputs, const std::stri
    if( inputs.empty() ) {
       throw compare_error( compare_error::kind::usage, "no input" );
    }
+   if( inputs.size() == 1 && storage::is_postgres_target( inputs.front() ) ) {
+      try {
+         storage::export_postgres_to_sqlite( inputs.front(), scratch );
+      }
+      catch( const storage::postgres_unavailable& e ) {
+         throw compare_error( compare_error::kind::usage, e.what() );
+      }
+      catch( const storage::database_error& e ) {
+         throw compare_error( compare_error::kind::io, storage::shown_target( inputs.front() ) + ": " + e.what() );
+      }
+      return scratch;
+   }
    for( const auto& item : inputs ) {
       std::error_code ec;
       if( item != "-" && !fs::exists( item, ec ) ) {
@@ -35,8 +48,8 @@ std::string load_side( const std::vector< std::string >& inputs, const std::stri
       return inputs.front();
    }
    for( const auto& item : inputs ) {
-      if( is_database( item ) ) {
-         throw compare_error( compare_error::kind::usage, item + ": a database must be the only input of its side (merge logs into it, or give logs only)" );
+      if( is_database( item ) || storage::is_postgres_target( item ) ) {
+         throw compare_error( compare_error::kind::usage, storage::shown_target( item ) + ": a database must be the only input of its side (merge logs into it, or give logs only)" );
       }
    }
    try {

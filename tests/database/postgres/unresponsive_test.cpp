@@ -183,12 +183,30 @@ struct timed {
    double seconds = 0;
 };
 
-timed run_timed( const std::vector< std::string >& args, const std::vector< std::string >& env )
+// Runs every command at once (the limits are the same for each); each outcome and
+// the time all of them took.
+std::vector< outcome > run_all( const std::vector< std::vector< std::string > >& commands, const std::vector< std::string >& env, double& seconds )
 {
    const auto start = std::chrono::steady_clock::now();
+   const fs::path dir = scratch( "outputs" );
+   std::vector< pid_t > pids;
+   for( std::size_t i = 0; i < commands.size(); ++i ) {
+      pids.push_back( spawn( commands[ i ], dir / ( "out" + std::to_string( i ) ), dir / ( "err" + std::to_string( i ) ), env ) );
+   }
+   std::vector< outcome > out( commands.size() );
+   for( std::size_t i = 0; i < commands.size(); ++i ) {
+      out[ i ].code = wait_for( pids[ i ] );
+      out[ i ].out = read_file( dir / ( "out" + std::to_string( i ) ) );
+      out[ i ].err = read_file( dir / ( "err" + std::to_string( i ) ) );
+   }
+   seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
+   return out;
+}
+
+timed run_timed( const std::vector< std::string >& args, const std::vector< std::string >& env )
+{
    timed t;
-   t.result = run( args, env );
-   t.seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
+   t.result = run_all( { args }, env, t.seconds ).front();
    return t;
 }
 
@@ -214,10 +232,14 @@ TEST( PostgresUnresponsive, ServerThatNeverAnswers )
 {
    fake_server server( behaviour::silent );
    const fs::path dir = scratch( "silent" );
-   for( const auto& args : commands( server.uri(), dir ) ) {
-      const timed t = run_timed( args, short_limits );
+   const auto all = commands( server.uri(), dir );
+   double seconds = 0;
+   const auto outcomes = run_all( all, short_limits, seconds );
+   EXPECT_LT( seconds, 12 );
+   for( std::size_t i = 0; i < all.size(); ++i ) {
+      const auto& args = all[ i ];
+      const timed t{ outcomes[ i ], seconds };
       EXPECT_EQ( t.result.code, 3 ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_LT( t.seconds, 12 ) << args[ 0 ];
       EXPECT_NE( t.result.err.find( "127.0.0.1" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
       EXPECT_NE( t.result.err.find( "timeout expired (connect_timeout 2 s" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
    }
@@ -241,10 +263,14 @@ TEST( PostgresUnresponsive, ServerThatStallsAfterTheStartup )
 {
    fake_server server( behaviour::stall );
    const fs::path dir = scratch( "stall" );
-   for( const auto& args : commands( server.uri(), dir ) ) {
-      const timed t = run_timed( args, short_limits );
+   const auto all = commands( server.uri(), dir );
+   double seconds = 0;
+   const auto outcomes = run_all( all, short_limits, seconds );
+   EXPECT_LT( seconds, 10 );
+   for( std::size_t i = 0; i < all.size(); ++i ) {
+      const auto& args = all[ i ];
+      const timed t{ outcomes[ i ], seconds };
       EXPECT_EQ( t.result.code, 3 ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_LT( t.seconds, 10 ) << args[ 0 ];
       EXPECT_NE( t.result.err.find( "no answer from the server at 127.0.0.1:" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
       EXPECT_NE( t.result.err.find( "for 1 s (BENCHLOG_PG_TIMEOUT" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
    }
@@ -256,10 +282,14 @@ TEST( PostgresUnresponsive, ServerThatSendsGarbage )
 {
    fake_server server( behaviour::garbage );
    const fs::path dir = scratch( "garbage" );
-   for( const auto& args : commands( server.uri(), dir ) ) {
-      const timed t = run_timed( args, short_limits );
+   const auto all = commands( server.uri(), dir );
+   double seconds = 0;
+   const auto outcomes = run_all( all, short_limits, seconds );
+   EXPECT_LT( seconds, 6 );
+   for( std::size_t i = 0; i < all.size(); ++i ) {
+      const auto& args = all[ i ];
+      const timed t{ outcomes[ i ], seconds };
       EXPECT_EQ( t.result.code, 3 ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_LT( t.seconds, 6 ) << args[ 0 ];
       EXPECT_NE( t.result.err.find( "cannot connect to postgresql://benchlog@127.0.0.1:" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
    }
 }

@@ -13,8 +13,8 @@
 #include <optional>
 #include <ostream>
 
+#include "benchlog/backends.hpp"
 #include "benchlog/compare.hpp"
-#include "benchlog/postgres_tasks.hpp"
 #include "benchlog/storage.hpp"
 #include "command.hpp"
 #include "output.hpp"
@@ -26,23 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The SQLite database that holds one side's runs.
+// The SQLite database that holds one side's runs (compare::load_side).
 std::string side_database( const std::vector< std::string >& items, const std::string& side, scratch& temp, std::ostream& err )
 {
-   static_cast< void >( err );
-   if( items.size() == 1 && storage::is_postgres_target( items.front() ) ) {
-      const std::string path = temp.file( side + ".db" );
-      try {
-         storage::export_postgres_to_sqlite( items.front(), path );
-      }
-      catch( const storage::postgres_unavailable& e ) {
-         throw input_failure{ exit_usage, e.what() };
-      }
-      catch( const storage::database_error& e ) {
-         throw input_failure{ exit_io, storage::shown_target( items.front() ) + ": " + e.what() };
-      }
-      return path;
-   }
    // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
    for( const auto& item : items ) {
       if( const int status = check_input( item, input_kind::log_or_database, "benchlog compare", err ); status >= 0 ) {

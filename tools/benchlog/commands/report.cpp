@@ -7,6 +7,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "benchlog/backends.hpp"
 #include "benchlog/compare.hpp"
 #include "benchlog/report.hpp"
 #include "command.hpp"
@@ -79,7 +80,7 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
          const bool database = inputs.size() == 1 && benchlog::compare::is_database( inputs.front() );
          db_path = benchlog::compare::load_side( inputs, database ? std::string() : temp.file( "report.db" ) );
          if( !database && options.title.empty() ) {
-            options.title = std::filesystem::path( inputs.front() ).filename().string() + ( inputs.size() > 1 ? " and " + std::to_string( inputs.size() - 1 ) + " more" : "" );
+            options.title = ( benchlog::storage::is_postgres_target( inputs.front() ) ? benchlog::storage::shown_target( inputs.front() ) : std::filesystem::path( inputs.front() ).filename().string() ) + ( inputs.size() > 1 ? " and " + std::to_string( inputs.size() - 1 ) + " more" : "" );
          }
       }
       catch( const benchlog::compare::compare_error& e ) {

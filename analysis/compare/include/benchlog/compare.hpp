@@ -148,11 +148,13 @@ struct result {
 };
 
 // One side's inputs as one SQLite database, for compare and report alike: the file
-// itself when `inputs` is one SQLite database, else the logs validated and merged
-// into a new database at `scratch` (the caller removes it). Returns its path.
-// Throws compare_error: io (missing file, a directory, database failure), invalid
-// (a log that fails validation: the message starts with its first diagnostic),
-// usage (a database among logs).
+// itself when `inputs` is one SQLite database; a PostgreSQL database (one target,
+// benchlog/backends.hpp) exported into a new database at `scratch`; else the logs
+// validated and merged into a new database at `scratch` (the caller removes it).
+// Returns its path. Throws compare_error: io (missing file, a directory, database
+// or server failure), invalid (a log that fails validation: the message starts
+// with its first diagnostic), usage (a database among logs, PostgreSQL in a build
+// without it).
 std::string load_side( const std::vector< std::string >& inputs, const std::string& scratch );
 bool is_database( const std::string& path );   // an SQLite file
 
