@@ -68,3 +68,28 @@ def test_merging_again_adds_nothing_and_a_bad_log_leaves_no_trace(server, tmp_pa
     again = benchlog.merge(uri, LOGS[:2] + INVALID[:1])
     assert (again.merged, again.skipped, again.rejected, again.runs) == (0, 2, 1, 0)
     assert len(export_runs(uri, tmp_path, "pg")[1]) == first.runs
+
+
+def test_merge_into_a_server_that_never_answers_raises_in_bounded_time(monkeypatch):
+    """A server that accepts and never answers (no cluster needed): merge() raises
+    DatabaseError naming the host and libpq's connect_timeout, not a hang."""
+    import socket as sockets
+    import threading
+    import time
+
+    listener = sockets.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(4)
+    accepted = []
+    threading.Thread(target=lambda: accepted.append(listener.accept()), daemon=True).start()
+    monkeypatch.setenv("PGCONNECT_TIMEOUT", "2")
+    monkeypatch.setenv("PGSSLMODE", "disable")
+    monkeypatch.setenv("PGGSSENCMODE", "disable")
+    probe = cli("merge", "-q", "-d", "postgresql:///none?host=/nonexistent", VALID[0], check=False)
+    if b"without PostgreSQL" in probe.stderr:
+        pytest.skip("built without PostgreSQL")
+    start = time.monotonic()
+    with pytest.raises(benchlog.DatabaseError, match=r"127\.0\.0\.1.*connect_timeout 2 s"):
+        benchlog.merge(f"postgresql://benchlog@127.0.0.1:{listener.getsockname()[1]}/bench", LOGS[:1])
+    assert time.monotonic() - start < 10
+    listener.close()
