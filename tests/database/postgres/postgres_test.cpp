@@ -6,6 +6,8 @@
 #include <set>
 #include <thread>
 
+#include "benchlog/postgres.hpp"
+#include "benchlog/reference_schema.hpp"
 #include "pg_support.hpp"
 #include "spool.hpp"
 #include "test_env.hpp"
@@ -376,6 +378,46 @@ TEST( Postgres, MigrateInfoAndExperimentFilter )
    const auto none = run( { "export", uri, "--to", "sqlite", "--experiment", "no such experiment", "-o", ( dir / "none.db" ).string() } );
    EXPECT_EQ( none.code, 1 ) << none.err;
    EXPECT_EQ( run( { "export", ( dir / "a.db" ).string(), "--to", "sqlite", "-o", ( dir / "x.db" ).string() } ).code, 2 );
+}
+
+// The tables benchlog creates in PostgreSQL have the columns of the SQLite ones, in
+// their order and with their declared types: the fixed columns (one list,
+// benchlog/reference_schema.hpp) right after `migrate`, and with a log's columns
+// after the same merge into both.
+TEST( Postgres, TablesHaveTheColumnsOfTheSqliteOnes )
+{
+   BENCHLOG_NEED_POSTGRES();
+   namespace rs = benchlog::reference_schema;
+   const auto dir = scratch( "columns" );
+   const std::string uri = cluster::shared().create_database( "columns" );
+   ASSERT_EQ( run( { "migrate", uri } ).code, 0 );
+   const std::pair< benchlog::storage::table, const rs::table* > tables[] = {
+      { benchlog::storage::table::experiments, &rs::experiments }, { benchlog::storage::table::planner_configs, &rs::planner_configs },
+      { benchlog::storage::table::enums, &rs::enums },             { benchlog::storage::table::runs, &rs::runs },
+      { benchlog::storage::table::progress, &rs::progress } };
+   // As sqlite_file::rows() shows them with `tag` "text:".
+   const auto pg_columns = [ & ]( benchlog::storage::table t, const std::string& tag = {} ) {
+      benchlog::postgres::connection c( uri );
+      std::vector< std::vector< std::string > > out;
+      for( const auto& k : benchlog::postgres::table_columns( c, t ) ) {
+         out.push_back( { tag + k.name, tag + k.declared_type } );
+      }
+      return out;
+   };
+   for( const auto& [ t, reference ] : tables ) {
+      std::vector< std::vector< std::string > > expected;
+      for( const auto& k : *reference ) {
+         expected.push_back( { k.name, k.declared_type } );
+      }
+      EXPECT_EQ( pg_columns( t ), expected ) << reference->name;
+   }
+   const std::string log = ( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).string();
+   ASSERT_EQ( run( { "merge", "-q", "-d", uri, log } ).code, 0 );
+   ASSERT_EQ( run( { "merge", "-q", "-d", ( dir / "a.db" ).string(), log } ).code, 0 );
+   const sqlite_file db( dir / "a.db" );
+   for( const auto& [ t, reference ] : tables ) {
+      EXPECT_EQ( pg_columns( t, "text:" ), db.rows( std::string( "SELECT name, type FROM pragma_table_info('" ) + reference->name + "') ORDER BY cid" ) ) << reference->name;
+   }
 }
 
 }  // namespace

@@ -219,7 +219,8 @@ std::vector< std::vector< std::string > > commands( const std::string& uri, cons
             { "export", uri, "--to", "sqlite", "-o", ( dir / "x.db" ).string() },
             { "migrate", uri },
             { "compare", uri, log },
-            { "report", uri, "-o", ( dir / "r.html" ).string() } };
+            { "report", uri, "-o", ( dir / "r.html" ).string() },
+            { "serve", uri, "--port", "0" } };
 }
 
 // The environment of the tests: short limits, and nothing of the machine's PG* settings.
