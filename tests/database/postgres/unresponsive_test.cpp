@@ -210,21 +210,35 @@ timed run_timed( const std::vector< std::string >& args, const std::vector< std:
    return t;
 }
 
-// Every command that takes a PostgreSQL target, against `uri`.
-std::vector< std::vector< std::string > > commands( const std::string& uri, const fs::path& dir )
+// Every command that takes a PostgreSQL target, run at once against `server`: each
+// ends with exit code 3 and a message with every one of `expected`, all within `limit`
+// seconds, and leaves no output file.
+void expect_every_command_fails( const fake_server& server, const std::string& name, double limit, const std::vector< std::string >& expected )
 {
+   const fs::path dir = scratch( name );
    const auto log = ( fixtures_dir() / "valid" / "ompl-1.0.log" ).string();
-   return { { "merge", "-d", uri, log },
-            { "info", uri },
-            { "export", uri, "--to", "sqlite", "-o", ( dir / "x.db" ).string() },
-            { "migrate", uri },
-            { "compare", uri, log },
-            { "report", uri, "-o", ( dir / "r.html" ).string() },
-            { "serve", uri, "--port", "0" } };
+   const std::string uri = server.uri();
+   const std::vector< std::vector< std::string > > all = { { "merge", "-d", uri, log },
+                                                          { "info", uri },
+                                                          { "export", uri, "--to", "sqlite", "-o", ( dir / "x.db" ).string() },
+                                                          { "migrate", uri },
+                                                          { "compare", uri, log },
+                                                          { "report", uri, "-o", ( dir / "r.html" ).string() },
+                                                          { "serve", uri, "--port", "0" } };
+   // Short limits, and nothing of the machine's PG* settings.
+   const std::vector< std::string > env = { "PGCONNECT_TIMEOUT=2", "BENCHLOG_PG_TIMEOUT=1", "PGSSLMODE=disable", "PGGSSENCMODE=disable", "PGPASSWORD=x" };
+   double seconds = 0;
+   const auto outcomes = run_all( all, env, seconds );
+   EXPECT_LT( seconds, limit );
+   for( std::size_t i = 0; i < all.size(); ++i ) {
+      EXPECT_EQ( outcomes[ i ].code, 3 ) << all[ i ][ 0 ] << ": " << outcomes[ i ].err;
+      for( const auto& e : expected ) {
+         EXPECT_NE( outcomes[ i ].err.find( e ), std::string::npos ) << all[ i ][ 0 ] << ": " << outcomes[ i ].err;
+      }
+   }
+   EXPECT_FALSE( fs::exists( dir / "x.db" ) );
+   EXPECT_FALSE( fs::exists( dir / "r.html" ) );
 }
-
-// The environment of the tests: short limits, and nothing of the machine's PG* settings.
-const std::vector< std::string > short_limits = { "PGCONNECT_TIMEOUT=2", "BENCHLOG_PG_TIMEOUT=1", "PGSSLMODE=disable", "PGGSSENCMODE=disable", "PGPASSWORD=x" };
 
 }  // namespace
 
@@ -232,20 +246,7 @@ const std::vector< std::string > short_limits = { "PGCONNECT_TIMEOUT=2", "BENCHL
 TEST( PostgresUnresponsive, ServerThatNeverAnswers )
 {
    fake_server server( behaviour::silent );
-   const fs::path dir = scratch( "silent" );
-   const auto all = commands( server.uri(), dir );
-   double seconds = 0;
-   const auto outcomes = run_all( all, short_limits, seconds );
-   EXPECT_LT( seconds, 12 );
-   for( std::size_t i = 0; i < all.size(); ++i ) {
-      const auto& args = all[ i ];
-      const timed t{ outcomes[ i ], seconds };
-      EXPECT_EQ( t.result.code, 3 ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_NE( t.result.err.find( "127.0.0.1" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_NE( t.result.err.find( "timeout expired (connect_timeout 2 s" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
-   }
-   EXPECT_FALSE( fs::exists( dir / "x.db" ) );
-   EXPECT_FALSE( fs::exists( dir / "r.html" ) );
+   expect_every_command_fails( server, "silent", 12, { "127.0.0.1", "timeout expired (connect_timeout 2 s" } );
 }
 
 // Without PGCONNECT_TIMEOUT the default (10 s) applies, and a URI's connect_timeout wins over it.
@@ -263,18 +264,7 @@ TEST( PostgresUnresponsive, UriConnectTimeoutOverridesTheDefault )
 TEST( PostgresUnresponsive, ServerThatStallsAfterTheStartup )
 {
    fake_server server( behaviour::stall );
-   const fs::path dir = scratch( "stall" );
-   const auto all = commands( server.uri(), dir );
-   double seconds = 0;
-   const auto outcomes = run_all( all, short_limits, seconds );
-   EXPECT_LT( seconds, 10 );
-   for( std::size_t i = 0; i < all.size(); ++i ) {
-      const auto& args = all[ i ];
-      const timed t{ outcomes[ i ], seconds };
-      EXPECT_EQ( t.result.code, 3 ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_NE( t.result.err.find( "no answer from the server at 127.0.0.1:" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_NE( t.result.err.find( "for 1 s (BENCHLOG_PG_TIMEOUT" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
-   }
+   expect_every_command_fails( server, "stall", 10, { "no answer from the server at 127.0.0.1:", "for 1 s (BENCHLOG_PG_TIMEOUT" } );
    EXPECT_GT( server.connections(), 0 );
 }
 
@@ -282,15 +272,5 @@ TEST( PostgresUnresponsive, ServerThatStallsAfterTheStartup )
 TEST( PostgresUnresponsive, ServerThatSendsGarbage )
 {
    fake_server server( behaviour::garbage );
-   const fs::path dir = scratch( "garbage" );
-   const auto all = commands( server.uri(), dir );
-   double seconds = 0;
-   const auto outcomes = run_all( all, short_limits, seconds );
-   EXPECT_LT( seconds, 6 );
-   for( std::size_t i = 0; i < all.size(); ++i ) {
-      const auto& args = all[ i ];
-      const timed t{ outcomes[ i ], seconds };
-      EXPECT_EQ( t.result.code, 3 ) << args[ 0 ] << ": " << t.result.err;
-      EXPECT_NE( t.result.err.find( "cannot connect to postgresql://benchlog@127.0.0.1:" ), std::string::npos ) << args[ 0 ] << ": " << t.result.err;
-   }
+   expect_every_command_fails( server, "garbage", 6, { "cannot connect to postgresql://benchlog@127.0.0.1:" } );
 }
