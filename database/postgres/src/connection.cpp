@@ -338,6 +338,11 @@ bool put_copy( PGconn* c, const char* bytes, std::size_t size, std::string_view 
       wait( c, true, doing );
       PQconsumeInput( c );
    }
+   // A non-blocking libpq grows its buffer rather than refuse data: sent before the
+   // next piece, so that memory stays bounded however slow the server is.
+   if( rc == 1 ) {
+      flush( c, doing );
+   }
    return rc == 1;
 }
 

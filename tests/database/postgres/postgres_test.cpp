@@ -420,4 +420,87 @@ TEST( Postgres, TablesHaveTheColumnsOfTheSqliteOnes )
    }
 }
 
+// Sends `signal` to every process of a cluster (the postmaster and its children: their
+// working directory is its data folder).
+void signal_cluster( const cluster& c, int signal )
+{
+   const fs::path data = fs::path( c.socket() ) / "data";
+   for( const auto& e : fs::directory_iterator( "/proc" ) ) {
+      const std::string name = e.path().filename().string();
+      std::error_code ec;
+      if( name.find_first_not_of( "0123456789" ) == std::string::npos && fs::read_symlink( e.path() / "cwd", ec ) == data ) {
+         ::kill( pid_t( std::stol( name ) ), signal );
+      }
+   }
+}
+
+// The server stops (SIGSTOP to all its processes) while a writer sends a large log
+// with COPY: the writer ends within BENCHLOG_PG_TIMEOUT (2 s here) plus a little,
+// exit code 3, "no answer from the server"; once the server runs again the log is not
+// there, and merging it again adds it (spec/database.md, "Timeouts").
+TEST( Postgres, StoppedServerEndsAMergeInTime )
+{
+   BENCHLOG_NEED_POSTGRES();
+   std::string why;
+   auto own = cluster::start_private( why );
+   ASSERT_TRUE( own ) << why;
+   const auto dir = scratch( "stopped" );
+   const fs::path log = dir / "big.log";
+   write_progress_log( log, "stopped", 30000, 10 );
+   const std::string uri = own->create_database( "stopped" );
+   const pid_t writer = spawn( { "merge", "-q", "-d", uri, log.string() }, dir / "out", dir / "err", { "BENCHLOG_PG_TIMEOUT=2" } );
+   // Stopped as soon as the runs' COPY runs.
+   const auto started = std::chrono::steady_clock::now();
+   bool copying = false;
+   for( int i = 0; i < 3000 && !copying; ++i ) {
+      copying = scalar( uri, "SELECT count(*) FROM pg_stat_activity WHERE query LIKE 'COPY%' AND pid <> pg_backend_pid()" ) > 0;
+      if( !copying ) {
+         std::this_thread::sleep_for( std::chrono::milliseconds( 5 ) );
+      }
+   }
+   std::cout << "COPY seen after " << std::chrono::duration< double >( std::chrono::steady_clock::now() - started ).count() << " s\n";
+   signal_cluster( *own, SIGSTOP );
+   const auto stopped = std::chrono::steady_clock::now();
+   const int code = wait_for( writer );
+   const double seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - stopped ).count();
+   signal_cluster( *own, SIGCONT );
+   ASSERT_TRUE( copying ) << "the writer's COPY was never seen: " << read_file( dir / "err" );
+   EXPECT_EQ( code, 3 ) << read_file( dir / "err" );
+   EXPECT_LT( seconds, 8 );
+   std::cout << "merge ended " << seconds << " s after the server stopped\n";
+   EXPECT_NE( read_file( dir / "err" ).find( "no answer from the server" ), std::string::npos ) << read_file( dir / "err" );
+   EXPECT_EQ( scalar( uri, "SELECT count(*) FROM runs" ), 0 );
+   const auto again = run( { "merge", "-q", "-d", uri, log.string() } );
+   EXPECT_EQ( again.code, 0 ) << again.err;
+   EXPECT_EQ( scalar( uri, "SELECT count(*) FROM runs" ), 30000 );
+}
+
+// A lock held by another session: the merge waits lock_timeout (PGOPTIONS sets it;
+// 120 s by default), then stops with the server's message, exit code 3.
+TEST( Postgres, LockHeldElsewhereEndsAMergeAfterLockTimeout )
+{
+   BENCHLOG_NEED_POSTGRES();
+   const std::string uri = cluster::shared().create_database( "locked" );
+   const auto log = ( fixtures_dir() / "valid" / "ompl-1.0.log" ).string();
+   ASSERT_EQ( run( { "migrate", uri } ).code, 0 );
+   PGconn* holder = PQconnectdb( uri.c_str() );
+   ASSERT_EQ( PQstatus( holder ), CONNECTION_OK ) << PQerrorMessage( holder );
+   PQclear( PQexec( holder, "BEGIN; LOCK TABLE runs IN ACCESS EXCLUSIVE MODE" ) );
+   const auto start = std::chrono::steady_clock::now();
+   const auto m = run( { "merge", "-q", "-d", uri, log }, { "PGOPTIONS=-c lock_timeout=1s" } );
+   const double seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
+   // benchlog's own default, seen from a session it opened.
+   benchlog::postgres::connection c( uri );
+   PGresult* r = PQexec( c.get(), "SHOW lock_timeout" );
+   const std::string fallback = PQntuples( r ) == 1 ? PQgetvalue( r, 0, 0 ) : "";
+   PQclear( r );
+   PQclear( PQexec( holder, "ROLLBACK" ) );
+   PQfinish( holder );
+   EXPECT_EQ( m.code, 3 ) << m.err;
+   EXPECT_NE( m.err.find( "lock timeout" ), std::string::npos ) << m.err;
+   EXPECT_LT( seconds, 10 );
+   EXPECT_EQ( fallback, "2min" );
+   EXPECT_EQ( run( { "merge", "-q", "-d", uri, log } ).code, 0 );
+}
+
 }  // namespace
