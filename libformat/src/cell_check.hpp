@@ -87,19 +87,14 @@ BENCHLOG_ALWAYS_INLINE bool plain_number( const char*& p, const char* end, const
          return p > digits;
       }
       case value_kind::enum_index: {
-         p = byte_mask::skip_digits( p, end );
-         const std::size_t n = std::size_t( p - start );
-         if( n == 0 || n > 9 ) {
-            return false;
-         }
-         if( c.enum_size == 0 ) {
-            return true;
-         }
+         // A few digits: read and valued in one loop (past 9 digits v may wrap; the row is not plain then).
          std::size_t v = 0;
-         for( const char* q = start; q < p; ++q ) {
-            v = v * 10 + std::size_t( *q - '0' );
+         while( p < end && static_cast< unsigned char >( *p - '0' ) < 10 ) {
+            v = v * 10 + std::size_t( *p - '0' );
+            ++p;
          }
-         return v < c.enum_size;
+         const std::size_t n = std::size_t( p - start );
+         return n != 0 && n <= 9 && ( c.enum_size == 0 || v < c.enum_size );
       }
       case value_kind::real: {
          const bool negative = p < end && *p == '-';
