@@ -1,7 +1,9 @@
-// The database-to-log mapping (benchlog/sqlite_reader.hpp). Two passes over an
-// experiment's runs: planning (constructor) finds the blocks, their run counts and
-// the columns that hold a value, keeping only flags; read() pulls the rows again
-// and hands each out as it comes.
+// The database-to-log mapping (benchlog/sqlite_reader.hpp). Planning (constructor)
+// finds the blocks and their run counts in one pass over three integers of every run,
+// and the columns that hold a value with one EXISTS query per block and column (which
+// stops at the first value, so a block costs a few index seeks); read() pulls the rows
+// and hands each out as it comes. Reading the values twice made export take twice the
+// CPU time of the merge that wrote the database (issue 23).
 #include "benchlog/sqlite_reader.hpp"
 
 #include <algorithm>
@@ -120,11 +122,11 @@ count_line count( std::size_t n, std::string_view words )
    return count_line{ std::to_string( n ), std::string( words ), {} };
 }
 
-std::string quoted_list( const std::vector< column >& columns )
+std::string quoted_list( const std::vector< column >& columns, const std::string& prefix = "" )
 {
    std::string out;
    for( const auto& c : columns ) {
-      out += ", " + quote( c.name );
+      out += ", " + prefix + quote( c.name );
    }
    return out;
 }
@@ -133,6 +135,8 @@ std::string quoted_list( const std::vector< column >& columns )
 struct block_plan {
    std::int64_t config = 0;
    std::int64_t first_run = 0;   // id of its first run
+   std::int64_t last_run = 0;    // id of its last run
+   bool alone = true;            // no run of another experiment between them
    std::size_t runs = 0;         // 0: a config no run refers to (an empty block)
    std::vector< bool > used;     // run columns written
    bool progress = false;
@@ -159,7 +163,7 @@ struct document_reader::impl {
    bool have_progress = false;
    std::vector< enum_decl > enums;
    std::map< std::int64_t, config > configs;
-   std::map< std::int64_t, std::pair< std::int64_t, std::int64_t > > ranges;   // experimentid: first and last run id
+   std::map< std::int64_t, std::vector< block_plan > > run_blocks;   // experimentid: its blocks in id order
    std::vector< experiment_entry > entries;
    std::vector< experiment_plan > plans;
    std::string select_experiment;
@@ -217,75 +221,119 @@ struct document_reader::impl {
          select_experiment += ", " + quote( c.name );
       }
       select_experiment += " FROM experiments";
-      // Runs have no index on experimentid: the id range of each experiment (one pass
-      // in rowid order) keeps a reading of many experiments from scanning all runs for each.
       select_runs = "SELECT id, plannerid" + quoted_list( run_columns ) + " FROM runs WHERE experimentid = ?1 AND id BETWEEN ?2 AND ?3 ORDER BY id";
-      select_progress = "SELECT runid" + quoted_list( progress_columns ) + " FROM progress WHERE runid IN (SELECT id FROM runs WHERE experimentid = ?1 AND id BETWEEN ?2 AND ?3) ORDER BY runid, rowid";
-      statement ids( h, "SELECT experimentid, id FROM runs" );
+      // Rows of runs of other experiments in the range are skipped by read(), which
+      // walks the runs beside them (a join or IN list costs a seek or an insert a row).
+      select_progress = "SELECT runid" + quoted_list( progress_columns ) + " FROM progress WHERE runid BETWEEN ?2 AND ?3 ORDER BY runid, rowid";
+      // Runs have no index on experimentid: one pass in id order cuts every experiment
+      // into its blocks and gives its id range, so that reading many experiments does
+      // not scan all runs for each. Only integers match `experimentid = ?`.
+      statement ids( h, "SELECT id, experimentid, plannerid, typeof(experimentid) = 'integer' FROM runs ORDER BY id" );
+      std::vector< block_plan >* last = nullptr;   // the blocks of the previous run's experiment
+      std::int64_t last_experiment = 0;
       while( ids.step() ) {
-         const std::int64_t id = ids.int64( 1 );
-         const auto [ it, added ] = ranges.try_emplace( ids.int64( 0 ), id, id );
-         if( !added ) {
-            it->second.first = std::min( it->second.first, id );
-            it->second.second = std::max( it->second.second, id );
+         const std::int64_t run = ids.int64( 0 );
+         const std::int64_t experiment = ids.int64( 1 );
+         if( ids.int64( 3 ) == 0 ) {
+            last = nullptr;   // a run of no experiment: its progress rows are someone else's
+            continue;
          }
+         const std::int64_t planner = ids.int64( 2 );
+         const bool continues = last != nullptr && experiment == last_experiment;
+         auto& blocks = continues ? *last : run_blocks[ experiment ];
+         if( blocks.empty() || blocks.back().config != planner ) {
+            block_plan b;
+            b.config = planner;
+            b.first_run = run;
+            blocks.push_back( std::move( b ) );
+         }
+         else if( !continues ) {
+            blocks.back().alone = false;   // runs of another experiment in between
+         }
+         ++blocks.back().runs;
+         blocks.back().last_run = run;
+         last = &blocks;
+         last_experiment = experiment;
       }
    }
 
    // The runs (or progress rows) of experiment `id`, bound to `s`.
    void bind_experiment( statement& s, std::int64_t id ) const
    {
-      const auto it = ranges.find( id );
+      const auto it = run_blocks.find( id );
+      const bool any = it != run_blocks.end() && !it->second.empty();
       s.bind( 1, id );
-      s.bind( 2, it == ranges.end() ? std::int64_t( 1 ) : it->second.first );
-      s.bind( 3, it == ranges.end() ? std::int64_t( 0 ) : it->second.second );
+      s.bind( 2, any ? it->second.front().first_run : std::int64_t( 1 ) );
+      s.bind( 3, any ? it->second.back().last_run : std::int64_t( 0 ) );
+   }
+
+   // Sets used[c] for the columns that hold a value in some row of `from` (whose
+   // ?1, ?2 and ?3 are the experiment and the block's first and last run). The first
+   // row settles most columns (planners write the same properties in every run); one
+   // aggregate pass then looks for the others, which are often NULL in every row.
+   void find_values( const std::vector< column >& columns, const std::string& prefix, const std::string& from, std::int64_t experiment, const block_plan& b, std::vector< bool >& used ) const
+   {
+      const auto bind = [ & ]( statement& s ) { s.bind( 1, experiment ).bind( 2, b.first_run ).bind( 3, b.last_run ); };
+      statement first_row( db.get(), "SELECT 1" + quoted_list( columns, prefix ) + from + " LIMIT 1" );
+      bind( first_row );
+      if( !first_row.step() ) {
+         return;
+      }
+      std::string any;
+      std::vector< std::size_t > open;
+      for( std::size_t c = 0; c < columns.size(); ++c ) {
+         used[ c ] = !is_null( first_row, int( c + 1 ) );
+         if( !used[ c ] ) {
+            any += std::string( any.empty() ? "" : ", " ) + "MAX(" + prefix + quote( columns[ c ].name ) + " IS NOT NULL)";
+            open.push_back( c );
+         }
+      }
+      if( open.empty() ) {
+         return;
+      }
+      statement rest( db.get(), "SELECT " + any + from );
+      bind( rest );
+      if( rest.step() ) {
+         for( std::size_t k = 0; k < open.size(); ++k ) {
+            used[ open[ k ] ] = rest.int64( int( k ) ) != 0;
+         }
+      }
    }
 
    // The blocks of one experiment and the columns each writes; `first`: this is the
    // first block of the whole reading, which declares every column (so that merging
    // creates every column in the original order).
-   experiment_plan plan( std::int64_t rowid, std::int64_t id, bool& first ) const
+   experiment_plan plan( std::int64_t rowid, std::int64_t id, bool& first )
    {
       experiment_plan out;
       out.rowid = rowid;
-      statement runs( db.get(), select_runs );
-      bind_experiment( runs, id );
-      while( runs.step() ) {
-         const std::int64_t planner = runs.int64( 1 );
-         if( out.blocks.empty() || out.blocks.back().config != planner ) {
-            block_plan b;
-            b.config = planner;
-            b.first_run = runs.int64( 0 );
-            b.used.assign( run_columns.size(), false );
-            b.progress_used.assign( progress_columns.size(), false );
-            out.blocks.push_back( std::move( b ) );
-         }
-         auto& b = out.blocks.back();
-         ++b.runs;
-         for( std::size_t c = 0; c < run_columns.size(); ++c ) {
-            if( !b.used[ c ] && !is_null( runs, int( c + 2 ) ) ) {
-               b.used[ c ] = true;
-            }
-         }
+      const auto found = run_blocks.find( id );
+      if( found != run_blocks.end() ) {
+         out.blocks = found->second;
       }
       for( const auto& b : out.blocks ) {
          if( configs.find( b.config ) == configs.end() ) {
             throw storage::database_error( "run " + std::to_string( b.first_run ) + " refers to planner " + std::to_string( b.config ) + ", which plannerConfigs does not have" );
          }
       }
-      if( have_progress && !out.blocks.empty() ) {
-         statement progress( db.get(), select_progress );
-         bind_experiment( progress, id );
-         while( progress.step() ) {
-            const std::int64_t run = progress.int64( 0 );
-            // The block of this run: the last that starts at or before it.
-            auto it = std::upper_bound( out.blocks.begin(), out.blocks.end(), run, []( std::int64_t r, const block_plan& b ) { return r < b.first_run; } );
-            auto& b = *( it == out.blocks.begin() ? it : it - 1 );
-            b.progress = true;
-            for( std::size_t c = 0; c < progress_columns.size(); ++c ) {
-               if( !b.progress_used[ c ] && !is_null( progress, int( c + 1 ) ) ) {
-                  b.progress_used[ c ] = true;
-               }
+      for( std::size_t k = 0; k < out.blocks.size(); ++k ) {
+         auto& b = out.blocks[ k ];
+         b.used.assign( run_columns.size(), false );
+         b.progress_used.assign( progress_columns.size(), false );
+         const bool declares_all = first && k == 0;   // every column, below
+         if( !declares_all ) {
+            find_values( run_columns, "", " FROM runs WHERE id BETWEEN ?2 AND ?3 AND experimentid = ?1", id, b, b.used );
+         }
+         if( have_progress ) {
+            // Alone with no gap: every id in the block's range is one of its runs.
+            const bool whole_range = b.alone && b.last_run - b.first_run + 1 == std::int64_t( b.runs );
+            const std::string from = whole_range ? " FROM progress p WHERE p.runid BETWEEN ?2 AND ?3"
+                                             : " FROM progress p JOIN runs r ON r.id = p.runid WHERE p.runid BETWEEN ?2 AND ?3 AND r.experimentid = ?1";
+            statement any_row( db.get(), "SELECT 1" + from + " LIMIT 1" );
+            any_row.bind( 1, id ).bind( 2, b.first_run ).bind( 3, b.last_run );
+            b.progress = any_row.step();
+            if( b.progress && !declares_all ) {
+               find_values( progress_columns, "p.", from, id, b, b.progress_used );
             }
          }
       }
@@ -506,6 +554,9 @@ struct document_reader::impl {
             h.on_progress_begin( progress_header_of( b ) );
             for( std::size_t i = 0; rows && i < b.runs; ++i ) {
                std::size_t n = 0;
+               while( progress_row && progress->int64( 0 ) < ids[ i ] ) {
+                  progress_row = progress->step();   // a run of another experiment
+               }
                while( progress_row && progress->int64( 0 ) == ids[ i ] ) {
                   if( sample_texts.size() <= n ) {
                      sample_texts.resize( n + 1 );
