@@ -280,18 +280,27 @@ struct document_reader::impl {
          return;
       }
       std::string any;
+      std::string each;
       std::vector< std::size_t > open;
       for( std::size_t c = 0; c < columns.size(); ++c ) {
          used[ c ] = !is_null( first_row, int( c + 1 ) );
          if( !used[ c ] ) {
-            any += std::string( any.empty() ? "" : ", " ) + "MAX(" + prefix + quote( columns[ c ].name ) + " IS NOT NULL)";
+            const std::string value = prefix + quote( columns[ c ].name ) + " IS NOT NULL";
+            any += ( any.empty() ? "" : " OR " ) + value;
+            each += std::string( each.empty() ? "" : ", " ) + "MAX(" + value + ")";
             open.push_back( c );
          }
       }
       if( open.empty() ) {
          return;
       }
-      statement rest( db.get(), "SELECT " + any + from );
+      // Usually none has a value: the cheapest scan says so (no aggregate steps).
+      statement some( db.get(), "SELECT 1" + from + " AND (" + any + ") LIMIT 1" );
+      bind( some );
+      if( !some.step() ) {
+         return;
+      }
+      statement rest( db.get(), "SELECT " + each + from );
       bind( rest );
       if( rest.step() ) {
          for( std::size_t k = 0; k < open.size(); ++k ) {
