@@ -48,10 +48,10 @@ struct side_runs {
 
 using group_key = std::pair< std::string, std::string >;   // experiment, planner ("" when pairing two planners)
 
-std::unique_ptr< database > open( const std::string& path )
+std::unique_ptr< database > open( const std::string& path, const report::detail::load_options& options )
 {
    try {
-      return std::make_unique< database >( path );
+      return std::make_unique< database >( path, options );
    }
    catch( const report::report_error& e ) {
       throw compare_error( e.error_kind() == report::report_error::kind::io ? compare_error::kind::io : compare_error::kind::invalid, e.what() );
@@ -638,27 +638,54 @@ result compare( const input& baseline, const input& candidate, const options& o 
    r.baseline_label = baseline.label.empty() ? "baseline" : baseline.label;
    r.candidate_label = candidate.label.empty() ? "candidate" : candidate.label;
    r.used = o;
-   const auto db_b = open( baseline.database );
-   std::unique_ptr< database > db_c_owned;
-   const database* db_c = db_b.get();
-   if( candidate.database != baseline.database ) {
-      db_c_owned = open( candidate.database );
-      db_c = db_c_owned.get();
-   }
-   // Every name the user gave must exist: a typo is a usage error, never an empty pass.
-   const std::set< std::string > known_attributes = attribute_names( *db_b, *db_c );
    std::vector< std::string > attributes;
    for( const auto& a : o.attributes ) {
-      const std::string name = normalised_attribute( a );
-      if( known_attributes.count( name ) == 0 ) {
-         throw compare_error( compare_error::kind::usage, "no attribute '" + a + "' (attributes: " + listed( known_attributes, 200 ) + ")" );
-      }
-      attributes.push_back( name );
+      attributes.push_back( normalised_attribute( a ) );
    }
    const bool all = std::find( attributes.begin(), attributes.end(), "all" ) != attributes.end();
    const auto wanted = [ & ]( const std::string& column ) {
       return all || ( attributes.empty() ? judged_by_default( column ) : std::find( attributes.begin(), attributes.end(), column ) != attributes.end() );
    };
+   // Read only what is compared: the runs of the two selections, the values of the
+   // wanted attributes (and of solved and time under their every name), no progress.
+   const bool same = candidate.database == baseline.database;
+   const auto loading = [ & ]( const std::vector< const selection* >& sides ) {
+      report::detail::load_options l;
+      l.progress = false;
+      l.values = [ & ]( const std::string& column ) {
+         return column == "solved" || column == "success" || column == "time" || column == "total_time" || wanted( column );
+      };
+      l.experiments = [ &o, sides ]( const database& db ) {
+         std::vector< bool > keep( db.experiments.size(), false );
+         try {
+            for( const selection* side : sides ) {
+               const auto k = selected_experiments( db, *side, o );
+               for( std::size_t e = 0; e < keep.size(); ++e ) {
+                  keep[ e ] = keep[ e ] || k[ e ];
+               }
+            }
+         }
+         catch( const compare_error& ) {
+            return std::vector< bool >();   // every run: the error is reported below, in its order
+         }
+         return keep;
+      };
+      return l;
+   };
+   const auto db_b = open( baseline.database, same ? loading( { &baseline.select, &candidate.select } ) : loading( { &baseline.select } ) );
+   std::unique_ptr< database > db_c_owned;
+   const database* db_c = db_b.get();
+   if( !same ) {
+      db_c_owned = open( candidate.database, loading( { &candidate.select } ) );
+      db_c = db_c_owned.get();
+   }
+   // Every name the user gave must exist: a typo is a usage error, never an empty pass.
+   const std::set< std::string > known_attributes = attribute_names( *db_b, *db_c );
+   for( std::size_t i = 0; i < attributes.size(); ++i ) {
+      if( known_attributes.count( attributes[ i ] ) == 0 ) {
+         throw compare_error( compare_error::kind::usage, "no attribute '" + o.attributes[ i ] + "' (attributes: " + listed( known_attributes, 200 ) + ")" );
+      }
+   }
    const bool pairing = !o.planner_pair.first.empty();
    const std::string planner_b = pairing ? resolve_planner( *db_b, o.planner_pair.first ) : std::string();
    const std::string planner_c = pairing ? resolve_planner( *db_c, o.planner_pair.second ) : std::string();

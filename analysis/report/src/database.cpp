@@ -174,7 +174,7 @@ bool contains( const std::string& haystack, const char* needle )
 
 }  // namespace
 
-database::database( const std::string& db_path )
+database::database( const std::string& db_path, const load_options& options )
    : path( db_path )
 {
    std::error_code ec;
@@ -200,9 +200,11 @@ database::database( const std::string& db_path )
       read_experiments();
       read_planners();
       read_enums();
-      read_runs();
+      read_runs( options );
       classify_attributes();
-      read_progress_summary();
+      if( options.progress ) {
+         read_progress_summary();
+      }
    }
    catch( ... ) {
       sqlite3_close( m_db );
@@ -339,8 +341,12 @@ void database::read_enums()
    }
 }
 
-void database::read_runs()
+void database::read_runs( const load_options& options )
 {
+   std::vector< bool > keep = options.experiments ? options.experiments( *this ) : std::vector< bool >();
+   if( keep.size() != experiments.size() ) {
+      keep.assign( experiments.size(), true );
+   }
    std::string sql = "SELECT \"id\", \"experimentid\", \"plannerid\"";
    for( const auto& [ column, type ] : m_tables[ "runs" ] ) {
       if( column == "id" || column == "experimentid" || column == "plannerid" ) {
@@ -349,6 +355,7 @@ void database::read_runs()
       run_attribute a;
       a.column = column;
       a.declared_type = type;
+      a.values_kept = !options.values || options.values( column );
       attributes.push_back( std::move( a ) );
       sql += ", " + quote_identifier( column );
    }
@@ -372,12 +379,17 @@ void database::read_runs()
          ++orphan_runs;
          continue;
       }
-      const std::int64_t id = sqlite3_column_int64( s.get(), 0 );
-      m_run_index.emplace( id, run_ids.size() );
-      run_ids.push_back( id );
-      run_experiment.push_back( experiment->second );
-      run_planner.push_back( planner->second );
       ++planners[ planner->second ].runs;
+      const bool kept = keep[ experiment->second ];
+      if( kept ) {
+         const std::int64_t id = sqlite3_column_int64( s.get(), 0 );
+         if( options.progress ) {   // for_each_progress_row
+            m_run_index.emplace( id, run_ids.size() );
+         }
+         run_ids.push_back( id );
+         run_experiment.push_back( experiment->second );
+         run_planner.push_back( planner->second );
+      }
       for( std::size_t a = 0; a < attributes.size(); ++a ) {
          auto& attribute = attributes[ a ];
          double value = missing;
@@ -397,7 +409,13 @@ void database::read_runs()
                ++attribute.text_values;
                break;
          }
-         attribute.values.push_back( value );
+         if( !std::isnan( value ) ) {
+            ++attribute.numbers;
+            attribute.zero_one = attribute.zero_one && ( value == 0 || value == 1 );
+         }
+         if( kept && attribute.values_kept ) {
+            attribute.values.push_back( value );
+         }
       }
    }
 }
@@ -407,14 +425,8 @@ void database::classify_attributes()
    for( std::size_t a = 0; a < attributes.size(); ++a ) {
       auto& attribute = attributes[ a ];
       const std::string type = lower( attribute.declared_type );
-      std::size_t numbers = 0;
-      bool zero_one = true;
-      for( double v : attribute.values ) {
-         if( !std::isnan( v ) ) {
-            ++numbers;
-            zero_one = zero_one && ( v == 0 || v == 1 );
-         }
-      }
+      const std::size_t numbers = attribute.numbers;
+      const bool zero_one = attribute.zero_one;
       if( enums.count( attribute.column ) > 0 || enums.count( attribute_label( attribute.column ) ) > 0 ) {
          attribute.kind = attribute_kind::enumeration;
       }

@@ -33,6 +33,10 @@ struct run_attribute {
    std::size_t text_values = 0;       // text that is neither a number nor true/false
    std::size_t word_booleans = 0;     // 'true'/'false' text (MoveIt 2) read as 1/0
    std::size_t nonfinite_values = 0;  // nan, inf, and the DBL_MAX stand-in
+   // Counted over every run, kept or not (load_options), for the kind.
+   std::size_t numbers = 0;
+   bool zero_one = true;
+   bool values_kept = true;           // false: `values` is empty (load_options::values)
 };
 
 struct experiment_info {
@@ -60,10 +64,24 @@ struct enum_value {
    std::string description;
 };
 
+class database;
+
+// What a reader needs (compare: the runs of its two samples, a few attributes, no
+// progress). The experiments, planners, enums and every attribute's kind and counts
+// are read whole either way, so that they do not depend on the selection.
+struct load_options {
+   bool progress = true;   // the progress summary (progress_rows, progress_max_time)
+   // Called once the experiments are read: keep the runs of experiment e if
+   // result[ e ] (an empty result keeps every run).
+   std::function< std::vector< bool >( const database& ) > experiments;
+   // Keep the values of this run column (null: every column).
+   std::function< bool( const std::string& column ) > values;
+};
+
 class database {
 public:
    // Throws report_error (io: missing or unreadable; invalid: not a benchmark database).
-   explicit database( const std::string& path );
+   explicit database( const std::string& path, const load_options& options = {} );
    ~database();
    database( const database& ) = delete;
    database& operator=( const database& ) = delete;
@@ -74,7 +92,7 @@ public:
    std::vector< experiment_info > experiments;
    std::vector< planner_info > planners;
 
-   // Runs, column-wise.
+   // Runs (those load_options kept), column-wise.
    std::vector< std::int64_t > run_ids;
    std::vector< std::size_t > run_experiment;  // index into experiments
    std::vector< std::size_t > run_planner;     // index into planners
@@ -108,7 +126,7 @@ private:
    void read_experiments();
    void read_planners();
    void read_enums();
-   void read_runs();
+   void read_runs( const load_options& options );
    void read_progress_summary();
    void classify_attributes();
 
