@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Every side-by-side benchmark in one run, and the README's speed table from their output.
 #
-#   bench/run_all.sh [BUILD_DIR]      (default: build; a Release or RelWithDebInfo tree with the
-#                                      benchmarks built: cmake --build BUILD_DIR)
+#   bench/run_all.sh [BUILD_DIR] [--old OLD_BUILD_DIR]
+#       BUILD_DIR: default build; a Release or RelWithDebInfo tree with the benchmarks built
+#       (cmake --build BUILD_DIR). --old: also run every script against another build (e.g.
+#       the tree before a round of issues: git worktree add /work/old bdec97b, built in
+#       /work/old-build), right after this build's run, and print both figures and their ratio
+#       (this / old, per number of the figure) in each row.
 #
 # Each script below ends with lines `TABLE|job|benchlog|reference|ratio` (reference and ratio are
 # `-` where no other tool does the job); this script runs them one after another on the same
@@ -12,6 +16,10 @@
 set -euo pipefail
 
 build=$(cd "${1:-build}" && pwd)
+old_build=""
+if [[ ${2:-} == --old ]]; then
+  old_build=$(cd "${3:?--old needs a build directory}" && pwd)
+fi
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 out=${OUT:-$(mktemp -d "${TMPDIR:-/tmp}/benchlog-run-all-XXXXXX")}
 mkdir -p "$out"
@@ -28,6 +36,7 @@ benchmarks=(
   "compare_scaling.sh $build"
   "compare_aa.sh $build"
   "export_memory.sh $build"
+  "read_speed.sh $build"
   "serve_bench.sh $build"
 )
 
@@ -36,6 +45,29 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
 memory=$(awk '/^MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo)
 load_before=$(load)
 started=$(date -u '+%Y-%m-%d %H:%M UTC')
+
+# Rows of NEW and OLD (TABLE lines) matched by job: job, new figure, old figure, and the ratio
+# new / old of each number of the figure ("3.1 s, 20 MB" against "6.2 s, 40 MB": 0.50 / 0.50).
+paired() {
+  /usr/bin/python3 - "$1" "$2" <<'EOF'
+import re, sys
+def rows(path):
+    out = {}
+    for line in open(path, errors="replace"):
+        if line.startswith("TABLE|"):
+            parts = line.rstrip("\n").split("|")
+            out.setdefault(parts[1], parts[2] if len(parts) > 2 else "")
+    return out
+new, old = rows(sys.argv[1]), rows(sys.argv[2])
+number = re.compile(r"[0-9][0-9,]*(?:\.[0-9]+)?")
+for job, ours in new.items():
+    theirs = old.get(job, "-")
+    a = [float(x.replace(",", "")) for x in number.findall(ours)]
+    b = [float(x.replace(",", "")) for x in number.findall(theirs)]
+    ratio = " / ".join(f"{x / y:.2f}" if y else "-" for x, y in zip(a, b)) if a and len(a) == len(b) else "-"
+    print(f"{job}\t{ours}\t{theirs}\t{ratio}")
+EOF
+}
 
 rows=()
 missing=()
@@ -52,15 +84,35 @@ for entry in "${benchmarks[@]}"; do
   if ! bash "$here/$script" "${words[@]:1}" > "$log" 2> "$out/${script%.sh}.err"; then
     failed+=("$script")
   fi
-  while IFS='|' read -r _ job ours theirs ratio; do
+  if [[ -z $old_build ]]; then
+    while IFS='|' read -r _ job ours theirs ratio; do
+      rows+=("| $job | $ours | $theirs | $ratio | \`bench/$script\` |")
+    done < <(grep '^TABLE|' "$log" || true)
+    continue
+  fi
+  # The same script with the old build in place of this one.
+  old_args=("${words[@]:1}")
+  old_args=("${old_args[@]/#$build/$old_build}")
+  old_log="$out/${script%.sh}.old.log"
+  echo "== $script (old build)" >&2
+  if ! bash "$here/$script" "${old_args[@]}" > "$old_log" 2> "$out/${script%.sh}.old.err"; then
+    failed+=("$script (old build)")
+  fi
+  while IFS=$'\t' read -r job ours theirs ratio; do
     rows+=("| $job | $ours | $theirs | $ratio | \`bench/$script\` |")
-  done < <(grep '^TABLE|' "$log" || true)
+  done < <(paired "$log" "$old_log")
 done
 
 echo
 echo "Measured $started by \`bench/run_all.sh\` on $(nproc) cores ($cpu, $memory), load average $load_before before and $(load) after."
 echo
-echo "| job | benchlog | ompl_benchmark_statistics | ratio | script |"
+if [[ -n $old_build ]]; then
+  echo "Each row: this build ($build) and the old build ($old_build), the same script run right after."
+  echo
+  echo "| job | benchlog | old benchlog | ratio (this / old) | script |"
+else
+  echo "| job | benchlog | ompl_benchmark_statistics | ratio | script |"
+fi
 echo "|---|---|---|---|---|"
 printf '%s\n' "${rows[@]}"
 echo

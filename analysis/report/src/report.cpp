@@ -348,7 +348,19 @@ namespace benchlog::report {
 
 void write_report( const std::string& db_path, std::ostream& html, const report_options& options )
 {
-   const detail::database db( db_path );
+   // With --experiment only those experiments' runs are read (the problems of other
+   // names are dropped whole: make_problems).
+   detail::load_options load;
+   if( !options.experiments.empty() ) {
+      load.experiments = [ &options ]( const detail::database& db ) {
+         std::vector< bool > keep( db.experiments.size() );
+         for( std::size_t e = 0; e < keep.size(); ++e ) {
+            keep[ e ] = std::find( options.experiments.begin(), options.experiments.end(), db.experiments[ e ].name ) != options.experiments.end();
+         }
+         return keep;
+      };
+   }
+   const detail::database db( db_path, load );
    detail::report_builder builder( db, options );
    const std::string page = builder.build();
    html.write( page.data(), static_cast< std::streamsize >( page.size() ) );

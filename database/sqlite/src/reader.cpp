@@ -167,7 +167,6 @@ struct document_reader::impl {
    std::vector< experiment_entry > entries;
    std::vector< experiment_plan > plans;
    std::string select_experiment;
-   std::string select_runs;
    std::string select_progress;
 
    explicit impl( const std::string& path ) : db( open( path ) ) {}
@@ -221,20 +220,19 @@ struct document_reader::impl {
          select_experiment += ", " + quote( c.name );
       }
       select_experiment += " FROM experiments";
-      select_runs = "SELECT id, plannerid" + quoted_list( run_columns ) + " FROM runs WHERE experimentid = ?1 AND id BETWEEN ?2 AND ?3 ORDER BY id";
       // Rows of runs of other experiments in the range are skipped by read(), which
       // walks the runs beside them (a join or IN list costs a seek or an insert a row).
       select_progress = "SELECT runid" + quoted_list( progress_columns ) + " FROM progress WHERE runid BETWEEN ?2 AND ?3 ORDER BY runid, rowid";
       // Runs have no index on experimentid: one pass in id order cuts every experiment
       // into its blocks and gives its id range, so that reading many experiments does
       // not scan all runs for each. Only integers match `experimentid = ?`.
-      statement ids( h, "SELECT id, experimentid, plannerid, typeof(experimentid) = 'integer' FROM runs ORDER BY id" );
+      statement ids( h, "SELECT id, experimentid, plannerid FROM runs ORDER BY id" );
       std::vector< block_plan >* last = nullptr;   // the blocks of the previous run's experiment
       std::int64_t last_experiment = 0;
       while( ids.step() ) {
          const std::int64_t run = ids.int64( 0 );
          const std::int64_t experiment = ids.int64( 1 );
-         if( ids.int64( 3 ) == 0 ) {
+         if( sqlite3_column_type( ids.get(), 1 ) != SQLITE_INTEGER ) {
             last = nullptr;   // a run of no experiment: its progress rows are someone else's
             continue;
          }
@@ -526,8 +524,6 @@ struct document_reader::impl {
       std::unique_ptr< statement > progress;
       bool progress_row = false;   // `progress` holds a row not handed out yet
       if( rows ) {
-         runs = std::make_unique< statement >( db.get(), select_runs );
-         bind_experiment( *runs, entries[ k ].id );
          if( have_progress ) {
             progress = std::make_unique< statement >( db.get(), select_progress );
             bind_experiment( *progress, entries[ k ].id );
@@ -542,6 +538,17 @@ struct document_reader::impl {
       for( const auto& b : e.blocks ) {
          h.on_planner_begin( header_of( b ) );
          ids.clear();
+         if( rows && b.runs > 0 ) {
+            // The block's runs and only the columns it writes.
+            std::string sql = "SELECT id";
+            for( std::size_t c = 0; c < run_columns.size(); ++c ) {
+               if( b.used[ c ] ) {
+                  sql += ", " + quote( run_columns[ c ].name );
+               }
+            }
+            runs = std::make_unique< statement >( db.get(), sql + " FROM runs WHERE experimentid = ?1 AND id BETWEEN ?2 AND ?3 ORDER BY id" );
+            runs->bind( 1, entries[ k ].id ).bind( 2, b.first_run ).bind( 3, b.last_run );
+         }
          for( std::size_t i = 0; rows && i < b.runs; ++i ) {
             if( !runs->step() ) {
                throw storage::database_error( "the runs changed while they were read" );
@@ -550,7 +557,7 @@ struct document_reader::impl {
             cells.clear();
             for( std::size_t c = 0; c < run_columns.size(); ++c ) {
                if( b.used[ c ] ) {
-                  log_text( *runs, int( c + 2 ), texts[ c ] );
+                  log_text( *runs, int( cells.size() + 1 ), texts[ c ] );
                   cells.push_back( texts[ c ] );
                }
             }
@@ -570,13 +577,17 @@ struct document_reader::impl {
                   if( sample_texts.size() <= n ) {
                      sample_texts.resize( n + 1 );
                   }
-                  auto& values = sample_texts[ n ];
-                  values.clear();
+                  auto& values = sample_texts[ n ];   // reused: no allocation per value
+                  std::size_t v = 0;
                   for( std::size_t c = 0; c < progress_columns.size(); ++c ) {
                      if( b.progress_used[ c ] ) {
-                        values.push_back( log_text( *progress, int( c + 1 ) ) );
+                        if( values.size() <= v ) {
+                           values.resize( v + 1 );
+                        }
+                        log_text( *progress, int( c + 1 ), values[ v++ ] );
                      }
                   }
+                  values.resize( v );
                   ++n;
                   progress_row = progress->step();
                }
