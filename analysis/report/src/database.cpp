@@ -376,6 +376,9 @@ void database::read_runs( const load_options& options )
       const auto experiment = experiment_index.find( sqlite3_column_int64( s.get(), 1 ) );
       const auto planner = planner_index.find( sqlite3_column_int64( s.get(), 2 ) );
       if( s.is_null( 1 ) || s.is_null( 2 ) || experiment == experiment_index.end() || planner == planner_index.end() ) {
+         if( !s.is_null( 1 ) && experiment != experiment_index.end() && options.progress ) {
+            m_orphan_experiment_runs.emplace_back( sqlite3_column_int64( s.get(), 0 ), experiment->second );
+         }
          ++orphan_runs;
          continue;
       }
@@ -383,9 +386,7 @@ void database::read_runs( const load_options& options )
       const bool kept = keep[ experiment->second ];
       if( kept ) {
          const std::int64_t id = sqlite3_column_int64( s.get(), 0 );
-         if( options.progress ) {   // for_each_progress_row
-            m_run_index.emplace( id, run_ids.size() );
-         }
+         m_ids_sorted = m_ids_sorted && ( run_ids.empty() || run_ids.back() < id ) && sqlite3_column_type( s.get(), 0 ) == SQLITE_INTEGER;
          run_ids.push_back( id );
          run_experiment.push_back( experiment->second );
          run_planner.push_back( planner->second );
@@ -420,8 +421,36 @@ void database::read_runs( const load_options& options )
    }
 }
 
+std::optional< std::size_t > database::run_index( std::int64_t id, std::size_t& cursor ) const
+{
+   if( !m_ids_sorted ) {
+      const auto it = m_run_index.find( id );
+      return it == m_run_index.end() ? std::nullopt : std::optional< std::size_t >( it->second );
+   }
+   if( cursor >= run_ids.size() || run_ids[ cursor ] > id ) {
+      cursor = static_cast< std::size_t >( std::lower_bound( run_ids.begin(), run_ids.end(), id ) - run_ids.begin() );
+   }
+   while( cursor < run_ids.size() && run_ids[ cursor ] < id ) {
+      if( run_ids[ std::min( cursor + 8, run_ids.size() - 1 ) ] < id ) {   // a jump: search
+         cursor = static_cast< std::size_t >( std::lower_bound( run_ids.begin() + static_cast< std::ptrdiff_t >( cursor ), run_ids.end(), id ) - run_ids.begin() );
+         break;
+      }
+      ++cursor;
+   }
+   if( cursor < run_ids.size() && run_ids[ cursor ] == id ) {
+      return cursor;
+   }
+   return std::nullopt;
+}
+
 void database::classify_attributes()
 {
+   if( !m_ids_sorted ) {
+      for( std::size_t r = 0; r < run_ids.size(); ++r ) {
+         m_run_index.emplace( run_ids[ r ], r );
+      }
+   }
+   std::sort( m_orphan_experiment_runs.begin(), m_orphan_experiment_runs.end() );
    for( std::size_t a = 0; a < attributes.size(); ++a ) {
       auto& attribute = attributes[ a ];
       const std::string type = lower( attribute.declared_type );
@@ -479,19 +508,32 @@ void database::read_progress_summary()
    if( progress_rows == 0 ) {
       return;
    }
-   std::map< std::int64_t, std::size_t > experiment_index;
-   for( std::size_t i = 0; i < experiments.size(); ++i ) {
-      experiment_index.emplace( experiments[ i ].id, i );
-   }
-   // Only numbers count: text sorts after every number in SQLite.
-   statement s( m_db, path,
-                "SELECT r.\"experimentid\", MAX(CASE WHEN typeof(p.\"time\") IN ('integer', 'real') THEN p.\"time\" END) "
-                "FROM \"progress\" p JOIN \"runs\" r ON r.\"id\" = p.\"runid\" GROUP BY r.\"experimentid\"" );
+   // Only numbers count: text sorts after every number in SQLite. Per run first (the
+   // primary key (runid, time) covers it: no table row is read), then per experiment
+   // here: a join with runs grouped by experiment sorted every progress row.
+   statement s( m_db, path, "SELECT \"runid\", MAX(CASE WHEN typeof(\"time\") IN ('integer', 'real') THEN \"time\" END) FROM \"progress\" GROUP BY \"runid\"" );
+   std::size_t cursor = 0;
    while( s.step() ) {
-      const auto it = experiment_index.find( sqlite3_column_int64( s.get(), 0 ) );
       double t = missing;
-      if( it != experiment_index.end() && read_number( s.get(), 1, t ) == cell_class::number ) {
-         progress_max_time[ it->second ] = t;
+      if( sqlite3_column_type( s.get(), 0 ) != SQLITE_INTEGER || read_number( s.get(), 1, t ) != cell_class::number ) {
+         continue;
+      }
+      const std::int64_t id = sqlite3_column_int64( s.get(), 0 );
+      std::optional< std::size_t > experiment;
+      if( const auto run = run_index( id, cursor ) ) {
+         experiment = run_experiment[ *run ];
+      }
+      else {
+         const auto it = std::lower_bound( m_orphan_experiment_runs.begin(), m_orphan_experiment_runs.end(), std::pair< std::int64_t, std::size_t >( id, 0 ) );
+         if( it != m_orphan_experiment_runs.end() && it->first == id ) {
+            experiment = it->second;
+         }
+      }
+      if( experiment ) {
+         auto [ entry, added ] = progress_max_time.emplace( *experiment, t );
+         if( !added && t > entry->second ) {
+            entry->second = t;
+         }
       }
    }
 }
@@ -508,16 +550,17 @@ void database::for_each_progress_row( const std::function< void( std::size_t, do
    sql += " FROM \"progress\" ORDER BY \"runid\", \"time\"";
    statement s( m_db, path, sql );
    std::vector< double > values( progress_columns.size() );
+   std::size_t cursor = 0;
    while( s.step() ) {
-      const auto run = m_run_index.find( sqlite3_column_int64( s.get(), 0 ) );
+      const auto run = sqlite3_column_type( s.get(), 0 ) == SQLITE_INTEGER ? run_index( sqlite3_column_int64( s.get(), 0 ), cursor ) : std::nullopt;
       double time = missing;
-      if( run == m_run_index.end() || read_number( s.get(), 1, time ) != cell_class::number ) {
+      if( !run || read_number( s.get(), 1, time ) != cell_class::number ) {
          continue;
       }
       for( std::size_t c = 0; c < values.size(); ++c ) {
          read_number( s.get(), static_cast< int >( c + 2 ), values[ c ] );
       }
-      f( run->second, time, values );
+      f( *run, time, values );
    }
 }
 

@@ -132,7 +132,15 @@ private:
 
    sqlite3* m_db = nullptr;
    std::map< std::string, std::vector< std::pair< std::string, std::string > > > m_tables;  // name -> (column, type)
+   // Run index of a run id: run_ids is in id order (ORDER BY id), so a binary search,
+   // or a cursor moving forward for rows in runid order; the map only when the ids are
+   // not ascending integers (a damaged database).
+   [[nodiscard]] std::optional< std::size_t > run_index( std::int64_t id, std::size_t& cursor ) const;
+   bool m_ids_sorted = true;
    std::map< std::int64_t, std::size_t > m_run_index;
+   // Runs whose experiment exists but whose planner does not (skipped, counted in
+   // orphan_runs): their progress still counts for progress_max_time. Sorted by id.
+   std::vector< std::pair< std::int64_t, std::size_t > > m_orphan_experiment_runs;
 };
 
 }  // namespace benchlog::report::detail
