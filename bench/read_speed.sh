@@ -9,13 +9,14 @@
 #   TABLE|<job>|<figure>|-|-
 # lines for bench/run_all.sh.
 #
-#   bench/read_speed.sh [BUILD_DIR] [RUNS...]      (default: build 100000 1000000)
+#   bench/read_speed.sh [BUILD_DIR] [RUNS...]      (default: build, RUNS from $READ_SPEED_RUNS
+#                                                   or 100000 1000000)
 set -euo pipefail
 
 build=$(realpath "${1:-build}")
 shift || true
 sizes=("$@")
-((${#sizes[@]} > 0)) || sizes=(100000 1000000)
+((${#sizes[@]} > 0)) || read -r -a sizes <<< "${READ_SPEED_RUNS:-100000 1000000}"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 benchlog=$build/bin/benchlog
 for exe in "$benchlog" /usr/bin/time; do

@@ -6,7 +6,7 @@
 #       (cmake --build BUILD_DIR). --old: also run every script against another build (e.g.
 #       the tree before a round of issues: git worktree add /work/old bdec97b, built in
 #       /work/old-build), right after this build's run, and print both figures and their ratio
-#       (this / old, per number of the figure) in each row.
+#       (this / old, per number of the figure) in each row. ONLY="read_speed.sh ...": only those.
 #
 # Each script below ends with lines `TABLE|job|benchlog|reference|ratio` (reference and ratio are
 # `-` where no other tool does the job); this script runs them one after another on the same
@@ -75,6 +75,10 @@ failed=()
 for entry in "${benchmarks[@]}"; do
   read -r -a words <<< "$entry"
   script=${words[0]}
+  # ONLY="a.sh b.sh": just those scripts (a quick check of this script, or of one row).
+  if [[ -n ${ONLY:-} && " $ONLY " != *" $script "* ]]; then
+    continue
+  fi
   if [[ ! -f $here/$script ]]; then
     missing+=("$script")
     continue
