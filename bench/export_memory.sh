@@ -78,7 +78,11 @@ for shape in "100000 1 one_experiment" "1000000 1 one_experiment" "1000000 10 ma
     tag=""
     [[ $exe == "$old" ]] && tag=" (old)"
     for to in csv json jsonl log; do
-      [[ -n $tag && $to == jsonl ]] && continue
+      if [[ $to == jsonl ]] && ! "$exe" export --help 2>&1 | grep -q jsonl; then
+        # A build from before JSON Lines (bench/run_all.sh --old): "-" keeps the row's shape.
+        [[ -z $tag ]] && cpus+="${cpus:+ / }-" && peaks+="${peaks:+ / }-"
+        continue
+      fi
       rm -rf exported
       measure "$exe" export db.db --to "$to" -o exported
       printf '%-34s %-7s %10s %10s %10s\n' "$name" "$to$tag" "$wall" "$cpu" "$rss"

@@ -60,11 +60,16 @@ def rows(path):
     return out
 new, old = rows(sys.argv[1]), rows(sys.argv[2])
 number = re.compile(r"[0-9][0-9,]*(?:\.[0-9]+)?")
+def numbers(figure):   # one entry per number of the figure, None for a "-" part
+    out = []
+    for part in re.split(r" / |, ", figure):
+        found = number.findall(part)
+        out += [float(x.replace(",", "")) for x in found] if found else [None]
+    return out
 for job, ours in new.items():
     theirs = old.get(job, "-")
-    a = [float(x.replace(",", "")) for x in number.findall(ours)]
-    b = [float(x.replace(",", "")) for x in number.findall(theirs)]
-    ratio = " / ".join(f"{x / y:.2f}" if y else "-" for x, y in zip(a, b)) if a and len(a) == len(b) else "-"
+    a, b = numbers(ours), numbers(theirs)
+    ratio = " / ".join(f"{x / y:.2f}" if x is not None and y else "-" for x, y in zip(a, b)) if len(a) == len(b) and any(a) else "-"
     print(f"{job}\t{ours}\t{theirs}\t{ratio}")
 EOF
 }
