@@ -86,6 +86,46 @@ TEST( document_reader, documents_and_events_agree )
    EXPECT_TRUE( sqlite::document_reader( db.string(), only ).experiments().empty() );
 }
 
+// Every experiment's log, as export writes it.
+std::vector< std::string > exported_logs( const fs::path& db )
+{
+   std::vector< std::string > out;
+   const sqlite::document_reader reader( db.string() );
+   for( std::size_t k = 0; k < reader.experiments().size(); ++k ) {
+      std::ostringstream text;
+      log_events_writer w( text );
+      reader.read( k, w );
+      out.push_back( text.str() );
+   }
+   return out;
+}
+
+// The planning pass cuts blocks from one id-ordered pass and reads a block's progress
+// by its id range: runs of experiments interleaved by id, gaps between ids and progress
+// rows of no run inside a range must not change what is read.
+TEST( document_reader, interleaved_experiments_gaps_and_stray_progress )
+{
+   const temp_dir dir;
+   const fs::path db = fixture_database( dir, "ompl-1.x" );
+   const std::vector< std::string > before = exported_logs( db );
+   ASSERT_GE( before.size(), 2u );
+   {
+      sqlite::open_options no_cascade;
+      no_cascade.foreign_keys = false;
+      sqlite::connection c( db.string(), no_cascade );
+      c.execute( "CREATE TEMP TABLE renumbered AS SELECT id AS old, ( ROW_NUMBER() OVER ( PARTITION BY experimentid ORDER BY id ) ) * 10 + experimentid AS new FROM runs;"
+                 "UPDATE progress SET runid = -( SELECT new FROM renumbered WHERE old = runid );"
+                 "UPDATE runs SET id = -( SELECT new FROM renumbered WHERE old = id );"
+                 "UPDATE progress SET runid = -runid;"
+                 "UPDATE runs SET id = -id;"
+                 "INSERT INTO progress ( runid, time ) SELECT min( id ) + 5, 0.5 FROM runs;"
+                 "INSERT INTO progress ( runid, time ) SELECT max( id ) - 5, 0.5 FROM runs;" );
+      ASSERT_GT( sqlite::query_int( c.get(), "SELECT count(*) FROM progress WHERE runid NOT IN ( SELECT id FROM runs )" ), 0 );
+      ASSERT_GT( sqlite::query_int( c.get(), "SELECT count(*) FROM runs a JOIN runs b ON b.id = ( SELECT min( id ) FROM runs WHERE id > a.id ) WHERE a.experimentid <> b.experimentid" ), 0 );
+   }
+   EXPECT_EQ( exported_logs( db ), before );
+}
+
 TEST( document_reader, refuses_what_it_cannot_read )
 {
    const temp_dir dir;
