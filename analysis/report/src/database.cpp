@@ -371,6 +371,20 @@ void database::read_runs( const load_options& options )
          planner_index.emplace( id, i );
       }
    }
+   // Every run kept: each column sized once (growing 30 vectors by doubling held up
+   // to twice their size at the peak).
+   if( std::all_of( keep.begin(), keep.end(), []( bool k ) { return k; } ) ) {
+      statement count( m_db, path, "SELECT count(*) FROM \"runs\"" );
+      const auto n = count.step() ? static_cast< std::size_t >( std::max< std::int64_t >( 0, sqlite3_column_int64( count.get(), 0 ) ) ) : 0;
+      run_ids.reserve( n );
+      run_experiment.reserve( n );
+      run_planner.reserve( n );
+      for( auto& a : attributes ) {
+         if( a.values_kept ) {
+            a.values.reserve( n );
+         }
+      }
+   }
    statement s( m_db, path, sql );
    while( s.step() ) {
       const auto experiment = experiment_index.find( sqlite3_column_int64( s.get(), 1 ) );
