@@ -11,6 +11,7 @@ target_include_directories(benchlog_report_data PUBLIC $<BUILD_INTERFACE:${CMAKE
 benchlog_add_library(report
   SOURCES
     src/comparison_sections.cpp
+    src/downloads.cpp
     src/labels.cpp
     src/plots.cpp
     src/progress_sections.cpp

@@ -17,6 +17,7 @@
 
 #include "benchlog/report.hpp"
 #include "database.hpp"
+#include "downloads.hpp"
 #include "plots.hpp"
 #include "statistics.hpp"
 
@@ -85,6 +86,8 @@ private:
    [[nodiscard]] bool attribute_selected( const std::string& column ) const;
    [[nodiscard]] std::vector< double > usable_values( const run_attribute& a, const std::vector< std::size_t >& runs ) const;
    [[nodiscard]] std::string legend( const problem& p ) const;
+   // The figure's SVG and CSV links (downloads.hpp); empty with report_options::downloads off.
+   [[nodiscard]] std::string downloads( const std::string& experiment, const std::string& attribute, const std::string& plot, const std::string& title, const chart& c ) const;
 
    const database& m_db;
    const report_options& m_options;

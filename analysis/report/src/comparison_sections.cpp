@@ -40,20 +40,21 @@ line_series ecdf( const std::string& label, std::size_t colour, const std::vecto
 
 line_chart_options solve_time_chart( double width, double height, double limit )
 {
-   line_chart_options chart;
-   chart.x_label = "time (s)";
-   chart.y_label = "solved within time";
-   chart.y_percent = true;
-   chart.x_allow_log = true;
-   chart.x_min = nan;
-   chart.x_max = nan;
+   line_chart_options options;
+   options.x_label = "time (s)";
+   options.x_column = "time";
+   options.y_label = "solved within time";
+   options.y_percent = true;
+   options.x_allow_log = true;
+   options.x_min = nan;
+   options.x_max = nan;
    if( limit > 0 ) {
-      chart.x_marker = limit;
-      chart.x_marker_label = "time limit";
+      options.x_marker = limit;
+      options.x_marker_label = "time limit";
    }
-   chart.width = width;
-   chart.height = height;
-   return chart;
+   options.width = width;
+   options.height = height;
+   return options;
 }
 
 }  // namespace
@@ -127,9 +128,10 @@ void report_builder::write_comparison()
       m_out += "</tbody></table></div>\n";
       if( !g.baseline_times.empty() || !g.candidate_times.empty() ) {
          std::vector< line_series > series{ ecdf( r.baseline_label, 0, g.baseline_times ), ecdf( r.candidate_label, 1, g.candidate_times ) };
-         const line_chart_options chart = solve_time_chart( 860, 300, g.time_limit );
+         const chart c = line_chart( series, solve_time_chart( 860, 300, g.time_limit ) );
          m_out += "<figure class=\"solve\"><div class=\"legend\"><span class=\"chip\"><span class=\"swatch\" style=\"background:" + std::string( planner_colour( 0 ) ) + "\"></span>baseline: " + h( r.baseline_label ) +
-                  "</span><span class=\"chip\"><span class=\"swatch\" style=\"background:" + planner_colour( 1 ) + "\"></span>candidate: " + h( r.candidate_label ) + "</span></div>" + line_chart( series, chart ) +
+                  "</span><span class=\"chip\"><span class=\"swatch\" style=\"background:" + planner_colour( 1 ) + "\"></span>candidate: " + h( r.candidate_label ) + "</span></div>" + c.svg +
+                  downloads( compare::group_title( g ), "time", "comparison", compare::group_title( g ) + ": " + r.baseline_label + " vs " + r.candidate_label, c ) +
                   "<figcaption>The share of all runs solved within t seconds, baseline and candidate overlaid; unsolved runs are censored at the time limit and never count.</figcaption></figure>\n";
       }
    }
@@ -220,8 +222,9 @@ void report_builder::write_facets( const problem& p )
          const auto& s = series.back();
          caption += ( caption.empty() ? "" : ", " ) + m_db.planners[ planner ].label + " " + format_number( s.ecdf_total > 0 ? 100.0 * static_cast< double >( s.ecdf_values.size() ) / static_cast< double >( s.ecdf_total ) : 0, 3 ) + "%";
       }
-      const line_chart_options chart = solve_time_chart( 440, 240, 0 );
-      m_out += "<figure data-value=\"" + h( value ) + "\"><h4>" + h( m_options.facet ) + " = " + h( value ) + "</h4>" + line_chart( series, chart ) + "<figcaption>" + std::to_string( runs ) + " runs; solved: " + h( caption ) +
+      const chart panel = line_chart( series, solve_time_chart( 440, 240, 0 ) );
+      m_out += "<figure data-value=\"" + h( value ) + "\"><h4>" + h( m_options.facet ) + " = " + h( value ) + "</h4>" + panel.svg +
+               downloads( p.name, "time", m_options.facet + "=" + value, p.name + ": time to solve, " + m_options.facet + " = " + value, panel ) + "<figcaption>" + std::to_string( runs ) + " runs; solved: " + h( caption ) +
                "</figcaption></figure>\n";
    }
    m_out += "</div>\n";

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "downloads.hpp"
 #include "svg.hpp"
 #include "text.hpp"
 
@@ -252,8 +253,9 @@ std::size_t palette_size()
    return std::size( palette );
 }
 
-std::string box_plot( const std::vector< box_row >& rows, const std::string& axis_label )
+chart box_plot( const std::vector< box_row >& rows, const std::string& axis_label )
 {
+   std::string csv = csv_row( { "planner", "statistic", "value" } );
    const row_layout l = layout_rows( rows, 440, 74 );
    double lo = std::numeric_limits< double >::infinity();
    double hi = -lo;
@@ -273,10 +275,15 @@ std::string box_plot( const std::vector< box_row >& rows, const std::string& axi
       const double cy = l.centre( i );
       const char* colour = planner_colour( r.colour );
       row_label( svg, l, i, r.label, r.colour );
+      csv += csv_row( { r.label, "runs", std::to_string( r.runs ) } ) + csv_row( { r.label, "values", std::to_string( s.n ) } );
       if( s.n == 0 ) {
          svg.text( l.plot_left + 6, cy + 4, "no values", { { "fill", muted_text }, { "font-style", "italic" } } );
          count_annotation( svg, l.plot_right + 8, cy + 4, 0, r.runs );
          continue;
+      }
+      const std::pair< const char*, double > statistics[] = { { "min", s.min }, { "whisker low", s.whisker_low }, { "q1", s.q1 }, { "median", s.median }, { "q3", s.q3 }, { "whisker high", s.whisker_high }, { "max", s.max }, { "mean", s.mean } };
+      for( const auto& [ name, value ] : statistics ) {
+         csv += csv_row( { r.label, name, format_exact( value ) } );
       }
       svg.open( "g" ).tooltip( r.label + ": median " + format_number( s.median ) + ", quartiles " + format_number( s.q1 ) + " – " + format_number( s.q3 ) + ", whiskers " + format_number( s.whisker_low ) + " – " + format_number( s.whisker_high ) + ", mean " + format_number( s.mean ) + ", n=" + std::to_string( s.n ) + " of " + std::to_string( r.runs ) + " runs" );
       svg.element( "path", { { "d", path_data().move( x( s.whisker_low ), cy ).line( x( s.q1 ), cy ).move( x( s.q3 ), cy ).line( x( s.whisker_high ), cy ).move( x( s.whisker_low ), cy - 5 ).line( x( s.whisker_low ), cy + 5 ).move( x( s.whisker_high ), cy - 5 ).line( x( s.whisker_high ), cy + 5 ).str() }, { "stroke", colour }, { "stroke-width", 1.5 }, { "fill", "none" } } );
@@ -290,6 +297,7 @@ std::string box_plot( const std::vector< box_row >& rows, const std::string& axi
          const double px = std::round( x( v ) );
          if( px != last ) {
             marks.move( px, cy ).line( px, cy );
+            csv += csv_row( { r.label, "outlier", format_exact( v ) } );
             last = px;
          }
       }
@@ -299,11 +307,12 @@ std::string box_plot( const std::vector< box_row >& rows, const std::string& axi
       svg.close();
       count_annotation( svg, l.plot_right + 8, cy + 4, s.n, r.runs );
    }
-   return svg.finish();
+   return { svg.finish(), std::move( csv ) };
 }
 
-std::string share_chart( const std::vector< share_row >& rows )
+chart share_chart( const std::vector< share_row >& rows )
 {
+   std::string csv = csv_row( { "planner", "runs", "values", "true", "share" } );
    const row_layout l = layout_rows( rows, 440, 74 );
    const scale x = make_scale( 0, 1, l.plot_left, l.plot_right, 0, true );
    svg_writer svg( l.width, l.height, "share of true values" );
@@ -313,6 +322,7 @@ std::string share_chart( const std::vector< share_row >& rows )
       const auto& r = rows[ i ];
       const double cy = l.centre( i );
       row_label( svg, l, i, r.label, r.colour );
+      csv += csv_row( { r.label, std::to_string( r.runs ), std::to_string( r.values ), std::to_string( r.trues ), r.values ? format_exact( static_cast< double >( r.trues ) / static_cast< double >( r.values ) ) : "" } );
       if( r.values == 0 ) {
          svg.text( l.plot_left + 6, cy + 4, "no values", { { "fill", muted_text }, { "font-style", "italic" } } );
          count_annotation( svg, l.plot_right + 8, cy + 4, 0, r.runs );
@@ -334,11 +344,12 @@ std::string share_chart( const std::vector< share_row >& rows )
       svg.close();
       count_annotation( svg, l.plot_right + 8, cy + 4, r.values, r.runs );
    }
-   return svg.finish();
+   return { svg.finish(), std::move( csv ) };
 }
 
-std::string stacked_chart( const std::vector< stack_row >& rows, const std::vector< stack_category >& categories )
+chart stacked_chart( const std::vector< stack_row >& rows, const std::vector< stack_category >& categories )
 {
+   std::string csv = csv_row( { "planner", "value", "label", "runs" } );
    // Legend rows below the chart, laid out like words in a paragraph.
    const double width = 440;
    std::vector< std::pair< double, double > > legend_positions;
@@ -375,6 +386,7 @@ std::string stacked_chart( const std::vector< stack_row >& rows, const std::vect
          if( r.counts[ c ] == 0 ) {
             continue;
          }
+         csv += csv_row( { r.label, categories[ c ].value, categories[ c ].label, std::to_string( r.counts[ c ] ) } );
          const double share = static_cast< double >( r.counts[ c ] ) / static_cast< double >( total );
          const double x0 = x( start );
          const double x1 = x( start + share );
@@ -395,11 +407,24 @@ std::string stacked_chart( const std::vector< stack_row >& rows, const std::vect
       svg.element( "rect", { { "x", px }, { "y", legend_top + py - 9 }, { "width", 12 }, { "height", 12 }, { "fill", categories[ c ].colour } } );
       svg.text( px + 17, legend_top + py + 1, fit( categories[ c ].label, 200 ) );
    }
-   return svg.finish();
+   return { svg.finish(), std::move( csv ) };
 }
 
-std::string line_chart( const std::vector< line_series >& series, const line_chart_options& o )
+chart line_chart( const std::vector< line_series >& series, const line_chart_options& o )
 {
+   const bool ecdf = std::any_of( series.begin(), series.end(), []( const line_series& s ) { return !s.ecdf_values.empty() || s.ecdf_total > 0; } );
+   const bool banded = std::any_of( series.begin(), series.end(), []( const line_series& s ) { return !s.band_low.empty(); } );
+   std::vector< std::string > header{ "planner", o.x_column.empty() ? o.x_label : o.x_column };
+   if( ecdf ) {
+      header.emplace_back( "share of runs" );
+   }
+   else {
+      header.push_back( o.y_column.empty() ? o.y_label : o.y_column );
+      if( banded ) {
+         header.insert( header.end(), { "95% CI low", "95% CI high" } );
+      }
+   }
+   std::string csv = csv_row( header );
    double legend_width = 0;
    for( const auto& s : series ) {
       legend_width = std::max( legend_width, std::min( text_width( s.label ), 150.0 ) + 28 );
@@ -482,7 +507,9 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
                continue;
             }
             const double nx = x( s.ecdf_values[ i ] );
-            const double ny = y( static_cast< double >( count ) / static_cast< double >( std::max< std::size_t >( 1, s.ecdf_total ) ) );
+            const double share = static_cast< double >( count ) / static_cast< double >( std::max< std::size_t >( 1, s.ecdf_total ) );
+            const double ny = y( share );
+            csv += csv_row( { s.label, format_exact( s.ecdf_values[ i ] ), format_exact( share ) } );
             d.line( nx, py ).line( nx, ny );
             px = nx;
             py = ny;
@@ -491,6 +518,17 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
          svg.element( "path", { { "d", d.str() }, { "stroke", colour }, { "stroke-width", 2 }, { "fill", "none" }, { "stroke-dasharray", dashes( s.colour ) } } );
       }
       else {
+         for( std::size_t k = 0; k < s.points.size(); ++k ) {
+            if( !std::isnan( s.points[ k ].y ) ) {
+               std::vector< std::string > row{ s.label, format_exact( s.points[ k ].x ), format_exact( s.points[ k ].y ) };
+               if( banded ) {
+                  const bool has = k < s.band_low.size() && std::isfinite( s.band_low[ k ] );
+                  row.push_back( has ? format_exact( s.band_low[ k ] ) : "" );
+                  row.push_back( has ? format_exact( s.band_high[ k ] ) : "" );
+               }
+               csv += csv_row( row );
+            }
+         }
          // Bands first, then lines; NaN breaks both.
          std::size_t i = 0;
          while( i < s.points.size() ) {
@@ -544,11 +582,12 @@ std::string line_chart( const std::vector< line_series >& series, const line_cha
       svg.close();
       ly += 17;
    }
-   return svg.finish();
+   return { svg.finish(), std::move( csv ) };
 }
 
-std::string grouped_bar_chart( const std::vector< bar_group >& groups, const std::vector< bar_series >& series, const std::string& y_label, bool y_percent )
+chart grouped_bar_chart( const std::vector< bar_group >& groups, const std::vector< bar_series >& series, const std::string& y_label, bool y_percent, const std::string& column )
 {
+   std::string csv = csv_row( { "planner", "version", "runs with a value", "mean " + column, "95% CI low", "95% CI high" } );
    double legend_width = 0;
    for( const auto& s : series ) {
       legend_width = std::max( legend_width, std::min( text_width( s.label ), 150.0 ) + 28 );
@@ -593,6 +632,8 @@ std::string grouped_bar_chart( const std::vector< bar_group >& groups, const std
          if( b.value.n == 0 ) {
             continue;
          }
+         const bool ci = std::isfinite( b.value.half_width );
+         csv += csv_row( { s.label, g.label, std::to_string( b.value.n ), format_exact( b.value.mean ), ci ? format_exact( b.value.mean - b.value.half_width ) : "", ci ? format_exact( b.value.mean + b.value.half_width ) : "" } );
          const double y0 = y( 0 );
          const double ym = y( b.value.mean );
          svg.open( "g" ).tooltip( s.label + ", " + g.label + ": mean " + ( y_percent ? format_number( b.value.mean * 100, 3 ) + "%" : format_number( b.value.mean ) ) + ( std::isfinite( b.value.half_width ) ? " ± " + ( y_percent ? format_number( b.value.half_width * 100, 3 ) + "%" : format_number( b.value.half_width ) ) + " (95% CI, Student t)" : " (one run: no interval)" ) + ", n=" + std::to_string( b.value.n ) );
@@ -621,7 +662,7 @@ std::string grouped_bar_chart( const std::vector< bar_group >& groups, const std
       svg.close();
       ly += 17;
    }
-   return svg.finish();
+   return { svg.finish(), std::move( csv ) };
 }
 
 }  // namespace benchlog::report::detail

@@ -1,4 +1,5 @@
-// The charts of the report, each an inline <svg> string. Every chart summarises:
+// The charts of the report, each an inline <svg> string and the CSV of what it draws
+// (the figure's downloads, downloads.hpp). Every chart summarises:
 // its size does not grow with the number of runs (box plots draw at most one
 // outlier mark per pixel, ECDFs one step per pixel column).
 #pragma once
@@ -78,7 +79,14 @@ class svg_writer;
 void x_axis( svg_writer& svg, const scale& x, double top, double bottom, const std::string& label, bool percent );
 void y_axis( svg_writer& svg, const scale& y, double left, double right, const std::string& label, bool percent );
 
-// Horizontal box plots, one row per planner.
+// A chart: its inline <svg> and the CSV of exactly the data it draws.
+struct chart {
+   std::string svg;
+   std::string csv;
+};
+
+// Horizontal box plots, one row per planner. CSV: planner,statistic,value (runs, values,
+// min, whisker low, q1, median, q3, whisker high, max, mean; an `outlier` row per mark).
 struct box_row {
    std::string label;
    std::size_t colour = 0;
@@ -86,9 +94,9 @@ struct box_row {
    box_summary summary;              // of the usable values
    std::vector< double > outliers;   // values beyond the whiskers
 };
-std::string box_plot( const std::vector< box_row >& rows, const std::string& axis_label );
+chart box_plot( const std::vector< box_row >& rows, const std::string& axis_label );
 
-// Horizontal bars of the share of true values (booleans).
+// Horizontal bars of the share of true values (booleans). CSV: planner,runs,values,true,share.
 struct share_row {
    std::string label;
    std::size_t colour = 0;
@@ -96,21 +104,25 @@ struct share_row {
    std::size_t values = 0;  // usable values
    std::size_t trues = 0;
 };
-std::string share_chart( const std::vector< share_row >& rows );
+chart share_chart( const std::vector< share_row >& rows );
 
 // 100% stacked horizontal bars of enum values (e.g. status), with a legend.
+// CSV: planner,value,label,runs (the categories a planner has).
 struct stack_category {
    std::string label;
    std::string colour;
+   std::string value;   // the enum value(s) of the category, for the CSV ("" = no value)
 };
 struct stack_row {
    std::string label;
    std::size_t colour = 0;
    std::vector< std::size_t > counts;  // per category
 };
-std::string stacked_chart( const std::vector< stack_row >& rows, const std::vector< stack_category >& categories );
+chart stacked_chart( const std::vector< stack_row >& rows, const std::vector< stack_category >& categories );
 
-// Line charts: ECDFs, progress means with confidence bands, counts per bin.
+// Line charts: ECDFs, progress means with confidence bands, counts per bin. CSV: planner,
+// x_column, then `share of runs` (an ECDF: one row per step drawn) or y_column and, with a
+// band, `95% CI low`, `95% CI high` (one row per point).
 struct point {
    double x = 0;
    double y = 0;
@@ -128,6 +140,8 @@ struct line_series {
 struct line_chart_options {
    std::string x_label;
    std::string y_label;
+   std::string x_column;          // CSV header of x and y; empty = the axis label
+   std::string y_column;
    bool y_percent = false;        // y in [0, 1] shown as %
    bool x_allow_log = false;      // log x when the values span more than two decades
    bool y_from_zero = false;
@@ -138,9 +152,10 @@ struct line_chart_options {
    double width = 596;
    double height = 300;
 };
-std::string line_chart( const std::vector< line_series >& series, const line_chart_options& options );
+chart line_chart( const std::vector< line_series >& series, const line_chart_options& options );
 
-// Grouped vertical bars with error bars: groups (versions) by planner.
+// Grouped vertical bars with error bars: groups (versions) by planner. CSV: planner,version,
+// runs with a value,mean COLUMN,95% CI low,95% CI high (benchlog serve's regression CSV).
 struct grouped_bar {
    std::size_t series = 0;  // index into the series labels
    mean_interval value;
@@ -153,6 +168,6 @@ struct bar_series {
    std::string label;
    std::size_t colour = 0;
 };
-std::string grouped_bar_chart( const std::vector< bar_group >& groups, const std::vector< bar_series >& series, const std::string& y_label, bool y_percent );
+chart grouped_bar_chart( const std::vector< bar_group >& groups, const std::vector< bar_series >& series, const std::string& y_label, bool y_percent, const std::string& column );
 
 }  // namespace benchlog::report::detail

@@ -103,6 +103,7 @@ void report_builder::write_progress( std::size_t index, const problem& p )
       }
       std::vector< line_series > means;
       std::vector< line_series > counts;
+      std::string csv = csv_row( { "planner", "time from", "time to", "runs", "mean " + column, "95% CI low", "95% CI high" } );
       for( auto planner : p.planners ) {
          const auto bins = a.bins.find( planner );
          if( bins == a.bins.end() ) {
@@ -124,6 +125,9 @@ void report_builder::write_progress( std::size_t index, const problem& p )
             mean.band_high.push_back( m.n > 1 ? m.mean + m.half_width : nan );
             count.points.push_back( { x0, static_cast< double >( m.n ) } );
             count.points.push_back( { centre + a.bin_width / 2, static_cast< double >( m.n ) } );
+            if( m.n > 0 ) {
+               csv += csv_row( { mean.label, format_exact( x0 ), format_exact( centre + a.bin_width / 2 ), std::to_string( m.n ), format_exact( m.mean ), m.n > 1 ? format_exact( m.mean - m.half_width ) : "", m.n > 1 ? format_exact( m.mean + m.half_width ) : "" } );
+            }
          }
          if( any ) {
             means.push_back( std::move( mean ) );
@@ -144,7 +148,10 @@ void report_builder::write_progress( std::size_t index, const problem& p )
       oc.y_label = "runs with data";
       oc.y_from_zero = true;
       oc.height = 200;
-      figures += "<figure data-progress=\"" + h( column ) + "\"><h4>" + h( label ) + " over time</h4>" + line_chart( means, o ) + line_chart( counts, oc ) + "</figure>\n";
+      const chart mean_chart = line_chart( means, o );
+      const chart count_chart = line_chart( counts, oc );
+      figures += "<figure data-progress=\"" + h( column ) + "\"><h4>" + h( label ) + " over time</h4>" + mean_chart.svg + count_chart.svg +
+                 downloads( p.name, column, "progress", p.name + ": " + label + " over time", { stack_svgs( { mean_chart.svg, count_chart.svg } ), csv } ) + "</figure>\n";
    }
    if( figures.empty() ) {
       return;
@@ -220,7 +227,8 @@ void report_builder::write_regression( const problem& p )
       }
       const bool percent = attribute.kind == attribute_kind::boolean;
       const std::string label = attribute_label( attribute.column ) + unit_suffix( attribute.column );
-      figures += "<figure data-regression=\"" + h( attribute.column ) + "\"><h4>" + h( label ) + " by version</h4>" + grouped_bar_chart( groups, series, "mean " + label, percent ) + "</figure>\n";
+      const chart c = grouped_bar_chart( groups, series, "mean " + label, percent, attribute.column );
+      figures += "<figure data-regression=\"" + h( attribute.column ) + "\"><h4>" + h( label ) + " by version</h4>" + c.svg + downloads( p.name, attribute.column, "regression", p.name + ": " + label + " by version", c ) + "</figure>\n";
    }
    if( figures.empty() ) {
       return;

@@ -128,6 +128,11 @@ void report_builder::resolve_attributes()
 }
 
 
+std::string report_builder::downloads( const std::string& experiment, const std::string& attribute, const std::string& plot, const std::string& title, const chart& c ) const
+{
+   return m_options.downloads ? download_links( experiment, attribute, plot, title, c.svg, c.csv ) : std::string();
+}
+
 std::string report_builder::legend( const problem& p ) const
 {
    std::string out = "<div class=\"legend\">";
@@ -186,8 +191,8 @@ table.compare tr.few td:last-child { color: var(--warn); }
 figure { margin: 0; background: var(--card); border: 1px solid #eee; border-radius: 6px; padding: 8px 8px 4px; overflow-x: auto; }
 figcaption { color: var(--muted); font-size: 12px; margin: 2px 4px 4px; }
 svg { display: block; font-family: "DejaVu Sans", "Liberation Sans", Arial, sans-serif; font-size: 12px; }
-svg .axis text { fill: #444; font-size: 11px; }
-svg .axis-label { fill: #222; font-size: 12px; }
+p.downloads { margin: 2px 4px 0; font-size: 12px; }
+p.downloads a { color: #0b5394; margin-right: 10px; }
 details { margin: 6px 0; }
 summary { cursor: pointer; color: #0b5394; }
 pre { background: #f7f7f7; border: 1px solid #eee; padding: 8px; font-size: 12px; max-height: 360px; overflow: auto; white-space: pre-wrap; word-break: break-all; }
@@ -202,7 +207,7 @@ void report_builder::write_head()
 {
    const std::string title = !m_options.title.empty() ? m_options.title : std::filesystem::path( m_db.path ).filename().string();
    m_out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
-   m_out += "<meta name=\"generator\" content=\"benchlog report\"/>\n<title>" + h( title ) + " – benchmark report</title>\n<style>" + style_sheet + "</style>\n</head>\n<body>\n<main>\n";
+   m_out += "<meta name=\"generator\" content=\"benchlog report\"/>\n<title>" + h( title ) + " – benchmark report</title>\n<style>" + style_sheet + svg_style + "</style>\n</head>\n<body>\n<main>\n";
    m_out += "<header>\n<h1>Benchmark report: " + h( title ) + "</h1>\n";
    std::size_t runs = 0;
    std::set< std::size_t > planners;

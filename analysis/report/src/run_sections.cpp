@@ -137,9 +137,11 @@ void report_builder::write_ecdf( const problem& p )
       o.x_marker = limit;
       o.x_marker_label = "time limit";
    }
+   o.x_column = time.column;
    o.width = 860;
    o.height = 320;
-   m_out += "<h3>Time to solve</h3>\n<figure class=\"solve\">" + line_chart( series, o ) + "<figcaption>Empirical distribution of the solve time: the share of " + ( solved != nullptr ? "all runs solved within t seconds. Unsolved runs never count, so a curve ends at the planner's solved rate." : "runs with a time (no solved column: every run is counted as solved)." ) + " Steps are drawn at pixel resolution.</figcaption></figure>\n";
+   const chart c = line_chart( series, o );
+   m_out += "<h3>Time to solve</h3>\n<figure class=\"solve\">" + c.svg + downloads( p.name, time.column, "cdf", p.name + ": solved within time", c ) + "<figcaption>Empirical distribution of the solve time: the share of " + ( solved != nullptr ? "all runs solved within t seconds. Unsolved runs never count, so a curve ends at the planner's solved rate." : "runs with a time (no solved column: every run is counted as solved)." ) + " Steps are drawn at pixel resolution.</figcaption></figure>\n";
 }
 
 void report_builder::write_attributes( const problem& p )
@@ -192,7 +194,7 @@ void report_builder::write_attributes( const problem& p )
          unplotted.push_back( label + " (no values here)" );
          continue;
       }
-      std::string chart;
+      chart plot;
       std::vector< std::string > without;  // planners without a value: no row, named in the caption
       if( attribute.kind == attribute_kind::numeric ) {
          std::vector< box_row > rows;
@@ -215,7 +217,7 @@ void report_builder::write_attributes( const problem& p )
             }
             rows.push_back( std::move( row ) );
          }
-         chart = box_plot( rows, label + unit_suffix( attribute.column ) );
+         plot = box_plot( rows, label + unit_suffix( attribute.column ) );
       }
       else if( attribute.kind == attribute_kind::boolean ) {
          std::vector< share_row > rows;
@@ -238,7 +240,7 @@ void report_builder::write_attributes( const problem& p )
             }
             rows.push_back( row );
          }
-         chart = share_chart( rows );
+         plot = share_chart( rows );
       }
       else if( attribute.kind == attribute_kind::enumeration ) {
          const auto it = m_db.enums.count( attribute.column ) > 0 ? m_db.enums.find( attribute.column ) : m_db.enums.find( label );
@@ -248,7 +250,10 @@ void report_builder::write_attributes( const problem& p )
          for( const auto& v : it->second ) {
             auto [ d, inserted ] = by_description.emplace( v.description, categories.size() );
             if( inserted ) {
-               categories.push_back( { v.description, category_colour( v.description, categories.size() ) } );
+               categories.push_back( { v.description, category_colour( v.description, categories.size() ), std::to_string( v.value ) } );
+            }
+            else {
+               categories[ d->second ].value += " " + std::to_string( v.value );  // one description, several values
             }
             by_value.emplace( v.value, d->second );
          }
@@ -266,7 +271,7 @@ void report_builder::write_attributes( const problem& p )
                if( !is_usable( v ) ) {
                   if( missing_category == std::numeric_limits< std::size_t >::max() ) {
                      missing_category = categories.size();
-                     categories.push_back( { "no value", "#dddddd" } );
+                     categories.push_back( { "no value", "#dddddd", "" } );
                   }
                   category = missing_category;
                }
@@ -276,7 +281,7 @@ void report_builder::write_attributes( const problem& p )
                else {
                   auto [ u, inserted ] = unknown_values.emplace( v, categories.size() );
                   if( inserted ) {
-                     categories.push_back( { "value " + format_number( v, 6 ) + " (no description)", category_colour( "", categories.size() - enum_categories + 3 ) } );
+                     categories.push_back( { "value " + format_number( v, 6 ) + " (no description)", category_colour( "", categories.size() - enum_categories + 3 ), format_exact( v ) } );
                   }
                   category = u->second;
                }
@@ -305,7 +310,7 @@ void report_builder::write_attributes( const problem& p )
             }
             row.counts = std::move( counts );
          }
-         chart = stacked_chart( rows, shown );
+         plot = stacked_chart( rows, shown );
       }
       else {
          continue;
@@ -344,7 +349,8 @@ void report_builder::write_attributes( const problem& p )
          }
          note = "no values for " + list + ( note.empty() ? "" : "; " + note );
       }
-      cards += "<figure data-attribute=\"" + h( attribute.column ) + "\"><h4>" + h( label ) + h( unit_suffix( attribute.column ) ) + "</h4>" + chart + ( note.empty() ? "" : "<figcaption>" + h( note ) + "</figcaption>" ) + "</figure>\n";
+      cards += "<figure data-attribute=\"" + h( attribute.column ) + "\"><h4>" + h( label ) + h( unit_suffix( attribute.column ) ) + "</h4>" + plot.svg +
+               downloads( p.name, attribute.column, attribute.kind == attribute_kind::numeric ? "box" : "bars", p.name + ": " + label + unit_suffix( attribute.column ), plot ) + ( note.empty() ? "" : "<figcaption>" + h( note ) + "</figcaption>" ) + "</figure>\n";
    }
    if( cards.empty() && unplotted.empty() ) {
       return;

@@ -24,7 +24,7 @@ void build_hostile( const fs::path& path )
             "(1, '<script>alert(\"x\")</script>&amp;''\"', 1, 10, 1000, 4, 'OMPL <1.6>', '<host>', 'Model name: <cpu>', '2024', '1', '</pre><script>x</script>', '<v>'),"
             "(2, 'empty experiment', 0, 10, 1000, 0, 'OMPL 1.6.0', 'h', NULL, NULL, NULL, NULL, NULL),"
             "(3, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL);" );
-   db.exec( "INSERT INTO plannerConfigs (id, name, settings) VALUES (1, 'geometric_<img src=x onerror=alert(1)>', 'a = <1>\n;'), (2, 'control_idle', ''), (3, 'geometric_RRT', NULL);" );
+   db.exec( "INSERT INTO plannerConfigs (id, name, settings) VALUES (1, 'geometric_<img src=x onerror=alert(1)>', 'a = <1>\n;'), (2, 'control_idle', ''), (3, 'geometric_RRT', NULL), (4, '=HYPERLINK(\"x\",\"y\"),1', '');" );
    db.exec( "INSERT INTO enums VALUES ('status', 9, '<i>hostile</i> status');" );
    // Text, NULL, nan, inf, words, the DBL_MAX stand-in, invalid UTF-8 and control bytes.
    db.exec( "INSERT INTO runs (experimentid, plannerid, time, solved, status, memory, solution_length, \"<b>odd</b>\", host, correct) VALUES "
@@ -32,6 +32,7 @@ void build_hostile( const fs::path& path )
             "(1, 1, 'abc', 'false', 4, NULL, NULL, 2, 'h2', 0),"
             "(1, 1, '-nan', NULL, 9, 'inf', 1.79769e+308, 3, X'FF00FE', NULL),"
             "(1, 1, 0.25, 1, 42, 11, 1.25, NULL, char(1, 27, 65), 1),"
+            "(1, 4, 0.7, 1, 6, 12, 2.0, 1, 'h', 1),"
             "(1, 3, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL),"
             "(3, 3, 1, 1, 6, 1, 1, 1, 'x', 1),"
             "(99, 1, 1, 1, 6, 1, 1, 1, 'orphan', 1);" );
@@ -68,6 +69,81 @@ TEST( ReportRobustness, HostileTextIsEscapedAndOddValuesAreCounted )
    const auto rrt = std::find_if( rows.begin(), rows.end(), [ & ]( const summary_row& r ) { return r.data.at( "planner" ) == "RRT" && !r.experiment.empty(); } );
    ASSERT_NE( rrt, rows.end() );
    EXPECT_EQ( rrt->data.at( "time-n" ), "0" );
+}
+
+// The downloads of hostile names: file names of safe characters only, the SVG escaped like
+// the page, the CSV quoted and safe from spreadsheet formulas.
+TEST( ReportDownloads, HostileNamesStayEscapedInDataUrisFileNamesSvgAndCsv )
+{
+   temporary_directory tmp;
+   const fs::path db = tmp / "hostile.db";
+   build_hostile( db );
+   const std::string html = report_string( db );
+   expect_well_formed( html, tmp.path() );  // also parses every SVG (XML) and CSV
+   const auto links = downloads( html );
+   ASSERT_GE( links.size(), 10u );
+   std::size_t svgs = 0;
+   std::size_t planner_rows = 0;
+   std::size_t formula_rows = 0;
+   for( const auto& d : links ) {
+      EXPECT_TRUE( std::regex_match( d.name, std::regex( "[A-Za-z0-9_][A-Za-z0-9._-]*\\.(svg|csv)" ) ) ) << d.name;
+      if( d.media_type == "image/svg+xml" ) {
+         ++svgs;
+         EXPECT_EQ( d.content.find( "<script" ), std::string::npos ) << d.name;
+         EXPECT_EQ( d.content.find( "<img" ), std::string::npos ) << d.name;
+         EXPECT_EQ( d.content.find( "<i>" ), std::string::npos ) << d.name;
+         EXPECT_EQ( d.content.rfind( "<?xml version='1.0' encoding='UTF-8'?>\n<svg font-family='DejaVu Sans, Liberation Sans, Arial, sans-serif' font-size='12' xmlns='http://www.w3.org/2000/svg'", 0 ), 0u ) << d.content.substr( 0, 200 );
+         EXPECT_NE( d.content.find( "<title>" ), std::string::npos );
+      }
+      else {
+         EXPECT_EQ( d.media_type, "text/csv;charset=utf-8" );
+         planner_rows += count( d.content, "\n<img src=x onerror=alert(1)>," );
+         formula_rows += count( d.content, "\n\"'=HYPERLINK(\"\"x\"\",\"\"y\"\"),1\"," );
+         EXPECT_EQ( count( d.content, "\n=" ), 0u ) << d.name << ": a cell that a spreadsheet runs";
+      }
+   }
+   EXPECT_EQ( svgs * 2, links.size() );
+   EXPECT_GT( planner_rows, 3u ) << "names are data in a CSV: written as they are, quoted where needed";
+   EXPECT_GT( formula_rows, 3u ) << "a name that starts with = gets a leading '";
+   const auto svg = std::find_if( links.begin(), links.end(), []( const download& d ) { return d.name.find( "-time-cdf.svg" ) != std::string::npos && d.name[ 0 ] == '_'; } );
+   ASSERT_NE( svg, links.end() );
+   EXPECT_EQ( svg->name, "_script_alert_x_script_amp_-time-cdf.svg" );
+   EXPECT_NE( svg->content.find( "&lt;img src=x onerror=alert(1)&gt;" ), std::string::npos );
+   EXPECT_NE( svg->content.find( "<title>&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;&amp;amp;&#39;&quot;: solved within time</title>" ), std::string::npos ) << svg->content.substr( 0, 600 );
+
+   report_options plain;
+   plain.downloads = false;
+   EXPECT_TRUE( downloads( report_string( db, plain ) ).empty() );
+}
+
+// check_html.py accepts data: URIs only as a plot's downloads and still rejects the rest.
+TEST( ReportDownloads, CheckHtmlAllowsDataUrisOnlyOnDownloadLinks )
+{
+   temporary_directory tmp;
+   const std::string svg = "data:image/svg+xml,%3Csvg%20xmlns='http://www.w3.org/2000/svg'%20font-family='x'%3E%3Ctitle%3Et%3C/title%3E%3C/svg%3E";
+   const std::string csv = "data:text/csv;charset=utf-8,a,b%0A1,2%0A";
+   const auto page = [ & ]( const std::string& body ) { return "<!DOCTYPE html>\n<html><head><title>t</title></head><body>" + body + "</body></html>\n"; };
+   std::string output;
+   const int ok = check_html( page( "<a download=\"a.svg\" href=\"" + svg + "\">SVG</a><a download=\"a.csv\" href=\"" + csv + "\">CSV</a>" ), tmp.path(), &output );
+   if( ok == -1 ) {
+      GTEST_SKIP() << "python3 not installed";
+   }
+   EXPECT_EQ( ok, 0 ) << output;
+   const std::pair< const char*, std::string > rejected[] = {
+      { "data: on <img>", "<img src=\"" + svg + "\"/>" },
+      { "data: on <a> without download", "<a href=\"" + svg + "\">x</a>" },
+      { "another media type", "<a download=\"a.html\" href=\"data:text/html,%3Cscript%3Ex%3C/script%3E\">x</a>" },
+      { "a download name that does not fit", "<a download=\"a.html\" href=\"" + csv + "\">x</a>" },
+      { "a path in the name", "<a download=\"../a.csv\" href=\"" + csv + "\">x</a>" },
+      { "unencoded characters", "<a download=\"a.csv\" href=\"data:text/csv,a b\">x</a>" },
+      { "an SVG with a script", "<a download=\"a.svg\" href=\"data:image/svg+xml,%3Csvg%20xmlns='http://www.w3.org/2000/svg'%20font-family='x'%3E%3Ctitle%3Et%3C/title%3E%3Cscript%3Ex%3C/script%3E%3C/svg%3E\">x</a>" },
+      { "an SVG that does not parse", "<a download=\"a.svg\" href=\"data:image/svg+xml,%3Csvg%3E\">x</a>" },
+      { "a ragged CSV", "<a download=\"a.csv\" href=\"data:text/csv,a,b%0A1%0A\">x</a>" },
+      { "an external link", "<a download=\"a.csv\" href=\"https://example.org/a.csv\">x</a>" },
+   };
+   for( const auto& [ what, body ] : rejected ) {
+      EXPECT_EQ( check_html( page( body ), tmp.path(), &output ), 1 ) << what << ": " << output;
+   }
 }
 
 TEST( ReportRobustness, RobowflexSuccessColumnAndNoProgressTable )
@@ -286,8 +362,13 @@ TEST( ReportScale, HundredThousandRunsGiveACompactReport )
    const auto start = std::chrono::steady_clock::now();
    const std::string html = report_string( db );
    const double seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
-   std::cout << "100,000 runs, 1,000,000 progress rows: " << html.size() / 1024 << " KB in " << seconds << " s\n";
-   EXPECT_LT( html.size(), 400u * 1024 ) << "plots must summarise, not list runs";
+   report_options plain;
+   plain.downloads = false;
+   const std::string without = report_string( db, plain );
+   std::cout << "100,000 runs, 1,000,000 progress rows: " << html.size() / 1024 << " KB in " << seconds << " s, " << without.size() / 1024 << " KB without downloads\n";
+   EXPECT_LT( without.size(), 400u * 1024 ) << "plots must summarise, not list runs";
+   // The downloads are the figures again and the data they draw: bounded as well.
+   EXPECT_LT( html.size(), 800u * 1024 ) << "the CSVs must hold what the plots draw, not every run";
    EXPECT_LT( count( html, "<circle" ), 300u );
    expect_well_formed( html, tmp.path() );
    const auto rows = summary_rows( html );

@@ -181,19 +181,66 @@ inline void write_file( const fs::path& path, const std::string& text )
    file << text;
 }
 
-// Well formed and self-contained, per check_html.py (skips if python3 is missing).
-inline void expect_well_formed( const std::string& html, const fs::path& scratch )
+// check_html.py's exit code on the page and its output; -1 if python3 is missing.
+inline int check_html( const std::string& html, const fs::path& scratch, std::string* output )
 {
    // Debian's interpreter directly: version-manager shims cost seconds per call.
    const std::string python = fs::exists( "/usr/bin/python3" ) ? "/usr/bin/python3" : "python3";
    if( run_command( "command -v " + python + " >/dev/null 2>&1" ) != 0 ) {
-      GTEST_SKIP() << "python3 not installed";
+      return -1;
    }
    const fs::path file = scratch / "check.html";
    write_file( file, html );
+   return run_command( python + " " + shell_quote( ( benchlog::test::source_dir() / "tests" / "analysis" / "report" / "check_html.py" ).string() ) + " " + shell_quote( file.string() ) + " 2>&1", output );
+}
+
+// Well formed and self-contained, per check_html.py (skips if python3 is missing).
+inline void expect_well_formed( const std::string& html, const fs::path& scratch )
+{
    std::string output;
-   const int rc = run_command( python + " " + shell_quote( ( benchlog::test::source_dir() / "tests" / "analysis" / "report" / "check_html.py" ).string() ) + " " + shell_quote( file.string() ) + " 2>&1", &output );
+   const int rc = check_html( html, scratch, &output );
+   if( rc == -1 ) {
+      GTEST_SKIP() << "python3 not installed";
+   }
    EXPECT_EQ( rc, 0 ) << output;
+}
+
+// The plots' download links: <a download="NAME" href="data:TYPE,PERCENT-ENCODED">.
+struct download {
+   std::string name;
+   std::string media_type;
+   std::string content;  // decoded
+};
+
+inline std::vector< download > downloads( const std::string& html )
+{
+   // By hand: std::regex recurses per character and overflows the stack on a long URI.
+   std::vector< download > out;
+   const std::string open = "<a download=\"";
+   for( auto at = html.find( open ); at != std::string::npos; at = html.find( open, at + 1 ) ) {
+      const auto name_end = html.find( '"', at + open.size() );
+      const std::string href = "\" href=\"data:";
+      if( name_end == std::string::npos || html.compare( name_end, href.size(), href ) != 0 ) {
+         continue;
+      }
+      const auto comma = html.find( ',', name_end + href.size() );
+      const auto end = html.find( '"', name_end + href.size() );
+      if( comma == std::string::npos || end == std::string::npos || comma > end ) {
+         continue;
+      }
+      download d{ html.substr( at + open.size(), name_end - at - open.size() ), html.substr( name_end + href.size(), comma - name_end - href.size() ), "" };
+      for( std::size_t i = comma + 1; i < end; ++i ) {
+         if( html[ i ] == '%' && i + 2 < end ) {
+            d.content += static_cast< char >( std::stoi( html.substr( i + 1, 2 ), nullptr, 16 ) );
+            i += 2;
+         }
+         else {
+            d.content += html[ i ];
+         }
+      }
+      out.push_back( std::move( d ) );
+   }
+   return out;
 }
 
 inline std::string unescape( const std::string& s )

@@ -1,4 +1,4 @@
-// The report's building blocks: statistics, escaping, number formatting, SVG.
+// The report's building blocks: statistics, escaping, number formatting, SVG, downloads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "downloads.hpp"
 #include "plots.hpp"
 #include "statistics.hpp"
 #include "svg.hpp"
@@ -142,7 +143,9 @@ TEST( ReportPlots, SizeDoesNotGrowWithRuns )
       }
    }
    ASSERT_GT( row.outliers.size(), 1000u );
-   EXPECT_LT( box_plot( { row }, "x" ).size(), 20000u );
+   const chart box = box_plot( { row }, "x" );
+   EXPECT_LT( box.svg.size(), 20000u );
+   EXPECT_LT( box.csv.size(), 20000u ) << "an outlier row per mark drawn, not per value";
    line_series ecdf;
    ecdf.label = "many";
    ecdf.ecdf_values = copy;
@@ -150,7 +153,52 @@ TEST( ReportPlots, SizeDoesNotGrowWithRuns )
    line_chart_options o;
    o.x_min = std::numeric_limits< double >::quiet_NaN();
    o.x_max = std::numeric_limits< double >::quiet_NaN();
-   EXPECT_LT( line_chart( { ecdf }, o ).size(), 30000u );
+   o.x_column = "x";
+   const chart steps = line_chart( { ecdf }, o );
+   EXPECT_LT( steps.svg.size(), 30000u );
+   EXPECT_LT( steps.csv.size(), 60000u ) << "a row per step drawn";
+   EXPECT_EQ( steps.csv.substr( 0, steps.csv.find( '\n' ) ), "planner,x,share of runs" );
+   // The last step is at the largest value, half of the runs (ecdf_total is twice the values).
+   EXPECT_EQ( steps.csv.substr( steps.csv.rfind( '\n', steps.csv.size() - 2 ) + 1 ), "many," + format_exact( copy.back() ) + ",0.5\n" );
+}
+
+TEST( ReportDownloads, CsvCellsDataUrisAndFileNames )
+{
+   EXPECT_EQ( csv_cell( "RRT" ), "RRT" );
+   EXPECT_EQ( csv_cell( "a,b" ), "\"a,b\"" );
+   EXPECT_EQ( csv_cell( "say \"hi\"\n" ), "\"say \"\"hi\"\"\n\"" );
+   EXPECT_EQ( csv_cell( "=1+2" ), "'=1+2" );
+   EXPECT_EQ( csv_cell( "@SUM(A1)" ), "'@SUM(A1)" );
+   EXPECT_EQ( csv_cell( "+cmd" ), "'+cmd" );
+   EXPECT_EQ( csv_cell( "-1.5e-3" ), "-1.5e-3" ) << "a number stays a number";
+   EXPECT_EQ( csv_cell( "-" ), "'-" );
+   EXPECT_EQ( csv_row( { "a", "", "=b,c" } ), "a,,\"'=b,c\"\n" );
+
+   const std::string any = std::string( "<svg a=\"1\">&#% \t\n'\xc3\xa9" ) + '\0' + "\xff";
+   const std::string uri = data_uri( "text/csv", any );
+   EXPECT_EQ( uri, "data:text/csv,%3Csvg%20a=%221%22%3E%26%23%25%20%09%0A'%C3%A9%00%FF" );
+   EXPECT_EQ( uri.find_first_of( " \"<>&#" ), std::string::npos );
+
+   EXPECT_EQ( file_name_part( "wall 2d" ), "wall_2d" );
+   EXPECT_EQ( file_name_part( "../../etc/passwd" ), "_.._etc_passwd" ) << "no /, no leading dot";
+   EXPECT_EQ( file_name_part( "<script>" ), "_script_" );
+   EXPECT_EQ( file_name_part( "" ), "_" );
+   EXPECT_EQ( file_name_part( std::string( 500, 'a' ) ).size(), 60u );
+}
+
+TEST( ReportDownloads, StandaloneSvgHasItsFontStylesAndTitle )
+{
+   svg_writer w( 100, 50, "label" );
+   w.text( 1, 2, "it's <b>" );
+   const std::string inline_svg = w.finish();
+   const std::string svg = standalone_svg( inline_svg, "<t> & \"u\"" );
+   EXPECT_EQ( svg.rfind( "<?xml version='1.0' encoding='UTF-8'?>\n<svg font-family='DejaVu Sans, Liberation Sans, Arial, sans-serif' font-size='12' xmlns='http://www.w3.org/2000/svg'", 0 ), 0u ) << svg;
+   EXPECT_NE( svg.find( "<title>&lt;t&gt; &amp; &quot;u&quot;</title><style>svg .axis text" ), std::string::npos ) << svg;
+   EXPECT_NE( svg.find( "it&#39;s &lt;b&gt;" ), std::string::npos ) << svg;
+   EXPECT_EQ( svg.find( '"' ), std::string::npos ) << "attributes in '";
+   const std::string both = stack_svgs( { inline_svg, inline_svg } );
+   EXPECT_EQ( both.rfind( "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"100\" viewBox=\"0 0 100 100\"><svg y=\"0\" xmlns", 0 ), 0u ) << both;
+   EXPECT_NE( both.find( "<svg y=\"50\" xmlns" ), std::string::npos ) << both;
 }
 
 TEST( ReportPlots, PaletteIsFixed )
@@ -177,7 +225,7 @@ TEST( ReportPlots, AxisTickLabelsDoNotOverlap )
       o.x_allow_log = true;
       o.width = 440;
       o.height = 240;
-      const std::string svg = line_chart( { s }, o );
+      const std::string svg = line_chart( { s }, o ).svg;
       // The x axis's labels: <text x="..." y="..." text-anchor="middle">label</text> in its group.
       std::vector< std::pair< double, std::string > > labels;
       const std::string axis = svg.substr( svg.find( "<g class=\"axis\">" ) );

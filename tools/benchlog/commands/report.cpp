@@ -1,5 +1,5 @@
 // `benchlog report DB|LOG... [-o report.html] [--experiment NAME]... [--attribute NAME]...
-//  [--baseline COLUMN=VALUE --candidate COLUMN=VALUE | --planners A,B] [--facet COLUMN]`
+//  [--baseline COLUMN=VALUE --candidate COLUMN=VALUE | --planners A,B] [--facet COLUMN] [--no-downloads]`
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -35,11 +35,14 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
    app.add_option( "--planners", planners, "A,B: a comparison section of planner A (baseline) against planner B (candidate)" );
    app.add_option( "--facet", options.facet, "an experiments column (a benchmark parameter) or a planner parameter (range): the solve time in one panel per value" );
    app.add_flag( "--pool", options.pool, "pool experiments that share a name but differ in time limit, memory limit, host or parameters (kept apart by default)" );
+   bool no_downloads = false;
+   app.add_flag( "--no-downloads", no_downloads, "no SVG and CSV download links under the plots (a smaller page)" );
    app.footer( "Exit codes: 0 written, 1 not a benchmark database or unknown --experiment/--attribute, 2 usage, 3 I/O error.\n"
                "Example: benchlog report results.db -o results.html --experiment wall2d" );
    if( const int rc = cli::parse_arguments( app, args, out, err ); rc >= 0 ) {
       return rc;
    }
+   options.downloads = !no_downloads;
    // command.hpp's rule: unreadable or a directory 3, not a benchmark database 1 (a missing
    // input the report library says itself: "no such file", 3).
    for( const auto& input : inputs ) {

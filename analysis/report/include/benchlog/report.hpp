@@ -37,6 +37,9 @@ struct report_options {
    // pooled; versions of one experiment are shown as before (newest, and the
    // regression view).
    bool pool = false;
+   // Under every plot, links that download its SVG and the CSV of its data (data: URIs in
+   // the page; analysis/report/README.md gives the sizes).
+   bool downloads = true;
 };
 
 // Thrown by write_report. Nothing is written to the stream before the database
