@@ -1,6 +1,8 @@
 #include "downloads.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -51,6 +53,19 @@ std::string csv_cell( std::string_view text )
       }
    }
    return out + '"';
+}
+
+std::string csv_number( double value )
+{
+   if( std::isnan( value ) ) {
+      return "NaN";
+   }
+   if( std::isinf( value ) ) {
+      return value > 0 ? "inf" : "-inf";
+   }
+   char buffer[ 32 ];
+   const auto end = std::to_chars( buffer, buffer + sizeof( buffer ), value ).ptr;
+   return std::string( buffer, end );
 }
 
 std::string csv_row( const std::vector< std::string >& cells )

@@ -16,6 +16,9 @@ extern const char* const svg_style;
 // starts with = + - @ TAB or CR and is not a number gets a leading ' (spreadsheet formula
 // injection, as benchlog serve's CSV).
 std::string csv_cell( std::string_view text );
+// A number of a CSV: the shortest text that parses back to the same double (spec/csv.md);
+// NaN, inf and -inf as `NaN`, `inf`, `-inf`.
+std::string csv_number( double value );
 // The fields as one CSV line, ended by LF (spec/csv.md).
 std::string csv_row( const std::vector< std::string >& cells );
 

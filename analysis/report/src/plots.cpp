@@ -283,7 +283,7 @@ chart box_plot( const std::vector< box_row >& rows, const std::string& axis_labe
       }
       const std::pair< const char*, double > statistics[] = { { "min", s.min }, { "whisker low", s.whisker_low }, { "q1", s.q1 }, { "median", s.median }, { "q3", s.q3 }, { "whisker high", s.whisker_high }, { "max", s.max }, { "mean", s.mean } };
       for( const auto& [ name, value ] : statistics ) {
-         csv += csv_row( { r.label, name, format_exact( value ) } );
+         csv += csv_row( { r.label, name, csv_number( value ) } );
       }
       svg.open( "g" ).tooltip( r.label + ": median " + format_number( s.median ) + ", quartiles " + format_number( s.q1 ) + " – " + format_number( s.q3 ) + ", whiskers " + format_number( s.whisker_low ) + " – " + format_number( s.whisker_high ) + ", mean " + format_number( s.mean ) + ", n=" + std::to_string( s.n ) + " of " + std::to_string( r.runs ) + " runs" );
       svg.element( "path", { { "d", path_data().move( x( s.whisker_low ), cy ).line( x( s.q1 ), cy ).move( x( s.q3 ), cy ).line( x( s.whisker_high ), cy ).move( x( s.whisker_low ), cy - 5 ).line( x( s.whisker_low ), cy + 5 ).move( x( s.whisker_high ), cy - 5 ).line( x( s.whisker_high ), cy + 5 ).str() }, { "stroke", colour }, { "stroke-width", 1.5 }, { "fill", "none" } } );
@@ -297,7 +297,7 @@ chart box_plot( const std::vector< box_row >& rows, const std::string& axis_labe
          const double px = std::round( x( v ) );
          if( px != last ) {
             marks.move( px, cy ).line( px, cy );
-            csv += csv_row( { r.label, "outlier", format_exact( v ) } );
+            csv += csv_row( { r.label, "outlier", csv_number( v ) } );
             last = px;
          }
       }
@@ -322,7 +322,7 @@ chart share_chart( const std::vector< share_row >& rows )
       const auto& r = rows[ i ];
       const double cy = l.centre( i );
       row_label( svg, l, i, r.label, r.colour );
-      csv += csv_row( { r.label, std::to_string( r.runs ), std::to_string( r.values ), std::to_string( r.trues ), r.values ? format_exact( static_cast< double >( r.trues ) / static_cast< double >( r.values ) ) : "" } );
+      csv += csv_row( { r.label, std::to_string( r.runs ), std::to_string( r.values ), std::to_string( r.trues ), r.values ? csv_number( static_cast< double >( r.trues ) / static_cast< double >( r.values ) ) : "" } );
       if( r.values == 0 ) {
          svg.text( l.plot_left + 6, cy + 4, "no values", { { "fill", muted_text }, { "font-style", "italic" } } );
          count_annotation( svg, l.plot_right + 8, cy + 4, 0, r.runs );
@@ -509,7 +509,7 @@ chart line_chart( const std::vector< line_series >& series, const line_chart_opt
             const double nx = x( s.ecdf_values[ i ] );
             const double share = static_cast< double >( count ) / static_cast< double >( std::max< std::size_t >( 1, s.ecdf_total ) );
             const double ny = y( share );
-            csv += csv_row( { s.label, format_exact( s.ecdf_values[ i ] ), format_exact( share ) } );
+            csv += csv_row( { s.label, csv_number( s.ecdf_values[ i ] ), csv_number( share ) } );
             d.line( nx, py ).line( nx, ny );
             px = nx;
             py = ny;
@@ -520,11 +520,11 @@ chart line_chart( const std::vector< line_series >& series, const line_chart_opt
       else {
          for( std::size_t k = 0; k < s.points.size(); ++k ) {
             if( !std::isnan( s.points[ k ].y ) ) {
-               std::vector< std::string > row{ s.label, format_exact( s.points[ k ].x ), format_exact( s.points[ k ].y ) };
+               std::vector< std::string > row{ s.label, csv_number( s.points[ k ].x ), csv_number( s.points[ k ].y ) };
                if( banded ) {
                   const bool has = k < s.band_low.size() && std::isfinite( s.band_low[ k ] );
-                  row.push_back( has ? format_exact( s.band_low[ k ] ) : "" );
-                  row.push_back( has ? format_exact( s.band_high[ k ] ) : "" );
+                  row.push_back( has ? csv_number( s.band_low[ k ] ) : "" );
+                  row.push_back( has ? csv_number( s.band_high[ k ] ) : "" );
                }
                csv += csv_row( row );
             }
@@ -633,7 +633,7 @@ chart grouped_bar_chart( const std::vector< bar_group >& groups, const std::vect
             continue;
          }
          const bool ci = std::isfinite( b.value.half_width );
-         csv += csv_row( { s.label, g.label, std::to_string( b.value.n ), format_exact( b.value.mean ), ci ? format_exact( b.value.mean - b.value.half_width ) : "", ci ? format_exact( b.value.mean + b.value.half_width ) : "" } );
+         csv += csv_row( { s.label, g.label, std::to_string( b.value.n ), csv_number( b.value.mean ), ci ? csv_number( b.value.mean - b.value.half_width ) : "", ci ? csv_number( b.value.mean + b.value.half_width ) : "" } );
          const double y0 = y( 0 );
          const double ym = y( b.value.mean );
          svg.open( "g" ).tooltip( s.label + ", " + g.label + ": mean " + ( y_percent ? format_number( b.value.mean * 100, 3 ) + "%" : format_number( b.value.mean ) ) + ( std::isfinite( b.value.half_width ) ? " ± " + ( y_percent ? format_number( b.value.half_width * 100, 3 ) + "%" : format_number( b.value.half_width ) ) + " (95% CI, Student t)" : " (one run: no interval)" ) + ", n=" + std::to_string( b.value.n ) );

@@ -126,7 +126,7 @@ void report_builder::write_progress( std::size_t index, const problem& p )
             count.points.push_back( { x0, static_cast< double >( m.n ) } );
             count.points.push_back( { centre + a.bin_width / 2, static_cast< double >( m.n ) } );
             if( m.n > 0 ) {
-               csv += csv_row( { mean.label, format_exact( x0 ), format_exact( centre + a.bin_width / 2 ), std::to_string( m.n ), format_exact( m.mean ), m.n > 1 ? format_exact( m.mean - m.half_width ) : "", m.n > 1 ? format_exact( m.mean + m.half_width ) : "" } );
+               csv += csv_row( { mean.label, csv_number( x0 ), csv_number( centre + a.bin_width / 2 ), std::to_string( m.n ), csv_number( m.mean ), m.n > 1 ? csv_number( m.mean - m.half_width ) : "", m.n > 1 ? csv_number( m.mean + m.half_width ) : "" } );
             }
          }
          if( any ) {

@@ -281,7 +281,7 @@ void report_builder::write_attributes( const problem& p )
                else {
                   auto [ u, inserted ] = unknown_values.emplace( v, categories.size() );
                   if( inserted ) {
-                     categories.push_back( { "value " + format_number( v, 6 ) + " (no description)", category_colour( "", categories.size() - enum_categories + 3 ), format_exact( v ) } );
+                     categories.push_back( { "value " + format_number( v, 6 ) + " (no description)", category_colour( "", categories.size() - enum_categories + 3 ), csv_number( v ) } );
                   }
                   category = u->second;
                }

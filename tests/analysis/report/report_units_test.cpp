@@ -159,7 +159,7 @@ TEST( ReportPlots, SizeDoesNotGrowWithRuns )
    EXPECT_LT( steps.csv.size(), 60000u ) << "a row per step drawn";
    EXPECT_EQ( steps.csv.substr( 0, steps.csv.find( '\n' ) ), "planner,x,share of runs" );
    // The last step is at the largest value, half of the runs (ecdf_total is twice the values).
-   EXPECT_EQ( steps.csv.substr( steps.csv.rfind( '\n', steps.csv.size() - 2 ) + 1 ), "many," + format_exact( copy.back() ) + ",0.5\n" );
+   EXPECT_EQ( steps.csv.substr( steps.csv.rfind( '\n', steps.csv.size() - 2 ) + 1 ), "many," + csv_number( copy.back() ) + ",0.5\n" );
 }
 
 TEST( ReportDownloads, CsvCellsDataUrisAndFileNames )
