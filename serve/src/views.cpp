@@ -264,28 +264,4 @@ int group_of( const selection& s, std::size_t experiment, std::uint32_t config )
    return it != s.groups.end() && *it == label ? static_cast< int >( it - s.groups.begin() ) : -1;
 }
 
-std::string csv_cell( const std::string& text )
-{
-   std::string t = text;
-   if( !t.empty() && ( t[ 0 ] == '=' || t[ 0 ] == '+' || t[ 0 ] == '-' || t[ 0 ] == '@' || t[ 0 ] == '\t' || t[ 0 ] == '\r' ) ) {
-      char* end = nullptr;
-      std::strtod( t.c_str(), &end );
-      const bool number = ( t[ 0 ] == '-' || t[ 0 ] == '+' ) && end == t.c_str() + t.size() && t.size() > 1;
-      if( !number ) {
-         t.insert( 0, 1, '\'' );
-      }
-   }
-   if( t.find_first_of( ",\"\n\r" ) == std::string::npos ) {
-      return t;
-   }
-   std::string out = "\"";
-   for( char ch : t ) {
-      out += ch;
-      if( ch == '"' ) {
-         out += '"';
-      }
-   }
-   return out + "\"";
-}
-
 }  // namespace benchlog::serve::detail

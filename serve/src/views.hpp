@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "downloads.hpp"
 #include "store.hpp"
 
 namespace benchlog::serve::detail {
@@ -52,7 +53,8 @@ document render( store& db, const parameters& p, const std::string& kind, const 
 
 // A CSV cell: quoted when needed; a cell that a spreadsheet would read as a formula
 // (starting with = + - @, tab or carriage return, and not a number) gets a leading '.
-std::string csv_cell( const std::string& text );
+// One home with the report's downloads (analysis/report/src/downloads.hpp).
+using report::detail::csv_cell;
 
 // SVG to PDF (vector, fonts embedded) or PNG with librsvg and cairo: the page is
 // width_pt x height_pt points (PDF) or pixels (PNG).
