@@ -34,7 +34,7 @@ double root_number( std::string_view svg, std::string_view name )
 std::string csv_cell( std::string_view text )
 {
    std::string t( text );
-   if( !t.empty() && std::strchr( "=+-@\t\r", t[ 0 ] ) != nullptr ) {
+   if( !t.empty() && t[ 0 ] != '\0' && std::strchr( "=+-@\t\r", t[ 0 ] ) != nullptr ) {
       char* end = nullptr;
       std::strtod( t.c_str(), &end );
       const bool number = ( t[ 0 ] == '-' || t[ 0 ] == '+' ) && t.size() > 1 && end == t.c_str() + t.size();

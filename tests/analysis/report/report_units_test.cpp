@@ -172,6 +172,7 @@ TEST( ReportDownloads, CsvCellsDataUrisAndFileNames )
    EXPECT_EQ( csv_cell( "+cmd" ), "'+cmd" );
    EXPECT_EQ( csv_cell( "-1.5e-3" ), "-1.5e-3" ) << "a number stays a number";
    EXPECT_EQ( csv_cell( "-" ), "'-" );
+   EXPECT_EQ( csv_cell( std::string( "\0=", 2 ) ), std::string( "\0=", 2 ) ) << "a NUL is not a formula sign";
    EXPECT_EQ( csv_row( { "a", "", "=b,c" } ), "a,,\"'=b,c\"\n" );
 
    const std::string any = std::string( "<svg a=\"1\">&#% \t\n'\xc3\xa9" ) + '\0' + "\xff";
