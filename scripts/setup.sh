@@ -32,7 +32,7 @@ test_packages=(
   python3 python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest python3-scipy
   python3-matplotlib python3-jsonschema dpkg-dev file strace
   r-base-core r-cran-readr r-cran-dbi r-cran-rsqlite r-cran-dplyr r-cran-ggplot2 r-cran-survival
-  nodejs chromium poppler-utils wrk valgrind
+  nodejs chromium poppler-utils wrk
 )
 
 # Phase timing: each phase's wall time is kept and the table is printed when the script ends,
