@@ -92,12 +92,18 @@ async function downloadAll(browser, page, dir, wanted) {
     if (!wanted(name) && (taken[kind] ?? 0) >= 3) continue;  // the first three of each kind, and those wanted
     taken[kind] = (taken[kind] ?? 0) + 1;
     const before = new Set(names.keys());
-    await links[i].click();
-    const start = Date.now();
+    // Headless Chromium now and then drops a click that comes right after a finished download
+    // (1 to 3 of 50-150 clicks here, at varying places; the link is hit, checked with
+    // elementFromPoint): a click that starts nothing in 2 s is repeated, as a user would, up to
+    // five times; a link that never downloads still fails.
     let guid;
-    while (!guid && Date.now() - start < 10000) {
-      guid = [...names.keys()].find((g) => !before.has(g));
-      if (!guid) await new Promise((r) => setTimeout(r, 20));
+    for (let attempt = 0; !guid && attempt < 5; attempt++) {
+      await links[i].click();
+      const start = Date.now();
+      while (!guid && Date.now() - start < 2000) {
+        guid = [...names.keys()].find((g) => !before.has(g));
+        if (!guid) await new Promise((r) => setTimeout(r, 20));
+      }
     }
     if (!guid) { files.push({ index: i, error: 'no download began' }); continue; }
     const state = done.has(guid) ? done.get(guid) : await Promise.race([new Promise((r) => done.set(guid, r)), new Promise((r) => setTimeout(() => r('timeout'), 10000))]);
