@@ -22,6 +22,7 @@ benchlog_add_library(format
     src/columns.cpp
     src/reference_schema.cpp
     src/diagnostic.cpp
+    src/error.cpp
     src/dialect.cpp
     src/input_files.cpp
     src/inputs.cpp

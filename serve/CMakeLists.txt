@@ -39,6 +39,7 @@ target_include_directories(benchlog_serve PUBLIC
   PRIVATE src ${PROJECT_SOURCE_DIR}/analysis/report/src)
 target_compile_features(benchlog_serve PUBLIC cxx_std_17)
 target_link_libraries(benchlog_serve
+  PUBLIC benchlog::format   # benchlog/error.hpp
   PRIVATE benchlog_report benchlog_compare benchlog::backends benchlog::storage benchlog::sqlite SQLite::SQLite3 nlohmann_json::nlohmann_json
           PkgConfig::BENCHLOG_HTTPLIB PkgConfig::BENCHLOG_RSVG Threads::Threads $<BUILD_INTERFACE:benchlog_warnings>)
 # Whatever links this library (the CLI) has the command: BENCHLOG_HAVE_SERVE.

@@ -15,5 +15,6 @@ benchlog_add_library(compare
     src/survival.cpp
   HEADERS compare.hpp compare/adjust.hpp compare/distributions.hpp compare/power.hpp
     compare/proportions.hpp compare/ranks.hpp compare/survival.hpp
-  PRIVATE benchlog_report_data benchlog::sqlite benchlog::storage benchlog::migrate benchlog::format
+  PUBLIC benchlog::format   # benchlog/error.hpp
+  PRIVATE benchlog_report_data benchlog::sqlite benchlog::storage benchlog::migrate
     $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

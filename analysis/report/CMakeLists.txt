@@ -19,6 +19,6 @@ benchlog_add_library(report
     src/setup_section.cpp
     src/svg.cpp
   HEADERS report.hpp
-  PUBLIC benchlog_report_data
+  PUBLIC benchlog_report_data benchlog::format   # benchlog/error.hpp
   # The comparison section.
   PRIVATE benchlog_compare SQLite::SQLite3)

@@ -10,4 +10,5 @@ benchlog_add_library(migrate
     src/steps.cpp
     src/summary.cpp
   HEADERS migrate.hpp
-  PRIVATE benchlog::sqlite benchlog::storage benchlog::format SQLite::SQLite3)
+  PUBLIC benchlog::format   # benchlog/error.hpp
+  PRIVATE benchlog::sqlite benchlog::storage SQLite::SQLite3)

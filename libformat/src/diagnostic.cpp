@@ -107,7 +107,9 @@ void escape_into( std::string& out, char c )
    }
 }
 
-const char* severity_word( severity level )
+}  // namespace
+
+const char* severity_name( severity level ) noexcept
 {
    switch( level ) {
       case severity::note:
@@ -119,8 +121,6 @@ const char* severity_word( severity level )
    }
    return "error";
 }
-
-}  // namespace
 
 const code_info& info( code c ) noexcept
 {
@@ -166,7 +166,7 @@ std::string format_text( const diagnostic& d )
    if( d.pos.line > 0 ) {
       out += fmt::format( ":{}:{}", d.pos.line, d.pos.column );
    }
-   out += fmt::format( ": {}: {} [{}]\n", severity_word( d.level ), d.message, code_text( d.id ) );
+   out += fmt::format( ": {}: {} [{}]\n", severity_name( d.level ), d.message, code_text( d.id ) );
    if( d.pos.line > 0 ) {
       std::string shown;
       std::vector< std::size_t > starts;   // where each byte's escaped text starts in `shown`
@@ -207,7 +207,7 @@ std::string format_json_object( const diagnostic& d )
    j[ "file" ] = d.file;
    j[ "line" ] = d.pos.line;
    j[ "column" ] = d.pos.column;
-   j[ "severity" ] = severity_word( d.level );
+   j[ "severity" ] = severity_name( d.level );
    j[ "code" ] = code_text( d.id );
    j[ "message" ] = d.message;
    return j.dump( -1, ' ', false, nlohmann::json::error_handler_t::replace );

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "benchlog/ascii.hpp"
 #include "benchlog/reference_schema.hpp"
 #include "benchlog/value.hpp"
 #include "sql_words.hpp"
@@ -50,12 +51,6 @@ bool unsafe_for_reference( const std::string& column )
       }
    }
    return detail::is_sql_keyword( column );
-}
-
-bool equals_ignore_case( const std::string& a, const char* b )
-{
-   const std::string_view v( b );
-   return a.size() == v.size() && std::equal( a.begin(), a.end(), v.begin(), []( char x, char y ) { return std::tolower( static_cast< unsigned char >( x ) ) == std::tolower( static_cast< unsigned char >( y ) ); } );
 }
 
 std::string lower( std::string s )
@@ -153,12 +148,12 @@ void validator::impl::check_properties( const std::vector< property_decl >& prop
       columns.emplace( key, &p );
       if( !progress ) {
          for( const auto& fixed : reference_schema::runs ) {
-            if( equals_ignore_case( column, fixed.name ) ) {
+            if( iequals( column, fixed.name ) ) {
                add( code::column_name_collision, p.pos, fmt::format( "property '{}' collides with the fixed column '{}' of table runs", p.name, fixed.name ) );
             }
          }
       }
-      else if( equals_ignore_case( column, "runid" ) ) {
+      else if( iequals( column, "runid" ) ) {
          add( code::column_name_collision, p.pos, fmt::format( "property '{}' collides with the fixed column 'runid' of table progress", p.name ) );
       }
       if( unsafe_for_reference( column ) ) {
@@ -224,7 +219,7 @@ void validator::impl::on_preamble( const preamble& pre, dialect d )
       }
       columns.emplace( key, &p );
       for( const auto& fixed : reference_schema::experiments ) {
-         if( equals_ignore_case( column, fixed.name ) ) {
+         if( iequals( column, fixed.name ) ) {
             add( code::column_name_collision, p.pos, fmt::format( "experiment property '{}' collides with the fixed column '{}'", p.name, fixed.name ) );
          }
       }

@@ -6,23 +6,11 @@
 #include <cstring>
 #include <string>
 
+#include "benchlog/ascii.hpp"
+
 namespace benchlog {
 
 namespace {
-
-bool equals_ignore_case( std::string_view a, std::string_view b ) noexcept
-{
-   if( a.size() != b.size() ) {
-      return false;
-   }
-   for( std::size_t i = 0; i < a.size(); ++i ) {
-      const char x = ( a[ i ] >= 'a' && a[ i ] <= 'z' ) ? char( a[ i ] - 32 ) : a[ i ];
-      if( x != b[ i ] ) {
-         return false;
-      }
-   }
-   return true;
-}
 
 bool is_digit( char c ) noexcept
 {
@@ -32,7 +20,7 @@ bool is_digit( char c ) noexcept
 // VARCHAR(n), any case.
 bool is_varchar( std::string_view t ) noexcept
 {
-   if( t.size() < 10 || !equals_ignore_case( t.substr( 0, 8 ), "VARCHAR(" ) || t.back() != ')' ) {
+   if( t.size() < 10 || !iequals( t.substr( 0, 8 ), "VARCHAR(" ) || t.back() != ')' ) {
       return false;
    }
    for( char c : t.substr( 8, t.size() - 9 ) ) {
@@ -53,10 +41,10 @@ nonfinite nonfinite_of( std::string_view t ) noexcept
       negative = body.front() == '-';
       body.remove_prefix( 1 );
    }
-   if( equals_ignore_case( body, "NAN" ) ) {
+   if( iequals( body, "NAN" ) ) {
       return nonfinite::nan;
    }
-   if( equals_ignore_case( body, "INF" ) || equals_ignore_case( body, "INFINITY" ) ) {
+   if( iequals( body, "INF" ) || iequals( body, "INFINITY" ) ) {
       return negative ? nonfinite::neg_inf : nonfinite::pos_inf;
    }
    return nonfinite::none;
@@ -106,19 +94,19 @@ bool is_decimal( std::string_view t, char point ) noexcept
 
 value_kind kind_of_type( std::string_view t ) noexcept
 {
-   if( equals_ignore_case( t, "BOOLEAN" ) ) {
+   if( iequals( t, "BOOLEAN" ) ) {
       return value_kind::boolean;
    }
-   if( equals_ignore_case( t, "INTEGER" ) || equals_ignore_case( t, "INT" ) || equals_ignore_case( t, "BIGINT" ) ) {
+   if( iequals( t, "INTEGER" ) || iequals( t, "INT" ) || iequals( t, "BIGINT" ) ) {
       return value_kind::integer;
    }
-   if( equals_ignore_case( t, "REAL" ) || equals_ignore_case( t, "DOUBLE" ) ) {
+   if( iequals( t, "REAL" ) || iequals( t, "DOUBLE" ) ) {
       return value_kind::real;
    }
-   if( equals_ignore_case( t, "ENUM" ) ) {
+   if( iequals( t, "ENUM" ) ) {
       return value_kind::enum_index;
    }
-   if( equals_ignore_case( t, "STRING" ) || equals_ignore_case( t, "TEXT" ) || is_varchar( t ) ) {
+   if( iequals( t, "STRING" ) || iequals( t, "TEXT" ) || is_varchar( t ) ) {
       return value_kind::text;
    }
    return value_kind::unknown;
@@ -214,6 +202,40 @@ std::optional< double > parse_double( std::string_view t ) noexcept
       return std::nullopt;
    }
    return v;
+}
+
+stored_text read_stored_text( std::string_view text, value_kind kind ) noexcept
+{
+   using tag = stored_text::tag;
+   if( text.empty() ) {
+      return { tag::null };
+   }
+   if( kind == value_kind::text ) {
+      return { tag::text };
+   }
+   // Before the type: NULL in every numeric column, BOOLEAN and ENUM too (merge's rule).
+   if( nonfinite_of( text ) != nonfinite::none ) {
+      return { tag::nonfinite };
+   }
+   const bool any = kind == value_kind::unknown;
+   if( ( any || kind == value_kind::boolean ) && ( text == "true" || text == "false" ) ) {
+      return { tag::boolean_word, text == "true" ? 1.0 : 0.0 };
+   }
+   if( kind == value_kind::boolean || kind == value_kind::integer || kind == value_kind::enum_index ) {
+      const typed_value v = interpret( text, kind );
+      if( v.t == typed_value::tag::boolean ) {
+         return { tag::number, v.b ? 1.0 : 0.0 };
+      }
+      if( v.t == typed_value::tag::integer ) {
+         return { tag::number, double( v.i ) };
+      }
+      return v.t == typed_value::tag::real ? stored_text{ tag::number, v.r } : stored_text{ tag::text };   // real: beyond 64 bits
+   }
+   const typed_value v = interpret( text, value_kind::real );
+   if( v.t != typed_value::tag::real ) {
+      return { tag::text };
+   }
+   return { v.comma_decimal ? tag::comma_decimal : tag::number, v.r };
 }
 
 typed_value interpret( std::string_view text, value_kind kind ) noexcept

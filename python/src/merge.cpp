@@ -105,10 +105,10 @@ py_log_result log_result_of( const storage::database_input_result& d )
 {
    py_log_result p;
    p.file = d.file;
-   p.outcome = d.failure == storage::merge_failure::none ? "merged" : "rejected";
+   p.outcome = d.failure == std::nullopt ? "merged" : "rejected";
    p.runs = d.report.runs;
    p.progress_rows = d.report.progress;
-   if( d.failure != storage::merge_failure::none ) {
+   if( d.failure != std::nullopt ) {
       diagnostic e;
       e.level = severity::error;
       e.id = code::io_error;   // no code of its own: the message says why
@@ -186,18 +186,13 @@ path, in the order given). replaced: replace=True and the new database is in pla
          }
          std::string refused;
          if( r.nothing_merged ) {
-            switch( r.failure ) {
-               case storage::merge_failure::usage:
-                  throw py::value_error( r.error );
-               case storage::merge_failure::io:
-                  if( r.error_number != 0 ) {
-                     throw os_error( r.error_number, r.error_file );   // OSError (FileNotFoundError, PermissionError, ...)
-                  }
-                  PyErr_SetString( PyExc_OSError, r.error.c_str() );
-                  throw py::error_already_set();
-               default:
-                  refused = r.error;
+            if( r.failure == error::kind::io && r.error_number != 0 ) {
+               throw os_error( r.error_number, r.error_file );   // OSError (FileNotFoundError, PermissionError, ...)
             }
+            if( r.failure && *r.failure != error::kind::invalid ) {
+               throw error( *r.failure, r.error );   // module.cpp's translation: ValueError, OSError
+            }
+            refused = r.error;   // the Python side raises DatabaseError with the summary
          }
          py_merge_summary s;
          s.database = r.target;
@@ -206,15 +201,15 @@ path, in the order given). replaced: replace=True and the new database is in pla
          }
          for( const auto& d : r.databases ) {
             s.logs.append( py::cast( log_result_of( d ) ) );
-            s.merged += d.failure == storage::merge_failure::none ? 1 : 0;
-            s.rejected += d.failure == storage::merge_failure::none ? 0 : 1;
+            s.merged += d.failure == std::nullopt ? 1 : 0;
+            s.rejected += d.failure == std::nullopt ? 0 : 1;
             s.runs += d.report.runs;
          }
          s.merged += r.summary.merged;
          s.skipped = r.summary.duplicates;
          s.rejected += r.summary.rejected;
          s.runs += r.summary.runs;
-         if( !r.nothing_merged && r.failure != storage::merge_failure::none ) {
+         if( !r.nothing_merged && r.failure != std::nullopt ) {
             s.database_failed = true;
             s.database_error = r.summary.database_failed ? r.summary.database_error : r.error;
          }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "benchlog/atomic_file.hpp"
+#include "benchlog/error.hpp"
 #include "bindings.hpp"
 
 namespace benchlog::python {
@@ -57,6 +58,22 @@ PYBIND11_MODULE( _benchlog, m )
          if( args != nullptr ) {
             PyErr_SetObject( PyExc_OSError, args );
             Py_DECREF( args );
+         }
+      }
+      catch( const benchlog::error& e ) {
+         // The one mapping of the libraries' kinds to Python: a bad argument ValueError,
+         // an input that is not what was asked for benchlog.InvalidLogError (a ValueError
+         // too), a file or database failure OSError.
+         switch( e.error_kind() ) {
+            case benchlog::error::kind::usage:
+               PyErr_SetString( PyExc_ValueError, e.what() );
+               break;
+            case benchlog::error::kind::invalid:
+               PyErr_SetObject( py::module_::import( "benchlog" ).attr( "InvalidLogError" ).ptr(), benchlog::python::text( e.what() ).ptr() );
+               break;
+            case benchlog::error::kind::io:
+               PyErr_SetString( PyExc_OSError, e.what() );
+               break;
          }
       }
    } );

@@ -37,6 +37,13 @@ std::string dump( const json& j )
    return j.dump( -1, ' ', false, json::error_handler_t::replace );
 }
 
+// The one mapping of benchlog::error's kinds to HTTP statuses: what the request
+// names or sends is at fault (400), or the machine is (503).
+int http_status( const benchlog::error& e ) noexcept
+{
+   return e.error_kind() == benchlog::error::kind::io ? 503 : 400;
+}
+
 void send_error( httplib::Response& res, int status, const std::string& message )
 {
    res.status = status;
@@ -528,14 +535,11 @@ void server::state::routes()
       try {
          std::rethrow_exception( ep );
       }
-      catch( const detail::bad_request& e ) {
-         send_error( res, 400, e.what() );
+      catch( const benchlog::error& e ) {   // bad_request (usage), store_error (invalid or io)
+         send_error( res, http_status( e ), e.what() );
       }
       catch( const std::out_of_range& e ) {
          send_error( res, 404, e.what() );
-      }
-      catch( const detail::store_error& e ) {
-         send_error( res, e.invalid() ? 400 : 503, e.what() );
       }
       catch( const std::exception& e ) {
          if( !options.quiet ) {
@@ -597,13 +601,13 @@ server::server( const server_options& options, std::ostream& out, std::ostream& 
       m->main = std::make_shared< detail::store >( options.database, l, false );
    }
    catch( const detail::store_error& e ) {
-      throw serve_error( e.what(), e.invalid() );
+      throw serve_error( e.error_kind(), e.what() );
    }
    std::error_code ec;
    const auto base = std::filesystem::temp_directory_path( ec );
    std::string t = ( ( ec ? std::filesystem::path( "/tmp" ) : base ) / "benchlog-serve-XXXXXX" ).string();
    if( ::mkdtemp( t.data() ) == nullptr ) {
-      throw serve_error( "cannot create a temporary directory for uploads", false );
+      throw serve_error( error::kind::io, "cannot create a temporary directory for uploads" );
    }
    m->temp = t;
    const unsigned threads = std::max( 1u, options.threads );
@@ -620,7 +624,7 @@ server::server( const server_options& options, std::ostream& out, std::ostream& 
    m->port = options.port == 0 ? m->http.bind_to_any_port( options.host ) : ( m->http.bind_to_port( options.host, options.port ) ? options.port : -1 );
    if( m->port <= 0 ) {
       std::filesystem::remove_all( m->temp, ec );
-      throw serve_error( "cannot listen on " + options.host + ":" + std::to_string( options.port ) + ": " + std::strerror( errno ), false );
+      throw serve_error( error::kind::io, "cannot listen on " + options.host + ":" + std::to_string( options.port ) + ": " + std::strerror( errno ) );
    }
    m->janitor = std::thread( [ this ] {
       std::unique_lock< std::mutex > lock( m->janitor_mutex );

@@ -11,6 +11,7 @@
 
 #include "benchlog/backends.hpp"
 #include "benchlog/sqlite_connection.hpp"
+#include "benchlog/value.hpp"
 #include "benchlog/storage.hpp"
 
 namespace benchlog::serve::detail {
@@ -28,18 +29,19 @@ std::int64_t now_ms()
 
 double parse_value( const std::string& s )
 {
-   if( s == "true" || s == "TRUE" || s == "True" ) {
-      return 1;
+   // As benchlog merge would have stored the text (benchlog::read_stored_text).
+   const stored_text v = read_stored_text( s, value_kind::unknown );
+   switch( v.t ) {
+      case stored_text::tag::boolean_word:
+      case stored_text::tag::comma_decimal:
+      case stored_text::tag::number:
+         return v.number;
+      case stored_text::tag::null:
+      case stored_text::tag::nonfinite:
+      case stored_text::tag::text:
+         break;
    }
-   if( s == "false" || s == "FALSE" || s == "False" ) {
-      return 0;
-   }
-   if( s.empty() ) {
-      return nan;
-   }
-   char* end = nullptr;
-   const double v = std::strtod( s.c_str(), &end );
-   return end == s.c_str() + s.size() ? v : nan;
+   return nan;
 }
 
 namespace {

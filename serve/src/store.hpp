@@ -12,21 +12,19 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "benchlog/error.hpp"
 
 namespace benchlog::serve::detail {
 
 // A failure of the database (unreadable, not a benchmark database, a query over
 // its limits); `invalid` when the content is at fault, not the machine.
-class store_error : public std::runtime_error {
+class store_error : public benchlog::error {
 public:
-   store_error( const std::string& message, bool invalid ) : std::runtime_error( message ), m_invalid( invalid ) {}
-   [[nodiscard]] bool invalid() const noexcept { return m_invalid; }
-
-private:
-   bool m_invalid;
+   store_error( const std::string& message, bool invalid ) : error( invalid ? kind::invalid : kind::io, message ) {}
+   [[nodiscard]] bool invalid() const noexcept { return error_kind() == kind::invalid; }
 };
 
 enum class attribute_kind { numeric, boolean, enumeration, text, empty };

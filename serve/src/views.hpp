@@ -4,7 +4,6 @@
 
 #include <cstddef>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,10 +11,10 @@
 
 namespace benchlog::serve::detail {
 
-// A state value that names nothing in the database: HTTP 400, the message lists what exists.
-class bad_request : public std::runtime_error {
+// A state value that names nothing in the database (kind usage: HTTP 400), the message lists what exists.
+class bad_request : public benchlog::error {
 public:
-   explicit bad_request( const std::string& message ) : std::runtime_error( message ) {}
+   explicit bad_request( const std::string& message ) : error( kind::usage, message ) {}
 };
 
 using parameters = std::map< std::string, std::string >;

@@ -4,6 +4,9 @@
 set(database_libraries benchlog::sqlite benchlog::storage benchlog::format SQLite::SQLite3)
 benchlog_add_test(database_differential_test SOURCES differential_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 300)
 benchlog_add_test(database_fixes_test SOURCES fixes_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 120)
+# The value repair (true/false, NaN spellings, comma decimals): one rule, and merge's fast path agreeing with it.
+benchlog_add_test(database_value_repair_test SOURCES value_repair_test.cpp LIBRARIES benchlog::storage LABELS database TIMEOUT 60)
+target_include_directories(database_value_repair_test PRIVATE ${PROJECT_SOURCE_DIR}/database/storage/src)
 # benchlog/reference_schema.hpp against SQLite and the database layer.
 benchlog_add_test(database_reference_schema_test SOURCES reference_schema_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 60)
 benchlog_add_test(database_safety_test SOURCES safety_test.cpp LIBRARIES ${database_libraries} LABELS database TIMEOUT 300)

@@ -14,11 +14,6 @@
 namespace benchlog::test {
 namespace {
 
-const char* severity_word( severity s )
-{
-   return s == severity::error ? "error" : ( s == severity::warning ? "warning" : "note" );
-}
-
 const char* impact_words( impact i )
 {
    switch( i ) {
@@ -74,7 +69,7 @@ TEST( spec, errors_md_lists_exactly_the_catalogue )
          ADD_FAILURE() << c.text << " (" << c.summary << ") is not documented in spec/errors.md";
          continue;
       }
-      EXPECT_EQ( it->second.severity, severity_word( c.level ) );
+      EXPECT_EQ( it->second.severity, severity_name( c.level ) );
       EXPECT_EQ( it->second.impact, impact_words( c.breaks ) );
       EXPECT_EQ( it->second.order, k ) << "spec/errors.md lists the codes in the catalogue's order";
       EXPECT_EQ( c.text[ 0 ], c.level == severity::error ? 'E' : 'W' );

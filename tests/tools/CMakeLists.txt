@@ -2,6 +2,8 @@
 # class of bad input, benchlog-produce (produce/), and the installed package used by the
 # standalone example examples/emit_log.
 benchlog_add_test(conform_test SOURCES conform_test.cpp LIBRARIES benchlog_cli nlohmann_json::nlohmann_json)
+# benchlog::error's kinds and their one mapping to exit codes (cli::run); iequals.
+benchlog_add_test(error_kinds_test SOURCES error_kinds_test.cpp LIBRARIES benchlog_cli)
 # `benchlog validate` run as a process on the fixtures and the corpus (label format, as before).
 benchlog_add_test(validate_test SOURCES validate_test.cpp
   LIBRARIES benchlog::format nlohmann_json::nlohmann_json LABELS format TIMEOUT 120)

@@ -92,7 +92,32 @@ int run( const std::vector< std::string >& args, std::ostream& out, std::ostream
       }
       return exit_usage;
    }
-   return c->run( std::vector< std::string >( args.begin() + 1, args.end() ), out, err );
+   const std::string program = std::string( "benchlog " ) + c->name;
+   try {
+      return c->run( std::vector< std::string >( args.begin() + 1, args.end() ), out, err );
+   }
+   catch( const error& e ) {
+      return print_error( program, e, err );
+   }
+   catch( const std::bad_alloc& ) {
+      err << program << ": error: out of memory\n";
+      return exit_io;
+   }
+}
+
+void print_error( const std::string& program, const std::string& message, std::ostream& err )
+{
+   if( message.empty() ) {
+      return;
+   }
+   const auto cut = message.rfind( '\n' );
+   err << ( cut == std::string::npos ? std::string() : message.substr( 0, cut + 1 ) ) << program << ": error: " << ( cut == std::string::npos ? message : message.substr( cut + 1 ) ) << '\n';
+}
+
+int print_error( const std::string& program, const error& e, std::ostream& err )
+{
+   print_error( program, e.what(), err );
+   return exit_code_for( e.error_kind() );
 }
 
 int parse_arguments( CLI::App& app, const std::vector< std::string >& args, std::ostream& out, std::ostream& err )
@@ -118,23 +143,49 @@ int parse_arguments( CLI::App& app, const std::vector< std::string >& args, std:
    return -1;
 }
 
-int exit_code_for( failure f ) noexcept
+int exit_code_for( error::kind k ) noexcept
+{
+   switch( k ) {
+      case error::kind::usage:
+         return exit_usage;
+      case error::kind::io:
+         return exit_io;
+      case error::kind::invalid:
+         break;
+   }
+   return exit_invalid;
+}
+
+error target_error( const std::string& target, const storage::database_error& e )
+{
+   if( dynamic_cast< const storage::postgres_unavailable* >( &e ) != nullptr ) {
+      return e;
+   }
+   return error( e.error_kind(), storage::shown_target( target ) + ": " + e.what() );
+}
+
+error::kind kind_of( failure f ) noexcept
 {
    switch( f ) {
       case failure::usage:
-         return exit_usage;
+         return error::kind::usage;
       case failure::missing:
       case failure::unreadable:
       case failure::directory:
       case failure::io:
-         return exit_io;
+         return error::kind::io;
       case failure::not_a_log:
       case failure::not_a_database:
       case failure::binary:
       case failure::invalid:
          break;
    }
-   return exit_invalid;
+   return error::kind::invalid;
+}
+
+int exit_code_for( failure f ) noexcept
+{
+   return exit_code_for( kind_of( f ) );
 }
 
 failure failure_of( const diagnostic& d ) noexcept

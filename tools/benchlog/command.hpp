@@ -7,10 +7,15 @@
 #include <vector>
 
 #include "benchlog/diagnostic.hpp"
+#include "benchlog/error.hpp"
 #include "cli_text.hpp"
 
 namespace CLI {
 class App;
+}
+
+namespace benchlog::storage {
+class database_error;
 }
 
 namespace benchlog::cli {
@@ -41,7 +46,19 @@ enum class failure {
    binary,               // 1: binary data where text is read (E003)
    invalid,              // 1: an invalid or rejected log, a regression, a check that found changes
 };
+error::kind kind_of( failure f ) noexcept;
+
+// The one mapping of what went wrong to the exit code: usage 2, io 3, invalid 1.
+// A command lets a library's benchlog::error propagate: run() prints it
+// ("benchlog NAME: error: MESSAGE") and returns this code. Where a command adds
+// context, it throws benchlog::error( e.error_kind(), context + e.what() ).
+int exit_code_for( error::kind k ) noexcept;
 int exit_code_for( failure f ) noexcept;
+
+// A database target's failure, for a command to throw: "TARGET: message" (a
+// PostgreSQL password shown as ***), of the same kind; postgres_unavailable names
+// the target already and is passed on as it is.
+error target_error( const std::string& target, const storage::database_error& e );
 
 // A log's worst diagnostic as a failure: E001 (cannot be read) is I/O, E003 binary,
 // any other error invalid input.
@@ -76,7 +93,15 @@ struct registrar {
 #define BENCHLOG_COMMAND( NAME, SUMMARY, FUNCTION ) \
    static const ::benchlog::cli::registrar benchlog_registrar_##FUNCTION{ ::benchlog::cli::command{ NAME, SUMMARY, &FUNCTION } }
 
-// `benchlog ARGS...`: dispatches to a subcommand (args excludes the program name).
+// "PROGRAM: error: MESSAGE" on err; a diagnostic before the message's last line (a
+// log that fails validation) is printed as it is. Nothing for an empty message.
+void print_error( const std::string& program, const std::string& message, std::ostream& err );
+// The same for e, returning its exit code: what run() does with an error out of a
+// command, for a command that goes on with its next input after one failed.
+int print_error( const std::string& program, const error& e, std::ostream& err );
+
+// `benchlog ARGS...`: dispatches to a subcommand (args excludes the program name);
+// a benchlog::error (or std::bad_alloc, io) out of it becomes its exit code.
 int run( const std::vector< std::string >& args, std::ostream& out, std::ostream& err );
 
 // Parses args (without the subcommand name) into app. Returns -1 to go on, or the

@@ -14,11 +14,6 @@
 
 namespace benchlog::cli {
 
-struct input_failure {
-   int code;
-   std::string message;
-};
-
 // A folder for the databases made from logs; removed with everything in it.
 class scratch {
 public:
@@ -26,7 +21,7 @@ public:
    {
       std::string pattern = ( std::filesystem::temp_directory_path() / "benchlog-compare-XXXXXX" ).string();
       if( ::mkdtemp( pattern.data() ) == nullptr ) {
-         throw input_failure{ exit_io, "cannot create a temporary folder in " + std::filesystem::temp_directory_path().string() };
+         throw error( error::kind::io, "cannot create a temporary folder in " + std::filesystem::temp_directory_path().string() );
       }
       m_path = pattern;
    }

@@ -54,7 +54,7 @@ std::unique_ptr< database > open( const std::string& path )
       return std::make_unique< database >( path );
    }
    catch( const report::report_error& e ) {
-      throw compare_error( e.error_kind() == report::report_error::kind::io ? compare_error::kind::io : compare_error::kind::invalid, e.what() );
+      throw compare_error( e.error_kind(), e.what() );   // the reader throws io or invalid
    }
 }
 

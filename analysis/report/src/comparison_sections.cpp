@@ -88,8 +88,7 @@ void report_builder::write_comparison()
       r = compare::compare( baseline, candidate, o );
    }
    catch( const compare::compare_error& e ) {
-      const auto k = e.error_kind();
-      throw report_error( k == compare::compare_error::kind::io ? report_error::kind::io : k == compare::compare_error::kind::usage ? report_error::kind::usage : report_error::kind::invalid, e.what() );
+      throw report_error( e.error_kind(), e.what() );
    }
    const bool nothing = !r.nothing_compared.empty();
    m_out += "<section class=\"experiment comparison\" id=\"comparison\" data-verdict=\"" + std::string( r.regression() ? "regression" : nothing ? "nothing tested" : "no regression" ) + "\">\n";

@@ -3,7 +3,6 @@
 #include <sqlite3.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -12,6 +11,7 @@
 #include "benchlog/reference_schema.hpp"
 #include "benchlog/report.hpp"
 #include "benchlog/sqlite_connection.hpp"
+#include "benchlog/value.hpp"
 #include "statistics.hpp"
 #include "text.hpp"
 
@@ -134,37 +134,27 @@ cell_class read_number( sqlite3_stmt* stmt, int col, double& out )
          break;
    }
    const auto* p = reinterpret_cast< const char* >( sqlite3_column_text( stmt, col ) );
-   std::string_view s( p != nullptr ? p : "", static_cast< std::size_t >( sqlite3_column_bytes( stmt, col ) ) );
-   while( !s.empty() && ( s.front() == ' ' || s.front() == '\t' ) ) {
-      s.remove_prefix( 1 );
+   // Text as benchlog merge would have stored it (benchlog::read_stored_text).
+   const stored_text v = read_stored_text( std::string_view( p != nullptr ? p : "", static_cast< std::size_t >( sqlite3_column_bytes( stmt, col ) ) ), value_kind::unknown );
+   switch( v.t ) {
+      case stored_text::tag::null:
+         return cell_class::null;
+      case stored_text::tag::nonfinite:
+         return cell_class::nonfinite;
+      case stored_text::tag::boolean_word:
+         out = v.number;
+         return cell_class::word_boolean;
+      case stored_text::tag::comma_decimal:
+      case stored_text::tag::number:
+         if( !is_usable( v.number ) ) {
+            return cell_class::nonfinite;
+         }
+         out = v.number;
+         return cell_class::number;
+      case stored_text::tag::text:
+         break;
    }
-   while( !s.empty() && ( s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n' ) ) {
-      s.remove_suffix( 1 );
-   }
-   if( s.empty() ) {
-      return cell_class::null;
-   }
-   const std::string word = lower( std::string( s.substr( 0, 6 ) ) );
-   if( s.size() <= 5 && ( word == "true" || word == "false" ) ) {
-      out = word == "true" ? 1 : 0;
-      return cell_class::word_boolean;
-   }
-   if( s.front() == '+' ) {
-      s.remove_prefix( 1 );
-   }
-   double v = 0;
-   const auto [ end, ec ] = std::from_chars( s.data(), s.data() + s.size(), v );
-   if( ec == std::errc::result_out_of_range && end == s.data() + s.size() ) {
-      return cell_class::nonfinite;
-   }
-   if( ec != std::errc() || end != s.data() + s.size() ) {
-      return cell_class::text;
-   }
-   if( !is_usable( v ) ) {
-      return cell_class::nonfinite;
-   }
-   out = v;
-   return cell_class::number;
+   return cell_class::text;
 }
 
 bool contains( const std::string& haystack, const char* needle )

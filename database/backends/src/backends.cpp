@@ -65,7 +65,7 @@ std::string shown_target( const std::string& target )
 }
 
 postgres_unavailable::postgres_unavailable( const std::string& target )
-   : database_error( shown_target( target ) + ": this benchlog was built without PostgreSQL (libpq-dev missing or -DBENCHLOG_POSTGRESQL=OFF)" )
+   : database_error( shown_target( target ) + ": this benchlog was built without PostgreSQL (libpq-dev missing or -DBENCHLOG_POSTGRESQL=OFF)", true, kind::usage )
 {}
 
 std::unique_ptr< backend > open_backend( const std::string& target, const sqlite::open_options& sqlite_options )

@@ -21,11 +21,6 @@ std::string directory_of( const std::string& path )
    return p.has_parent_path() ? p.parent_path().string() : std::string( "." );
 }
 
-merge_failure failure_of( mg::error::kind k ) noexcept
-{
-   return k == mg::error::kind::io ? merge_failure::io : merge_failure::invalid;
-}
-
 // A detail::atomic_file that the front end is told of (merge_into_options::temporary).
 class temporary_beside {
 public:
@@ -72,7 +67,7 @@ private:
 merge_failure check_target( const std::string& target, std::string& error )
 {
    if( !mg::is_sqlite_file( target ) ) {
-      return merge_failure::none;   // new, empty, or not a database: opening it reports it
+      return std::nullopt;   // new, empty, or not a database: opening it reports it
    }
    try {
       const mg::detected_layout d = mg::detect_file( target );
@@ -80,22 +75,22 @@ merge_failure check_target( const std::string& target, std::string& error )
          case mg::layout::empty:
          case mg::layout::ompl_reference:
          case mg::layout::benchlog:
-            return merge_failure::none;
+            return std::nullopt;
          case mg::layout::unknown:
             error = target + ": not a benchmark database layout that benchlog knows; nothing merged";
-            return merge_failure::invalid;
+            return benchlog::error::kind::invalid;
          case mg::layout::benchlog_newer:
             error = target + ": written by a newer benchlog; nothing merged";
-            return merge_failure::invalid;
+            return benchlog::error::kind::invalid;
          default:
             // Merging into it would stamp it as the current layout while its tables are not.
             error = target + " has the layout " + mg::to_string( d.kind ) + " (" + mg::describe( d.kind ) + "); run 'benchlog migrate " + target + "' first (it keeps every run); nothing merged";
-            return merge_failure::invalid;
+            return benchlog::error::kind::invalid;
       }
    }
    catch( const mg::error& e ) {
       error = e.what();
-      return failure_of( e.error_kind() );
+      return e.error_kind();
    }
 }
 
@@ -115,7 +110,7 @@ bool merge_into_result::rejected() const noexcept
       return true;
    }
    for( const auto& d : databases ) {
-      if( d.failure != merge_failure::none ) {
+      if( d.failure != std::nullopt ) {
          return true;
       }
    }
@@ -141,21 +136,21 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
    }
    if( postgres ) {
       if( !databases.empty() ) {
-         refuse( r, merge_failure::usage, databases.front() + ": an SQLite database can be merged into an SQLite target only" );
+         refuse( r, benchlog::error::kind::usage, databases.front() + ": an SQLite database can be merged into an SQLite target only" );
          return r;
       }
       if( options.replace || !options.mysql.empty() ) {
-         refuse( r, merge_failure::usage, "--replace and --mysql are for SQLite files; export a PostgreSQL database with benchlog export --to sqlite" );
+         refuse( r, benchlog::error::kind::usage, "--replace and --mysql are for SQLite files; export a PostgreSQL database with benchlog export --to sqlite" );
          return r;
       }
       if( !postgres_available() ) {
-         refuse( r, merge_failure::usage, postgres_unavailable( target ).what() );
+         refuse( r, benchlog::error::kind::usage, postgres_unavailable( target ).what() );
          return r;
       }
    }
    else {
       std::string error;
-      if( const merge_failure f = check_target( target, error ); f != merge_failure::none ) {
+      if( const merge_failure f = check_target( target, error ); f != std::nullopt ) {
          refuse( r, f, error );
          return r;
       }
@@ -166,7 +161,7 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
    if( !options.mysql.empty() ) {
       dump = std::make_unique< temporary_beside >( options.mysql, ".tmp-", false, options );
       if( !dump->file().ok() ) {
-         refuse( r, merge_failure::io, dump->file().error() + "; nothing merged" );
+         refuse( r, benchlog::error::kind::io, dump->file().error() + "; nothing merged" );
          r.error_number = dump->file().error_number();
          r.error_file = directory_of( options.mysql );
          return r;
@@ -176,7 +171,7 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
    if( options.replace ) {
       fresh = std::make_unique< temporary_beside >( target, ".benchlog-", true, options );
       if( !fresh->file().ok() ) {
-         refuse( r, merge_failure::io, fresh->file().error() );
+         refuse( r, benchlog::error::kind::io, fresh->file().error() );
          r.error_number = fresh->file().error_number();
          r.error_file = directory_of( target );
          return r;
@@ -206,7 +201,7 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
                d.report = mg::merge_database_file( work, source, o );
             }
             catch( const mg::error& e ) {
-               d.failure = failure_of( e.error_kind() );
+               d.failure = e.error_kind();
                d.error = e.what();
             }
             r.databases.push_back( std::move( d ) );
@@ -216,7 +211,7 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
          db->update_views();
       }
       if( r.summary.database_failed ) {
-         r.failure = merge_failure::io;
+         r.failure = benchlog::error::kind::io;
          r.error = r.target + ": " + r.summary.database_error;
       }
       else if( dump && !r.summary.interrupted ) {
@@ -225,26 +220,26 @@ merge_into_result merge_into( const std::string& target, const std::vector< std:
          file.close();
          std::string error;
          if( !file ) {
-            r.failure = merge_failure::io;
+            r.failure = benchlog::error::kind::io;
             r.error = "cannot write " + options.mysql + " (disk full?)";
          }
          else if( !dump->rename_into_place( error ) ) {
-            r.failure = merge_failure::io;
+            r.failure = benchlog::error::kind::io;
             r.error = error;
          }
       }
    }
    catch( const database_error& e ) {
-      r.failure = merge_failure::io;
+      r.failure = benchlog::error::kind::io;
       r.error = r.target + ": " + e.what();
    }
 
-   if( fresh && r.failure == merge_failure::none ) {
+   if( fresh && r.failure == std::nullopt ) {
       if( r.rejected() || r.summary.interrupted ) {
          r.left_as_it_was = true;
       }
       else if( std::string error; !fresh->rename_into_place( error ) ) {
-         r.failure = merge_failure::io;
+         r.failure = benchlog::error::kind::io;
          r.error = error;
       }
       else {

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "benchlog/ascii.hpp"
 #include "benchlog/migrate.hpp"
 #include "benchlog/reference_schema.hpp"
 #include "sqlite_util.hpp"
@@ -20,7 +21,7 @@ struct current_columns {
 };
 const current_columns& current();
 
-bool iequals( std::string_view a, std::string_view b ) noexcept;
+using benchlog::iequals;   // benchlog/ascii.hpp
 std::string upper( std::string_view s );
 bool contains_column( const std::vector< column_info >& columns, std::string_view name ) noexcept;
 

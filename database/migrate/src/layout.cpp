@@ -70,11 +70,6 @@ int current_version() noexcept
    return benchlog::sqlite::current_layout_version;
 }
 
-int exit_code( error::kind k ) noexcept
-{
-   return k == error::kind::io ? 3 : 1;
-}
-
 bool is_sqlite_file( const std::string& path )
 {
    static constexpr char magic[ 16 ] = { 'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f', 'o', 'r', 'm', 'a', 't', ' ', '3', '\0' };
@@ -89,11 +84,6 @@ bool is_sqlite_file( const std::string& path )
 }
 
 namespace detail {
-
-bool iequals( std::string_view a, std::string_view b ) noexcept
-{
-   return a.size() == b.size() && std::equal( a.begin(), a.end(), b.begin(), []( char x, char y ) { return std::tolower( static_cast< unsigned char >( x ) ) == std::tolower( static_cast< unsigned char >( y ) ); } );
-}
 
 std::string upper( std::string_view s )
 {
@@ -130,7 +120,7 @@ void create_current_tables( sqlite3* db )
       benchlog::sqlite::create_schema( db );
    }
    catch( const benchlog::storage::database_error& e ) {
-      throw error( error::kind::io, e.what() );
+      throw error( error::reason::io, e.what() );
    }
    exec( db, "PRAGMA user_version = " + std::to_string( version ) );
 }
@@ -141,7 +131,7 @@ void create_reference_views( sqlite3* db )
       benchlog::sqlite::create_views( db );
    }
    catch( const benchlog::storage::database_error& e ) {
-      throw error( error::kind::io, e.what() );
+      throw error( error::reason::io, e.what() );
    }
 }
 

@@ -28,7 +28,7 @@ public:
       std::string pattern = ( std::filesystem::temp_directory_path( ec ) / "benchlog-merge-XXXXXX" ).string();
       const int fd = ::mkstemp( pattern.data() );
       if( fd < 0 ) {
-         throw error( error::kind::io, "cannot create a temporary file in " + std::filesystem::temp_directory_path( ec ).string() );
+         throw error( error::reason::io, "cannot create a temporary file in " + std::filesystem::temp_directory_path( ec ).string() );
       }
       ::close( fd );
       m_path = pattern;
@@ -251,7 +251,7 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
    out.source = source_path;
    const detected_layout t = detect( target );
    if( t.kind != layout::benchlog && t.kind != layout::empty ) {
-      throw error( error::kind::unknown_layout, std::string( "the target database has the layout " ) + to_string( t.kind ) + ", not the current one: run benchlog migrate on it first" );
+      throw error( error::reason::unknown_layout, std::string( "the target database has the layout " ) + to_string( t.kind ) + ", not the current one: run benchlog migrate on it first" );
    }
 
    // The source is only read: its copy is migrated to the current layout.
@@ -271,7 +271,7 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
       out.migration.before = d;
    }
    catch( const error& e ) {
-      throw error( e.error_kind(), source_path + ": " + e.what() );
+      throw error( e.error_reason(), source_path + ": " + e.what() );
    }
 
    try {
@@ -282,7 +282,7 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
             benchlog::sqlite::create_schema( target );
          }
          catch( const benchlog::storage::database_error& e ) {
-            throw error( error::kind::io, e.what() );
+            throw error( error::reason::io, e.what() );
          }
       }
       merge_rows( target, opts, out );
@@ -293,7 +293,7 @@ merge_report merge_database( sqlite3* target, const std::string& source_path, co
       }
    }
    catch( const error& e ) {
-      throw error( e.error_kind(), "merging " + source_path + ": " + e.what() + " (nothing of it was merged)" );
+      throw error( e.error_reason(), "merging " + source_path + ": " + e.what() + " (nothing of it was merged)" );
    }
    return out;
 }
@@ -314,7 +314,7 @@ merge_report merge_database_file( const std::string& target_path, const std::str
                target_migration = migrate( db.get(), o );
             }
             catch( const error& e ) {
-               throw error( e.error_kind(), target_path + ": " + e.what() );
+               throw error( e.error_reason(), target_path + ": " + e.what() );
             }
          }
       }

@@ -77,10 +77,10 @@ std::string join( const std::vector< std::string >& parts, const char* separator
 void refuse( const detected_layout& d, const std::string& what )
 {
    if( d.kind == layout::unknown ) {
-      throw error( error::kind::unknown_layout, what + ": not a benchmark database layout that benchlog knows" + ( d.notes.empty() ? std::string() : " (" + join( d.notes, "; " ) + ")" ) );
+      throw error( error::reason::unknown_layout, what + ": not a benchmark database layout that benchlog knows" + ( d.notes.empty() ? std::string() : " (" + join( d.notes, "; " ) + ")" ) );
    }
    if( d.kind == layout::benchlog_newer ) {
-      throw error( error::kind::newer_layout, what + ": written by a newer benchlog (" + join( d.notes, "; " ) + ")" );
+      throw error( error::reason::newer_layout, what + ": written by a newer benchlog (" + join( d.notes, "; " ) + ")" );
    }
 }
 
@@ -88,7 +88,7 @@ void quick_check( sqlite3* db, const std::string& path )
 {
    statement s( db, "PRAGMA quick_check(1)" );
    if( s.step() && s.text( 0 ) != "ok" ) {
-      throw error( error::kind::io, path + ": the database is damaged: " + s.text( 0 ) );
+      throw error( error::reason::io, path + ": the database is damaged: " + s.text( 0 ) );
    }
 }
 
@@ -103,7 +103,7 @@ report migrate( sqlite3* db, const options& opts )
       return r;
    }
    if( sqlite3_get_autocommit( db ) == 0 ) {
-      throw error( error::kind::io, "cannot migrate inside an open transaction" );
+      throw error( error::reason::io, "cannot migrate inside an open transaction" );
    }
    register_functions( db );
    const foreign_keys_off guard( db );
@@ -122,7 +122,7 @@ report migrate( sqlite3* db, const options& opts )
          }
          if( def.checks_foreign_keys ) {
             if( const std::int64_t after = foreign_key_violations( db ); after > violations_before ) {
-               throw error( error::kind::io, "PRAGMA foreign_key_check found " + std::to_string( after - violations_before ) + " new violations" );
+               throw error( error::reason::io, "PRAGMA foreign_key_check found " + std::to_string( after - violations_before ) + " new violations" );
             }
          }
          record( db, step, join( changes, "; " ) );
@@ -133,7 +133,7 @@ report migrate( sqlite3* db, const options& opts )
          r.steps.push_back( { step.number, step.name, std::move( changes ) } );
       }
       catch( const error& e ) {
-         throw error( e.error_kind(), "step " + std::to_string( step.number ) + " (" + step.name + ") failed and was rolled back: " + e.what() );
+         throw error( e.error_reason(), "step " + std::to_string( step.number ) + " (" + step.name + ") failed and was rolled back: " + e.what() );
       }
    }
    return r;
@@ -162,7 +162,7 @@ report migrate_file( const std::string& path, const options& opts )
       return migrate( db.get(), opts );
    }
    catch( const error& e ) {
-      throw error( e.error_kind(), path + ": " + e.what() );
+      throw error( e.error_reason(), path + ": " + e.what() );
    }
 }
 
@@ -184,7 +184,7 @@ report check_file( const std::string& path, const options& opts )
       r = migrate( copy.get(), plain );
    }
    catch( const error& e ) {
-      throw error( e.error_kind(), path + ": " + e.what() );
+      throw error( e.error_reason(), path + ": " + e.what() );
    }
    r.before = d;
    return r;

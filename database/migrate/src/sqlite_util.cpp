@@ -41,9 +41,9 @@ void fail( sqlite3* db, int rc, const std::string& context )
    std::string message = context.empty() ? std::string() : context + ": ";
    message += ( db != nullptr && sqlite3_errcode( db ) != SQLITE_OK ) ? sqlite3_errmsg( db ) : sqlite3_errstr( rc );
    if( primary == SQLITE_NOTADB ) {
-      throw error( error::kind::not_a_database, message );
+      throw error( error::reason::not_a_database, message );
    }
-   throw error( error::kind::io, message );
+   throw error( error::reason::io, message );
 }
 
 statement::statement( sqlite3* db, const std::string& sql )
@@ -240,22 +240,22 @@ void check_file( const std::string& path, open_mode mode )
       if( mode == open_mode::create && errno == ENOENT ) {
          return;
       }
-      throw error( error::kind::io, path + ": " + std::strerror( errno ) );
+      throw error( error::reason::io, path + ": " + std::strerror( errno ) );
    }
    if( S_ISDIR( st.st_mode ) ) {
-      throw error( error::kind::io, path + ": is a directory" );
+      throw error( error::reason::io, path + ": is a directory" );
    }
    if( st.st_size > 0 && !is_sqlite_file( path ) ) {
       std::ifstream in( path, std::ios::binary );
       if( !in ) {
-         throw error( error::kind::io, path + ": cannot read the file" );
+         throw error( error::reason::io, path + ": cannot read the file" );
       }
-      throw error( error::kind::not_a_database, path + ": not an SQLite database" );
+      throw error( error::reason::not_a_database, path + ": not an SQLite database" );
    }
    if( mode != open_mode::read_only ) {
       // Root may write anything: honour the permission bits all the same.
       if( ( st.st_mode & ( S_IWUSR | S_IWGRP | S_IWOTH ) ) == 0 || ::access( path.c_str(), W_OK ) != 0 ) {
-         throw error( error::kind::io, path + ": the file is read-only" );
+         throw error( error::reason::io, path + ": the file is read-only" );
       }
    }
 }
@@ -275,12 +275,12 @@ connection open_database( const std::string& path, open_mode mode, bool untruste
       // Reading the schema is what detects a damaged header.
       query_int( db.get(), "SELECT count(*) FROM main.sqlite_master" );
       if( mode != open_mode::read_only && sqlite3_db_readonly( db.get(), "main" ) == 1 ) {
-         throw error( error::kind::io, path + ": the file is read-only" );
+         throw error( error::reason::io, path + ": the file is read-only" );
       }
       return db;
    }
    catch( const benchlog::sqlite::error& e ) {
-      throw error( e.code() == SQLITE_NOTADB ? error::kind::not_a_database : error::kind::io, path + ": " + e.what() );
+      throw error( e.code() == SQLITE_NOTADB ? error::reason::not_a_database : error::reason::io, path + ": " + e.what() );
    }
 }
 
@@ -292,7 +292,7 @@ connection open_temporary()
       return benchlog::sqlite::open_temporary( o );
    }
    catch( const benchlog::sqlite::error& e ) {
-      throw error( error::kind::io, std::string( "temporary database: " ) + e.what() );
+      throw error( error::reason::io, std::string( "temporary database: " ) + e.what() );
    }
 }
 
@@ -302,7 +302,7 @@ void copy_database( sqlite3* from, sqlite3* to, const std::string& context )
       benchlog::sqlite::copy_database( from, to, context );
    }
    catch( const benchlog::sqlite::error& e ) {
-      throw error( e.code() == SQLITE_NOTADB ? error::kind::not_a_database : error::kind::io, context + ": " + e.what() );
+      throw error( e.code() == SQLITE_NOTADB ? error::reason::not_a_database : error::reason::io, context + ": " + e.what() );
    }
 }
 

@@ -403,27 +403,9 @@ std::vector< std::string > all_experiments( step_context& ctx )
 // --- step 4 -----------------------------------------------------------------
 
 // The value a text cell of a numeric column gets: what benchlog merge stores for
-// the same text in a log (NULL for nan/inf/empty, 1/0 for true/false, a number
-// for a comma decimal); the text itself when it is none of these.
-enum class repair { none, null_value, boolean, comma_decimal };
-
-repair classify( std::string_view text, value_kind kind, typed_value& v )
-{
-   v = interpret( text, kind );
-   switch( v.t ) {
-      case typed_value::tag::missing:
-      case typed_value::tag::nan:
-      case typed_value::tag::pos_inf:
-      case typed_value::tag::neg_inf:
-         return repair::null_value;
-      case typed_value::tag::boolean:
-         return v.nonstandard ? repair::boolean : repair::none;
-      case typed_value::tag::real:
-         return v.comma_decimal ? repair::comma_decimal : repair::none;
-      default:
-         return repair::none;
-   }
-}
+// the same text in a log (benchlog::read_stored_text: NULL for empty and the nan/inf
+// spellings, 1/0 for true/false, a number for a comma decimal); the text itself else.
+using repair = stored_text::tag;
 
 bool text_argument( sqlite3_value* value, std::string_view& text )
 {
@@ -442,18 +424,20 @@ void repair_function( sqlite3_context* context, int, sqlite3_value** argv )
       sqlite3_result_value( context, argv[ 0 ] );
       return;
    }
-   typed_value v;
-   switch( classify( text, value_kind( sqlite3_value_int( argv[ 1 ] ) ), v ) ) {
-      case repair::null_value:
+   const stored_text v = read_stored_text( text, value_kind( sqlite3_value_int( argv[ 1 ] ) ) );
+   switch( v.t ) {
+      case repair::null:
+      case repair::nonfinite:
          sqlite3_result_null( context );
          return;
-      case repair::boolean:
-         sqlite3_result_int( context, v.b ? 1 : 0 );
+      case repair::boolean_word:
+         sqlite3_result_int( context, v.number != 0 ? 1 : 0 );
          return;
       case repair::comma_decimal:
-         sqlite3_result_double( context, v.r );
+         sqlite3_result_double( context, v.number );
          return;
-      case repair::none:
+      case repair::number:
+      case repair::text:
          break;
    }
    sqlite3_result_value( context, argv[ 0 ] );
@@ -462,22 +446,23 @@ void repair_function( sqlite3_context* context, int, sqlite3_value** argv )
 void repair_kind_function( sqlite3_context* context, int, sqlite3_value** argv )
 {
    std::string_view text;
-   typed_value v;
    if( !text_argument( argv[ 0 ], text ) ) {
       sqlite3_result_null( context );
       return;
    }
-   switch( classify( text, value_kind( sqlite3_value_int( argv[ 1 ] ) ), v ) ) {
-      case repair::null_value:
+   switch( read_stored_text( text, value_kind( sqlite3_value_int( argv[ 1 ] ) ) ).t ) {
+      case repair::null:
+      case repair::nonfinite:
          sqlite3_result_text( context, "null", -1, SQLITE_STATIC );
          return;
-      case repair::boolean:
+      case repair::boolean_word:
          sqlite3_result_text( context, "boolean", -1, SQLITE_STATIC );
          return;
       case repair::comma_decimal:
          sqlite3_result_text( context, "comma", -1, SQLITE_STATIC );
          return;
-      case repair::none:
+      case repair::number:
+      case repair::text:
          break;
    }
    sqlite3_result_text( context, "text", -1, SQLITE_STATIC );
@@ -566,7 +551,7 @@ std::vector< std::string > benchlog_layout( step_context& ctx )
    changes.push_back( "views bestPlannerConfigsPerExperiment and bestPlannerConfigs recreated" );
    changes.push_back( "PRAGMA user_version " + std::to_string( version ) + " -> " + std::to_string( current_version() ) );
    if( detect( db ).kind != layout::benchlog ) {
-      throw error( error::kind::unknown_layout, "the tables do not have the current layout after the migration" );
+      throw error( error::reason::unknown_layout, "the tables do not have the current layout after the migration" );
    }
    return changes;
 }

@@ -249,23 +249,6 @@ std::string literal( PGconn* c, std::string_view text )
    return out;
 }
 
-bool iequals( std::string_view a, std::string_view b ) noexcept
-{
-   if( a.size() != b.size() ) {
-      return false;
-   }
-   for( std::size_t i = 0; i < a.size(); ++i ) {
-      char x = a[ i ];
-      char y = b[ i ];
-      x = ( x >= 'A' && x <= 'Z' ) ? char( x + 32 ) : x;
-      y = ( y >= 'A' && y <= 'Z' ) ? char( y + 32 ) : y;
-      if( x != y ) {
-         return false;
-      }
-   }
-   return true;
-}
-
 std::string pg_name_of( std::string_view name )
 {
    // NAMEDATALEN is 64: longer names would be cut, and two of them could meet.

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "benchlog/ascii.hpp"
 #include "benchlog/postgres.hpp"
 
 namespace benchlog::postgres::detail {
@@ -72,8 +73,7 @@ result exec_params( PGconn* c, const std::string& sql, const std::vector< std::o
 // A string literal for SQL that takes none as a parameter (COMMENT ON).
 std::string literal( PGconn* c, std::string_view text );
 
-// ASCII case-insensitive equality, as SQLite compares identifiers.
-bool iequals( std::string_view a, std::string_view b ) noexcept;
+using benchlog::iequals;   // benchlog/ascii.hpp
 
 // The physical name of a column: the SQLite name when it fits (under 64 bytes),
 // otherwise "benchlog_" and 32 hex digits of its SHA-256.

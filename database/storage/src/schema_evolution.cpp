@@ -3,18 +3,11 @@
 
 #include <algorithm>
 
+#include "benchlog/ascii.hpp"
+
 namespace benchlog::storage::detail {
 
 namespace {
-
-bool iequals( std::string_view a, std::string_view b )
-{
-   return a.size() == b.size() && std::equal( a.begin(), a.end(), b.begin(), []( char x, char y ) {
-             x = ( x >= 'A' && x <= 'Z' ) ? char( x + 32 ) : x;
-             y = ( y >= 'A' && y <= 'Z' ) ? char( y + 32 ) : y;
-             return x == y;
-          } );
-}
 
 // SQLite's affinity rules (datatype3.html 3.1): BLOB when the type has none of
 // INT, CHAR, CLOB, TEXT, REAL, FLOA, DOUB and contains BLOB, or is empty.

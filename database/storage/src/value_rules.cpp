@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "benchlog/ascii.hpp"
 #include "reference_text.hpp"
 
 namespace benchlog::storage::detail {
@@ -27,23 +28,6 @@ std::string type_word_of( const property_decl& p )
    const std::string line = p.type.empty() ? p.name : p.name + " " + p.type;
    const auto tokens = py_split( line );
    return tokens.size() >= 2 ? std::string( tokens.back() ) : std::string();
-}
-
-bool ascii_iequals( std::string_view a, std::string_view b ) noexcept
-{
-   if( a.size() != b.size() ) {
-      return false;
-   }
-   for( std::size_t i = 0; i < a.size(); ++i ) {
-      char x = a[ i ];
-      char y = b[ i ];
-      x = ( x >= 'A' && x <= 'Z' ) ? char( x + 32 ) : x;
-      y = ( y >= 'A' && y <= 'Z' ) ? char( y + 32 ) : y;
-      if( x != y ) {
-         return false;
-      }
-   }
-   return true;
 }
 
 }  // namespace
@@ -113,7 +97,7 @@ void columns_of( const std::vector< property_decl >& properties, std::vector< co
       rules.push_back( rule_of( type_word_of( p ) ) );
       int place = -1;
       for( std::size_t i = 0; i < columns.size(); ++i ) {
-         if( ascii_iequals( columns[ i ].name, c.name ) ) {
+         if( iequals( columns[ i ].name, c.name ) ) {
             place = int( i );
             break;
          }

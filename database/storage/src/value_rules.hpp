@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "benchlog/ascii.hpp"
 #include "benchlog/model.hpp"
 #include "benchlog/value.hpp"
 #include "messages.hpp"
@@ -35,27 +36,13 @@ struct mapped {
 // The cell mapping runs once per cell of every run: it is inline here so that the
 // reader's row loop does not pay a call per cell.
 
-inline bool lower_equals( std::string_view t, std::string_view lower ) noexcept
-{
-   if( t.size() != lower.size() ) {
-      return false;
-   }
-   for( std::size_t i = 0; i < t.size(); ++i ) {
-      const char c = ( t[ i ] >= 'A' && t[ i ] <= 'Z' ) ? char( t[ i ] + 32 ) : t[ i ];
-      if( c != lower[ i ] ) {
-         return false;
-      }
-   }
-   return true;
-}
-
 // nan, inf, infinity in any case, with an optional sign.
 inline bool nonfinite_word( std::string_view t ) noexcept
 {
    if( !t.empty() && ( t.front() == '+' || t.front() == '-' ) ) {
       t.remove_prefix( 1 );
    }
-   return lower_equals( t, "nan" ) || lower_equals( t, "inf" ) || lower_equals( t, "infinity" );
+   return iequals( t, "nan" ) || iequals( t, "inf" ) || iequals( t, "infinity" );
 }
 
 inline bool is_digit( char c ) noexcept

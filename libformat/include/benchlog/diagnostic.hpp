@@ -13,6 +13,9 @@ namespace benchlog {
 
 enum class severity { note, warning, error };
 
+// "note", "warning", "error": the word of the text and JSON forms (spec/errors.md, "Output").
+const char* severity_name( severity s ) noexcept;
+
 // What a warning breaks, from worst to mildest (used by `benchlog conform`).
 enum class impact {
    invalid,         // errors: the log is not a valid log

@@ -47,6 +47,28 @@ struct typed_value {
 
 typed_value interpret( std::string_view text, value_kind kind ) noexcept;
 
+// A text value in a numeric column of a stored database as benchlog reads it: the one
+// rule of `benchlog merge` (what it stores for a log's cell), `benchlog migrate` (step 4
+// repairs a stored text in place) and the readers (report, compare, serve); spec/database.md,
+// "Deliberate fixes":
+//   ""                                           null
+//   nan, -nan, NaN, inf, -inf, Infinity, ...     nonfinite (stored as NULL)
+//   true / false, in lower case (MoveIt 2)       boolean_word, 1 / 0: `TRUE`, `True` stay text,
+//                                                as in a log (the validator's E303)
+//   10,3398 (OMPL 1.2-1.4.1 in a comma locale)   comma_decimal, 10.3398
+//   a number ("1.5", "-3", "1e-3")               number
+//   anything else (" 1", "1 s", "TRUE")          text: no blank is trimmed (SQLite's affinity
+//                                                has made numbers of the padded ones already)
+// `kind` is the column's declared kind: boolean words in a BOOLEAN column only, comma
+// decimals in REAL/DOUBLE only, nothing in a text column; value_kind::unknown (a reader
+// that does not look at the type) takes every form.
+struct stored_text {
+   enum class tag { null, nonfinite, boolean_word, comma_decimal, number, text };
+   tag t = tag::text;
+   double number = 0;   // boolean_word, comma_decimal, number
+};
+stored_text read_stored_text( std::string_view text, value_kind kind ) noexcept;
+
 // Exact number syntax checks, without conversion (fast paths for validation).
 bool is_integer_text( std::string_view text ) noexcept;   // [+-]?[0-9]+
 bool is_real_text( std::string_view text ) noexcept;      // decimal float, nan, inf and their spellings

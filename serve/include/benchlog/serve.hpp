@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
-#include <stdexcept>
 #include <string>
+
+#include "benchlog/error.hpp"
 
 namespace benchlog::serve {
 
@@ -22,14 +23,11 @@ struct server_options {
    bool log_requests = false;             // one line per request on out
 };
 
-// Thrown when the database cannot be opened or is not a benchmark database (invalid()).
-class serve_error : public std::runtime_error {
+// Thrown when the database cannot be opened (kind io) or is not a benchmark database
+// (kind invalid), or the port cannot be bound (io).
+class serve_error : public benchlog::error {
 public:
-   serve_error( const std::string& message, bool invalid ) : std::runtime_error( message ), m_invalid( invalid ) {}
-   [[nodiscard]] bool invalid() const noexcept { return m_invalid; }
-
-private:
-   bool m_invalid;
+   using error::error;
 };
 
 class server {

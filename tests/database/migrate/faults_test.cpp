@@ -75,7 +75,7 @@ TEST( migrate_faults, an_error_thrown_by_sqlite_inside_a_step_rolls_it_back )
       if( step == 2 ) {
          // A statement that fails inside the transaction, as a full disk or a constraint would.
          sqlite3_exec( d, "INSERT INTO no_such_table VALUES (1)", nullptr, nullptr, nullptr );
-         throw m::error( m::error::kind::io, "no such table" );
+         throw m::error( m::error::reason::io, "no such table" );
       }
    };
    try {
@@ -83,7 +83,7 @@ TEST( migrate_faults, an_error_thrown_by_sqlite_inside_a_step_rolls_it_back )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::io );
+      EXPECT_EQ( e.error_reason(), m::error::reason::io );
       EXPECT_NE( std::string( e.what() ).find( "step 2 (experiment-columns) failed and was rolled back" ), std::string::npos ) << e.what();
    }
    EXPECT_EQ( read_bytes( path ), original );
@@ -150,9 +150,9 @@ TEST( migrate_faults, a_full_database_is_an_io_error_and_changes_nothing )
          FAIL() << "no error";
       }
       catch( const m::error& e ) {
-         EXPECT_EQ( e.error_kind(), m::error::kind::io );
+         EXPECT_EQ( e.error_reason(), m::error::reason::io );
          EXPECT_NE( std::string( e.what() ).find( "full" ), std::string::npos ) << e.what();
-         EXPECT_EQ( m::exit_code( e.error_kind() ), 3 );
+         EXPECT_EQ( e.error_kind(), benchlog::error::kind::io );
       }
       EXPECT_EQ( read_bytes( path ), original );
    }
@@ -210,7 +210,7 @@ TEST( migrate_faults, a_full_disk_is_an_io_error_and_changes_nothing )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::io ) << e.what();
+      EXPECT_EQ( e.error_reason(), m::error::reason::io ) << e.what();
    }
    EXPECT_EQ( read_bytes( path ), original );
    fs::remove( dir / "mnt" / "filler" );
@@ -237,7 +237,7 @@ TEST( migrate_faults, a_read_only_file_system_is_an_io_error )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::io );
+      EXPECT_EQ( e.error_reason(), m::error::reason::io );
       EXPECT_NE( std::string( e.what() ).find( "read-only" ), std::string::npos ) << e.what();
    }
    EXPECT_EQ( read_bytes( path ), original );
@@ -256,7 +256,7 @@ TEST( migrate_faults, a_read_only_file_is_refused_even_for_root )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::io );
+      EXPECT_EQ( e.error_reason(), m::error::reason::io );
       EXPECT_NE( std::string( e.what() ).find( "read-only" ), std::string::npos ) << e.what();
    }
    EXPECT_EQ( read_bytes( path ), original );
@@ -278,9 +278,9 @@ TEST( migrate_faults, a_file_that_is_not_sqlite )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::not_a_database );
+      EXPECT_EQ( e.error_reason(), m::error::reason::not_a_database );
       EXPECT_NE( std::string( e.what() ).find( "not an SQLite database" ), std::string::npos ) << e.what();
-      EXPECT_EQ( m::exit_code( e.error_kind() ), 1 );
+      EXPECT_EQ( e.error_kind(), benchlog::error::kind::invalid );
    }
    EXPECT_EQ( read_bytes( path ), "OMPL version 1.5.2\nExperiment x\n" );
    EXPECT_FALSE( m::is_sqlite_file( path.string() ) );
@@ -309,7 +309,7 @@ TEST( migrate_faults, a_damaged_database )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::io ) << e.what();
+      EXPECT_EQ( e.error_reason(), m::error::reason::io ) << e.what();
    }
    EXPECT_EQ( read_bytes( damaged ), broken );
 }
@@ -328,9 +328,9 @@ TEST( migrate_faults, unknown_and_newer_layouts_are_refused )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::unknown_layout );
+      EXPECT_EQ( e.error_reason(), m::error::reason::unknown_layout );
       EXPECT_NE( std::string( e.what() ).find( "no table experiments" ), std::string::npos ) << e.what();
-      EXPECT_EQ( m::exit_code( e.error_kind() ), 1 );
+      EXPECT_EQ( e.error_kind(), benchlog::error::kind::invalid );
    }
    EXPECT_THROW( m::check_file( unknown.string() ), m::error );
    EXPECT_EQ( read_bytes( unknown ), original );
@@ -346,7 +346,7 @@ TEST( migrate_faults, unknown_and_newer_layouts_are_refused )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::newer_layout );
+      EXPECT_EQ( e.error_reason(), m::error::reason::newer_layout );
    }
    EXPECT_EQ( read_bytes( newer ), newer_bytes );
 }
@@ -359,7 +359,7 @@ TEST( migrate_faults, a_missing_file_is_an_io_error_and_is_not_created )
       FAIL() << "no error";
    }
    catch( const m::error& e ) {
-      EXPECT_EQ( e.error_kind(), m::error::kind::io );
+      EXPECT_EQ( e.error_reason(), m::error::reason::io );
    }
    EXPECT_FALSE( fs::exists( dir / "missing.db" ) );
 }

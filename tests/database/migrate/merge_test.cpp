@@ -188,7 +188,7 @@ TEST( merge_databases, a_failing_merge_leaves_the_target_untouched )
          FAIL() << "no error";
       }
       catch( const m::error& e ) {
-         EXPECT_EQ( e.error_kind(), m::error::kind::io );
+         EXPECT_EQ( e.error_reason(), m::error::reason::io );
          EXPECT_NE( std::string( e.what() ).find( "nothing of it was merged" ), std::string::npos ) << e.what();
       }
    }

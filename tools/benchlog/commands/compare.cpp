@@ -26,46 +26,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The SQLite database that holds one side's runs.
-std::string side_database( const std::vector< std::string >& items, const std::string& side, scratch& temp, std::ostream& err )
+// The SQLite database that holds one side's runs. A library's benchlog::error goes
+// to cli::run, which prints it and picks the exit code.
+std::string side_database( const std::vector< std::string >& items, const std::string& side, scratch& temp )
 {
-   static_cast< void >( err );
    if( items.size() == 1 && storage::is_postgres_target( items.front() ) ) {
       const std::string path = temp.file( side + ".db" );
       try {
          storage::export_postgres_to_sqlite( items.front(), path );
       }
-      catch( const storage::postgres_unavailable& e ) {
-         throw input_failure{ exit_usage, e.what() };
-      }
       catch( const storage::database_error& e ) {
-         throw input_failure{ exit_io, storage::shown_target( items.front() ) + ": " + e.what() };
+         throw target_error( items.front(), e );
       }
       return path;
    }
-   // command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
-   for( const auto& item : items ) {
-      if( const int status = check_input( item, input_kind::log_or_database, "benchlog compare", err ); status >= 0 ) {
-         throw input_failure{ status, "" };
-      }
-   }
-   try {
-      return compare::load_side( items, compare::is_database( items.front() ) && items.size() == 1 ? std::string() : temp.file( side + ".db" ) );
-   }
-   catch( const compare::compare_error& e ) {
-      throw input_failure{ e.error_kind() == compare::compare_error::kind::usage ? exit_usage : e.error_kind() == compare::compare_error::kind::invalid ? int( exit_invalid ) : int( exit_io ), e.what() };
-   }
+   return compare::load_side( items, compare::is_database( items.front() ) && items.size() == 1 ? std::string() : temp.file( side + ".db" ) );
 }
 
-// "benchlog compare: error: MESSAGE"; a diagnostic before the message's last line
-// (a log that fails validation) is printed as it is.
-void print_error( const std::string& message, std::ostream& err )
+// command.hpp's rule: missing, unreadable or a directory 3; not a benchmark database 1.
+// Returns -1 when every input of the side may be read.
+int check_side( const std::vector< std::string >& items, std::ostream& err )
 {
-   if( message.empty() ) {
-      return;
+   if( items.size() == 1 && storage::is_postgres_target( items.front() ) ) {
+      return -1;
    }
-   const auto cut = message.rfind( '\n' );
-   err << ( cut == std::string::npos ? std::string() : message.substr( 0, cut + 1 ) ) << "benchlog compare: error: " << ( cut == std::string::npos ? message : message.substr( cut + 1 ) ) << '\n';
+   for( const auto& item : items ) {
+      if( const int status = check_input( item, input_kind::log_or_database, "benchlog compare", err ); status >= 0 ) {
+         return status;
+      }
+   }
+   return -1;
 }
 
 std::string side_label( const std::vector< std::string >& items, const compare::selection& s )
@@ -180,10 +170,16 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
       baseline.label += ( baseline.label.empty() ? "" : ": " ) + options.planner_pair.first;
       candidate.label += ( candidate.label.empty() ? "" : ": " ) + options.planner_pair.second;
    }
-   try {
+   {
+      if( const int status = check_side( base_items, err ); status >= 0 ) {
+         return status;
+      }
+      if( const int status = check_side( cand_items, err ); status >= 0 ) {
+         return status;
+      }
       scratch temp;
-      baseline.database = side_database( base_items, "baseline", temp, err );
-      candidate.database = base_items == cand_items ? baseline.database : side_database( cand_items, "candidate", temp, err );
+      baseline.database = side_database( base_items, "baseline", temp );
+      candidate.database = base_items == cand_items ? baseline.database : side_database( cand_items, "candidate", temp );
       const compare::result r = compare::compare( baseline, candidate, options );
       if( format == "json" ) {
          compare::write_json( r, out );
@@ -204,19 +200,6 @@ int run_compare( const std::vector< std::string >& args, std::ostream& out, std:
          return exit_invalid;
       }
       return r.regression() ? exit_invalid : exit_ok;
-   }
-   catch( const input_failure& f ) {
-      print_error( f.message, err );
-      return f.code;
-   }
-   catch( const compare::compare_error& e ) {
-      print_error( e.what(), err );
-      // command.hpp's rule: a log or database that is not what compare reads is invalid input (1).
-      return e.error_kind() == compare::compare_error::kind::usage ? exit_usage : e.error_kind() == compare::compare_error::kind::invalid ? exit_invalid : exit_io;
-   }
-   catch( const std::bad_alloc& ) {
-      err << "benchlog compare: error: out of memory\n";
-      return exit_io;
    }
 }
 

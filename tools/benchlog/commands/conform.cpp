@@ -164,7 +164,7 @@ nlohmann::ordered_json to_json( const verdict& v )
       const code_info& ci = info( d->id );
       diagnostics.push_back( { { "line", d->pos.line },
                                { "column", d->pos.column },
-                               { "severity", d->is_error() ? "error" : ( d->level == severity::warning ? "warning" : "note" ) },
+                               { "severity", severity_name( d->level ) },
                                { "code", ci.text },
                                { "impact", impact_name( impact_of( *d ) ) },
                                { "message", d->message },

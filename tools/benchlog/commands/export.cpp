@@ -176,8 +176,7 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
       reader = std::make_unique< sqlite::document_reader >( path, options );
    }
    catch( const storage::database_error& e ) {
-      err << "benchlog export: error: " << path << ": " << e.what() << '\n';
-      return exit_io;
+      throw target_error( path, e );
    }
    const auto& experiments = reader->experiments();
    if( !only.empty() && experiments.empty() ) {
@@ -194,8 +193,7 @@ int run_export( const std::vector< std::string >& args, std::ostream& out, std::
       return write_files( *reader, path, target, std::filesystem::path( directory ), nonfinite, out, err );
    }
    catch( const storage::database_error& e ) {
-      err << "benchlog export: error: " << path << ": " << e.what() << '\n';
-      return exit_io;
+      throw target_error( path, e );
    }
 }
 }  // namespace

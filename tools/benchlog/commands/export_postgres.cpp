@@ -23,13 +23,8 @@ int export_postgres( const std::string& database, const std::string& to, const s
       out << output << ": " << s.experiments << " experiments, " << s.planners << " planner configurations, " << s.runs << " runs, " << s.progress << " progress rows from " << s.database << '\n';
       return exit_ok;
    }
-   catch( const storage::postgres_unavailable& e ) {
-      err << "benchlog export: error: " << e.what() << '\n';
-      return exit_usage;
-   }
    catch( const storage::database_error& e ) {
-      err << "benchlog export: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
-      return exit_io;
+      throw target_error( database, e );
    }
 }
 

@@ -147,19 +147,12 @@ int describe_log( const std::string& file, bool as_json, std::ostream& out, std:
    return report.valid() ? exit_ok : exit_invalid;
 }
 
-int describe_database( const std::string& file, bool keep_all, bool as_json, std::ostream& out, std::ostream& err )
+int describe_database( const std::string& file, bool keep_all, bool as_json, std::ostream& out )
 {
    namespace m = benchlog::migrate;
    m::options options;
    options.keep_all_experiments = keep_all;
-   m::database_summary s;
-   try {
-      s = m::summarize_file( file, options );
-   }
-   catch( const m::error& e ) {
-      err << "benchlog info: error: " << e.what() << '\n';
-      return m::exit_code( e.error_kind() );
-   }
+   const m::database_summary s = m::summarize_file( file, options );
    const bool known = s.layout.kind != m::layout::unknown && s.layout.kind != m::layout::benchlog_newer;
    if( as_json ) {
       json experiments = json::array();
@@ -238,19 +231,14 @@ int describe_database( const std::string& file, bool keep_all, bool as_json, std
 }
 
 // info postgresql://... [--format json] (benchlog/postgres_tasks.hpp).
-int describe_postgres( const std::string& database, bool as_json, std::ostream& out, std::ostream& err )
+int describe_postgres( const std::string& database, bool as_json, std::ostream& out )
 {
    storage::postgres_summary s;
    try {
       s = storage::summarize_postgres( database );
    }
-   catch( const storage::postgres_unavailable& e ) {
-      err << "benchlog info: error: " << e.what() << '\n';
-      return exit_usage;
-   }
    catch( const storage::database_error& e ) {
-      err << "benchlog info: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
-      return exit_io;
+      throw target_error( database, e );
    }
    const auto texts = []( const std::vector< storage::postgres_summary::column >& columns ) {
       std::vector< std::string > t;
@@ -321,12 +309,17 @@ int run_info( const std::vector< std::string >& args, std::ostream& out, std::os
    }
    int status = exit_ok;
    for( const auto& file : files ) {
-      if( storage::is_postgres_target( file ) ) {
-         status = std::max( status, describe_postgres( file, format == "json", out, err ) );
-         continue;
+      try {   // a file that cannot be described: said, and on with the next
+         if( storage::is_postgres_target( file ) ) {
+            status = std::max( status, describe_postgres( file, format == "json", out ) );
+            continue;
+         }
+         const bool database = file != "-" && benchlog::migrate::is_sqlite_file( file );
+         status = std::max( status, database ? describe_database( file, keep, format == "json", out ) : describe_log( file, format == "json", out, err ) );
       }
-      const bool database = file != "-" && benchlog::migrate::is_sqlite_file( file );
-      status = std::max( status, database ? describe_database( file, keep, format == "json", out, err ) : describe_log( file, format == "json", out, err ) );
+      catch( const error& e ) {
+         status = std::max( status, print_error( "benchlog info", e, err ) );
+      }
    }
    return status;
 }

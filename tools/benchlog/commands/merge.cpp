@@ -67,25 +67,15 @@ private:
    bool m_drawn = false;
 };
 
-int merge_exit_code( storage::merge_failure f ) noexcept
+int merge_exit_code( const storage::merge_failure& f ) noexcept
 {
-   switch( f ) {
-      case storage::merge_failure::none:
-         return exit_ok;
-      case storage::merge_failure::invalid:
-         return exit_invalid;
-      case storage::merge_failure::usage:
-         return exit_usage;
-      case storage::merge_failure::io:
-         return exit_io;
-   }
-   return exit_io;
+   return f ? exit_code_for( *f ) : int( exit_ok );
 }
 
 void print_database_input( const storage::merge_into_result& result, const storage::database_input_result& d, bool quiet, std::ostream& out, std::ostream& err )
 {
    namespace m = benchlog::migrate;
-   if( d.failure != storage::merge_failure::none ) {
+   if( d.failure != std::nullopt ) {
       err << "benchlog merge: error: " << d.error << '\n';
       return;
    }
@@ -247,7 +237,7 @@ int run_merge( const std::vector< std::string >& args, std::ostream& out, std::o
       }
       return 128 + ( interrupt.signal() != 0 ? interrupt.signal() : SIGINT );
    }
-   if( result.failure != storage::merge_failure::none ) {
+   if( result.failure != std::nullopt ) {
       err << "benchlog merge: error: " << result.error << '\n';
       return merge_exit_code( result.failure );
    }

@@ -39,13 +39,8 @@ int migrate_postgres( const std::string& database, bool check, bool quiet, std::
       }
       return r.before < r.current && !r.created ? exit_invalid : exit_ok;
    }
-   catch( const storage::postgres_unavailable& e ) {
-      err << "benchlog migrate: error: " << e.what() << '\n';
-      return exit_usage;
-   }
-   catch( const storage::database_error& e ) {
-      err << "benchlog migrate: error: " << storage::shown_target( database ) << ": " << e.what() << '\n';
-      return exit_io;
+   catch( const storage::database_error& e ) {   // said, and on with the next database
+      return print_error( "benchlog migrate", target_error( database, e ), err );
    }
 }
 
@@ -81,7 +76,7 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
       }
       m::options options;
       options.keep_all_experiments = keep;
-      try {
+      try {   // a database that cannot be migrated: said, and on with the next
          const m::report r = check ? m::check_file( db, options ) : m::migrate_file( db, options );
          if( !quiet ) {
             out << db << ": layout " << m::to_string( r.before.kind ) << " (" << m::describe( r.before.kind ) << ")"
@@ -104,9 +99,8 @@ int run_migrate( const std::vector< std::string >& args, std::ostream& out, std:
             status = std::max( status, int( exit_invalid ) );
          }
       }
-      catch( const m::error& e ) {
-         err << "benchlog migrate: error: " << e.what() << '\n';
-         status = std::max( status, m::exit_code( e.error_kind() ) );
+      catch( const error& e ) {
+         status = std::max( status, print_error( "benchlog migrate", e, err ) );
       }
    }
    return status;

@@ -71,22 +71,14 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
       }
       options.planners = { planners.substr( 0, comma ), planners.substr( comma + 1 ) };
    }
-   try {
+   {
       // Logs are merged into a temporary database first (benchlog::compare::load_side).
+      // A library's benchlog::error goes to cli::run, which prints it and picks the exit code.
       cli::scratch temp;
-      std::string db_path;
-      try {
-         const bool database = inputs.size() == 1 && benchlog::compare::is_database( inputs.front() );
-         db_path = benchlog::compare::load_side( inputs, database ? std::string() : temp.file( "report.db" ) );
-         if( !database && options.title.empty() ) {
-            options.title = std::filesystem::path( inputs.front() ).filename().string() + ( inputs.size() > 1 ? " and " + std::to_string( inputs.size() - 1 ) + " more" : "" );
-         }
-      }
-      catch( const benchlog::compare::compare_error& e ) {
-         const std::string message = e.what();
-         const auto cut = message.rfind( '\n' );
-         err << ( cut == std::string::npos ? std::string() : message.substr( 0, cut + 1 ) ) << "benchlog report: error: " << ( cut == std::string::npos ? message : message.substr( cut + 1 ) ) << '\n';
-         return e.error_kind() == benchlog::compare::compare_error::kind::usage ? cli::exit_usage : e.error_kind() == benchlog::compare::compare_error::kind::io ? cli::exit_io : cli::exit_invalid;
+      const bool database = inputs.size() == 1 && benchlog::compare::is_database( inputs.front() );
+      const std::string db_path = benchlog::compare::load_side( inputs, database ? std::string() : temp.file( "report.db" ) );
+      if( !database && options.title.empty() ) {
+         options.title = std::filesystem::path( inputs.front() ).filename().string() + ( inputs.size() > 1 ? " and " + std::to_string( inputs.size() - 1 ) + " more" : "" );
       }
       if( output == "-" ) {
          benchlog::report::write_report( db_path, out, options );
@@ -114,19 +106,6 @@ int run_report( const std::vector< std::string >& args, std::ostream& out, std::
       const auto size = std::filesystem::file_size( target, size_ec );
       out << "wrote " << output << " (" << ( size_ec ? 0 : ( size + 1023 ) / 1024 ) << " KB)\n";
       return cli::exit_ok;
-   }
-   catch( const benchlog::report::report_error& e ) {
-      err << "benchlog report: error: " << e.what() << '\n';
-      const auto k = e.error_kind();
-      return k == benchlog::report::report_error::kind::io ? cli::exit_io : k == benchlog::report::report_error::kind::usage ? cli::exit_usage : cli::exit_invalid;
-   }
-   catch( const cli::input_failure& f ) {
-      err << "benchlog report: error: " << f.message << '\n';
-      return f.code;
-   }
-   catch( const std::bad_alloc& ) {
-      err << "benchlog report: error: out of memory\n";
-      return cli::exit_io;
    }
 }
 

@@ -60,9 +60,8 @@ int serve_command( const std::vector< std::string >& args, std::ostream& out, st
       pthread_kill( waiter.native_handle(), SIGTERM );
       waiter.join();
    }
-   catch( const serve::serve_error& e ) {
-      err << o.database << ": error: " << e.what() << "\n";
-      return e.invalid() ? exit_invalid : exit_io;
+   catch( const serve::serve_error& e ) {   // "DB: error: ..." rather than the command's name
+      return print_error( o.database, e, err );
    }
    return exit_ok;
 }

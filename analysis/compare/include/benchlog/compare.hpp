@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <iosfwd>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +12,7 @@
 #include "benchlog/compare/adjust.hpp"
 #include "benchlog/compare/proportions.hpp"
 #include "benchlog/compare/survival.hpp"
+#include "benchlog/error.hpp"
 
 namespace benchlog::compare {
 
@@ -63,14 +63,9 @@ struct options {
 // The defaults: time 10 %, solved and other rates 5 pt, other attributes 10 %.
 threshold threshold_for( const options& o, const std::string& attribute, bool rate );
 
-class compare_error : public std::runtime_error {
+class compare_error : public benchlog::error {
 public:
-   enum class kind { io, invalid, usage };
-   compare_error( kind k, const std::string& message ) : std::runtime_error( message ), m_kind( k ) {}
-   [[nodiscard]] kind error_kind() const noexcept { return m_kind; }
-
-private:
-   kind m_kind;
+   using error::error;
 };
 
 enum class test_kind {

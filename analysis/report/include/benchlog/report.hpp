@@ -7,10 +7,11 @@
 #pragma once
 
 #include <iosfwd>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "benchlog/error.hpp"
 
 namespace benchlog::report {
 
@@ -41,23 +42,12 @@ struct report_options {
 
 // Thrown by write_report. Nothing is written to the stream before the database
 // has been read completely, so a failure never leaves half a report.
-class report_error : public std::runtime_error {
+// Its kind: io when the file is missing or unreadable, or SQLite failed while reading;
+// invalid for not an SQLite database, not a benchmark database, or an unknown option
+// value; usage for a comparison's selection, planner or attribute that no experiment has.
+class report_error : public benchlog::error {
 public:
-   enum class kind {
-      io,        // the file is missing or unreadable, or SQLite failed while reading
-      invalid,   // not an SQLite database, not a benchmark database, or an unknown option value
-      usage,     // a comparison's selection, planner or attribute that no experiment has
-   };
-
-   report_error( kind k, const std::string& message )
-      : std::runtime_error( message ),
-        m_kind( k )
-   {}
-
-   [[nodiscard]] kind error_kind() const noexcept { return m_kind; }
-
-private:
-   kind m_kind;
+   using error::error;
 };
 
 // Reads the database at db_path and writes the HTML report to html.

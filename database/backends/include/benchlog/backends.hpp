@@ -21,7 +21,7 @@ bool postgres_available() noexcept;
 // The target for messages: a password in it replaced by "***".
 std::string shown_target( const std::string& target );
 
-// A PostgreSQL target in a build without PostgreSQL (the CLI: exit code 2).
+// A PostgreSQL target in a build without PostgreSQL (kind usage: the CLI exits 2).
 class postgres_unavailable : public database_error {
 public:
    explicit postgres_unavailable( const std::string& target );

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "benchlog/error.hpp"
 #include "benchlog/migrate.hpp"
 #include "benchlog/storage.hpp"
 
@@ -25,17 +27,15 @@ struct merge_into_options {
    std::function< void( const std::string& path, bool sqlite, bool created ) > temporary;
 };
 
-// What stopped a merge, in the order of the exit codes of the command line.
-enum class merge_failure {
-   none,
-   invalid,   // the target's layout (nothing merged), or a database input that is not one
-   usage,     // options that do not go together, PostgreSQL in a build without it
-   io,        // a file cannot be created, read or renamed; the database failed
-};
+// What stopped a merge (nullopt: nothing), as the kind of a benchlog::error:
+//   invalid   the target's layout (nothing merged), or a database input that is not one
+//   usage     options that do not go together, PostgreSQL in a build without it
+//   io        a file cannot be created, read or renamed; the database failed
+using merge_failure = std::optional< error::kind >;
 
 struct database_input_result {
    std::string file;
-   merge_failure failure = merge_failure::none;   // none: merged
+   merge_failure failure;   // nullopt: merged
    std::string error;                              // else why not
    migrate::merge_report report;                   // merged: what it added
 };
@@ -44,7 +44,7 @@ struct merge_into_result {
    std::string target;      // as shown: a PostgreSQL password replaced by ***
    merge_summary summary;   // the logs (SQLite inputs are in `databases`)
    std::vector< database_input_result > databases;
-   merge_failure failure = merge_failure::none;
+   merge_failure failure;
    std::string error;       // the failure's message, e.g. "cannot create a file in /nonexistent: ..."
    int error_number = 0;    // a file that could not be created: its errno, and
    std::string error_file;  // the directory it was to be created in

@@ -12,9 +12,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "benchlog/error.hpp"
 
 struct sqlite3;
 
@@ -49,29 +50,26 @@ struct detected_layout {
    std::vector< std::string > notes;  // what the detection saw (for `info` and for unknown layouts)
 };
 
-// Why a database cannot be migrated or merged.
-class error : public std::runtime_error {
+// Why a database cannot be migrated or merged: kind io for reason io, invalid otherwise.
+class error : public benchlog::error {
 public:
-   enum class kind {
+   enum class reason {
       io,               // missing, unreadable, read-only, disk full, corrupt, or SQLite failed
       not_a_database,   // the file is not an SQLite database
       unknown_layout,   // an SQLite database, but not a benchmark database layout migrate knows
       newer_layout,     // written by a newer benchlog
    };
 
-   error( kind k, const std::string& message )
-      : std::runtime_error( message ),
-        m_kind( k )
+   error( reason r, const std::string& message )
+      : benchlog::error( r == reason::io ? kind::io : kind::invalid, message ),
+        m_reason( r )
    {}
 
-   [[nodiscard]] kind error_kind() const noexcept { return m_kind; }
+   [[nodiscard]] reason error_reason() const noexcept { return m_reason; }
 
 private:
-   kind m_kind;
+   reason m_reason;
 };
-
-// The CLI's exit code for an error (spec/database.md): 3 for io, 1 otherwise.
-int exit_code( error::kind k ) noexcept;
 
 // True when the file starts with the 16 bytes "SQLite format 3\0".
 bool is_sqlite_file( const std::string& path );

@@ -35,24 +35,24 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "benchlog/diagnostic.hpp"
+#include "benchlog/error.hpp"
 #include "benchlog/model.hpp"
 
 namespace benchlog::storage {
 
 // A failure of the database itself (I/O, corruption, lock timeout): the merge
-// stops, the log in flight is rolled back (exit code 3).
+// stops, the log in flight is rolled back (kind io: exit code 3).
 // A failure that is not fatal (fatal() false) concerns the log being merged only
 // (a constraint, a value too big, too many columns): that log is rejected, the
 // others still merge.
-class database_error : public std::runtime_error {
+class database_error : public benchlog::error {
 public:
-   explicit database_error( const std::string& message, bool fatal = true ) : std::runtime_error( message ), m_fatal( fatal ) {}
+   explicit database_error( const std::string& message, bool fatal = true, kind k = kind::io ) : error( k, message ), m_fatal( fatal ) {}
    bool fatal() const noexcept { return m_fatal; }
 
 private:
