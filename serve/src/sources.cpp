@@ -29,15 +29,16 @@ std::int64_t now_ms()
 
 double parse_value( const std::string& s )
 {
-   // As benchlog merge would have stored the text (benchlog::read_stored_text).
+   // By the rule of benchlog merge (benchlog::read_stored_text), as the report reads it:
+   // a comma decimal is text until `benchlog migrate` repairs it.
    const stored_text v = read_stored_text( s, value_kind::unknown );
    switch( v.t ) {
       case stored_text::tag::boolean_word:
-      case stored_text::tag::comma_decimal:
       case stored_text::tag::number:
          return v.number;
       case stored_text::tag::null:
       case stored_text::tag::nonfinite:
+      case stored_text::tag::comma_decimal:
       case stored_text::tag::text:
          break;
    }

@@ -35,8 +35,8 @@ struct store::source {
 };
 
 
-// "1.5" -> 1.5, "true"/"false" -> 1/0 (MoveIt 2), "0,5" -> 0.5, anything else NaN
-// (benchlog::read_stored_text).
+// "1.5" -> 1.5, "true"/"false" -> 1/0 (MoveIt 2), anything else NaN (a comma decimal
+// too, as in the report: text until benchlog migrate repairs it); benchlog::read_stored_text.
 double parse_value( const std::string& s );
 std::int64_t now_ms();
 

@@ -134,7 +134,8 @@ cell_class read_number( sqlite3_stmt* stmt, int col, double& out )
          break;
    }
    const auto* p = reinterpret_cast< const char* >( sqlite3_column_text( stmt, col ) );
-   // Text as benchlog merge would have stored it (benchlog::read_stored_text).
+   // Text by the rule of benchlog merge (benchlog::read_stored_text); a comma decimal stays
+   // text, counted as such (the report's note), until `benchlog migrate` repairs it.
    const stored_text v = read_stored_text( std::string_view( p != nullptr ? p : "", static_cast< std::size_t >( sqlite3_column_bytes( stmt, col ) ) ), value_kind::unknown );
    switch( v.t ) {
       case stored_text::tag::null:
@@ -144,13 +145,13 @@ cell_class read_number( sqlite3_stmt* stmt, int col, double& out )
       case stored_text::tag::boolean_word:
          out = v.number;
          return cell_class::word_boolean;
-      case stored_text::tag::comma_decimal:
       case stored_text::tag::number:
          if( !is_usable( v.number ) ) {
             return cell_class::nonfinite;
          }
          out = v.number;
          return cell_class::number;
+      case stored_text::tag::comma_decimal:
       case stored_text::tag::text:
          break;
    }

@@ -49,8 +49,8 @@ typed_value interpret( std::string_view text, value_kind kind ) noexcept;
 
 // A text value in a numeric column of a stored database as benchlog reads it: the one
 // rule of `benchlog merge` (what it stores for a log's cell), `benchlog migrate` (step 4
-// repairs a stored text in place) and the readers (report, compare, serve); spec/database.md,
-// "Deliberate fixes":
+// repairs a stored text in place) and the readers (report, compare, serve: they keep a
+// comma decimal as text until migrate repairs it); spec/database.md, "Deliberate fixes":
 //   ""                                           null
 //   nan, -nan, NaN, inf, -inf, Infinity, ...     nonfinite (stored as NULL)
 //   true / false, in lower case (MoveIt 2)       boolean_word, 1 / 0: `TRUE`, `True` stay text,
