@@ -10,5 +10,5 @@ benchlog_add_library(migrate
     src/steps.cpp
     src/summary.cpp
   HEADERS migrate.hpp
-  PUBLIC benchlog::format   # benchlog/error.hpp
-  PRIVATE benchlog::sqlite benchlog::storage SQLite::SQLite3)
+  PUBLIC benchlog::storage   # benchlog::format with it: benchlog/error.hpp
+  PRIVATE benchlog::sqlite benchlog::format SQLite::SQLite3)

@@ -13,8 +13,8 @@
 #include <optional>
 #include <ostream>
 
+#include "benchlog/backends.hpp"
 #include "benchlog/compare.hpp"
-#include "benchlog/postgres_tasks.hpp"
 #include "benchlog/storage.hpp"
 #include "command.hpp"
 #include "output.hpp"
@@ -26,20 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The SQLite database that holds one side's runs. A library's benchlog::error goes
-// to cli::run, which prints it and picks the exit code.
+// The SQLite database that holds one side's runs (compare::load_side, which exports a
+// PostgreSQL side too). A library's benchlog::error goes to cli::run, which prints it
+// and picks the exit code.
 std::string side_database( const std::vector< std::string >& items, const std::string& side, scratch& temp )
 {
-   if( items.size() == 1 && storage::is_postgres_target( items.front() ) ) {
-      const std::string path = temp.file( side + ".db" );
-      try {
-         storage::export_postgres_to_sqlite( items.front(), path );
-      }
-      catch( const storage::database_error& e ) {
-         throw target_error( items.front(), e );
-      }
-      return path;
-   }
    return compare::load_side( items, compare::is_database( items.front() ) && items.size() == 1 ? std::string() : temp.file( side + ".db" ) );
 }
 
@@ -47,9 +38,6 @@ std::string side_database( const std::vector< std::string >& items, const std::s
 // Returns -1 when every input of the side may be read.
 int check_side( const std::vector< std::string >& items, std::ostream& err )
 {
-   if( items.size() == 1 && storage::is_postgres_target( items.front() ) ) {
-      return -1;
-   }
    for( const auto& item : items ) {
       if( const int status = check_input( item, input_kind::log_or_database, "benchlog compare", err ); status >= 0 ) {
          return status;
