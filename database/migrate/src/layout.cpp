@@ -70,22 +70,12 @@ int current_version() noexcept
    return benchlog::sqlite::current_layout_version;
 }
 
-int exit_code( error::kind k ) noexcept
-{
-   return k == error::kind::io ? 3 : 1;
-}
-
 bool is_sqlite_file( const std::string& path )
 {
    return benchlog::sqlite::is_sqlite_file( path );
 }
 
 namespace detail {
-
-bool iequals( std::string_view a, std::string_view b ) noexcept
-{
-   return a.size() == b.size() && std::equal( a.begin(), a.end(), b.begin(), []( char x, char y ) { return std::tolower( static_cast< unsigned char >( x ) ) == std::tolower( static_cast< unsigned char >( y ) ); } );
-}
 
 std::string upper( std::string_view s )
 {

@@ -28,7 +28,7 @@ public:
       std::string pattern = ( std::filesystem::temp_directory_path( ec ) / "benchlog-merge-XXXXXX" ).string();
       const int fd = ::mkstemp( pattern.data() );
       if( fd < 0 ) {
-         throw error( error::kind::io, "cannot create a temporary file in " + std::filesystem::temp_directory_path( ec ).string() );
+         throw error( error::reason::io, "cannot create a temporary file in " + std::filesystem::temp_directory_path( ec ).string() );
       }
       ::close( fd );
       m_path = pattern;
@@ -251,7 +251,7 @@ try {
    out.source = source_path;
    const detected_layout t = detect( target );
    if( t.kind != layout::benchlog && t.kind != layout::empty ) {
-      throw error( error::kind::unknown_layout, std::string( "the target database has the layout " ) + to_string( t.kind ) + ", not the current one: run benchlog migrate on it first" );
+      throw error( error::reason::unknown_layout, std::string( "the target database has the layout " ) + to_string( t.kind ) + ", not the current one: run benchlog migrate on it first" );
    }
 
    // The source is only read: its copy is migrated to the current layout.

@@ -77,10 +77,10 @@ std::string join( const std::vector< std::string >& parts, const char* separator
 void refuse( const detected_layout& d, const std::string& what )
 {
    if( d.kind == layout::unknown ) {
-      throw error( error::kind::unknown_layout, what + ": not a benchmark database layout that benchlog knows" + ( d.notes.empty() ? std::string() : " (" + join( d.notes, "; " ) + ")" ) );
+      throw error( error::reason::unknown_layout, what + ": not a benchmark database layout that benchlog knows" + ( d.notes.empty() ? std::string() : " (" + join( d.notes, "; " ) + ")" ) );
    }
    if( d.kind == layout::benchlog_newer ) {
-      throw error( error::kind::newer_layout, what + ": written by a newer benchlog (" + join( d.notes, "; " ) + ")" );
+      throw error( error::reason::newer_layout, what + ": written by a newer benchlog (" + join( d.notes, "; " ) + ")" );
    }
 }
 
@@ -88,7 +88,7 @@ void quick_check( sqlite3* db, const std::string& path )
 {
    statement s( db, "PRAGMA quick_check(1)" );
    if( s.step() && s.text( 0 ) != "ok" ) {
-      throw error( error::kind::io, path + ": the database is damaged: " + s.text( 0 ) );
+      throw error( error::reason::io, path + ": the database is damaged: " + s.text( 0 ) );
    }
 }
 
@@ -103,7 +103,7 @@ try {
       return r;
    }
    if( sqlite3_get_autocommit( db ) == 0 ) {
-      throw error( error::kind::io, "cannot migrate inside an open transaction" );
+      throw error( error::reason::io, "cannot migrate inside an open transaction" );
    }
    register_functions( db );
    const foreign_keys_off guard( db );
@@ -122,7 +122,7 @@ try {
          }
          if( def.checks_foreign_keys ) {
             if( const std::int64_t after = foreign_key_violations( db ); after > violations_before ) {
-               throw error( error::kind::io, "PRAGMA foreign_key_check found " + std::to_string( after - violations_before ) + " new violations" );
+               throw error( error::reason::io, "PRAGMA foreign_key_check found " + std::to_string( after - violations_before ) + " new violations" );
             }
          }
          record( db, step, join( changes, "; " ) );

@@ -17,13 +17,13 @@ void rethrow( const std::string& prefix, const std::string& suffix )
       throw;
    }
    catch( const error& e ) {
-      throw error( e.error_kind(), prefix + e.what() + suffix );
+      throw error( e.error_reason(), prefix + e.what() + suffix );
    }
    catch( const benchlog::sqlite::error& e ) {
-      throw error( e.code() == SQLITE_NOTADB ? error::kind::not_a_database : error::kind::io, prefix + e.what() + suffix );
+      throw error( e.code() == SQLITE_NOTADB ? error::reason::not_a_database : error::reason::io, prefix + e.what() + suffix );
    }
    catch( const benchlog::storage::database_error& e ) {
-      throw error( error::kind::io, prefix + e.what() + suffix );
+      throw error( error::reason::io, prefix + e.what() + suffix );
    }
 }
 
@@ -59,22 +59,22 @@ void check_file( const std::string& path, open_mode mode )
       if( mode == open_mode::create && errno == ENOENT ) {
          return;
       }
-      throw error( error::kind::io, path + ": " + std::strerror( errno ) );
+      throw error( error::reason::io, path + ": " + std::strerror( errno ) );
    }
    if( S_ISDIR( st.st_mode ) ) {
-      throw error( error::kind::io, path + ": is a directory" );
+      throw error( error::reason::io, path + ": is a directory" );
    }
    if( st.st_size > 0 && !is_sqlite_file( path ) ) {
       std::ifstream in( path, std::ios::binary );
       if( !in ) {
-         throw error( error::kind::io, path + ": cannot read the file" );
+         throw error( error::reason::io, path + ": cannot read the file" );
       }
-      throw error( error::kind::not_a_database, path + ": not an SQLite database" );
+      throw error( error::reason::not_a_database, path + ": not an SQLite database" );
    }
    if( mode != open_mode::read_only ) {
       // Root may write anything: honour the permission bits all the same.
       if( ( st.st_mode & ( S_IWUSR | S_IWGRP | S_IWOTH ) ) == 0 || ::access( path.c_str(), W_OK ) != 0 ) {
-         throw error( error::kind::io, path + ": the file is read-only" );
+         throw error( error::reason::io, path + ": the file is read-only" );
       }
    }
 }
@@ -94,7 +94,7 @@ connection open_database( const std::string& path, open_mode mode, bool untruste
       // Reading the schema is what detects a damaged header.
       query_int( db.get(), "SELECT count(*) FROM main.sqlite_master" );
       if( mode != open_mode::read_only && sqlite3_db_readonly( db.get(), "main" ) == 1 ) {
-         throw error( error::kind::io, path + ": the file is read-only" );
+         throw error( error::reason::io, path + ": the file is read-only" );
       }
       return db;
    }
