@@ -2,10 +2,15 @@
 # suite the paths it needs as compile definitions.
 set(BENCHLOG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the clone (corpus, notes)")
 
+# Every test program gets a $TMPDIR of its own and fails if a test leaves anything there
+# (support/tmp_guard.cpp).
+add_library(benchlog_tmp_guard OBJECT support/tmp_guard.cpp)
+target_link_libraries(benchlog_tmp_guard PRIVATE GTest::gtest benchlog_warnings)
+
 function(benchlog_add_test name)
   cmake_parse_arguments(arg "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main benchlog_warnings)
+  target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main benchlog_tmp_guard benchlog_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     BENCHLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

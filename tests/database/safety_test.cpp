@@ -428,10 +428,10 @@ TEST( safety, standard_input )
 {
    temp_dir dir;
    const fs::path db = dir / "bench.db";
-   const process_result r = run( { benchlog_exe().string(), "merge", "-d", db.string(), "-" }, fixture( "ompl-1.6-two-planners.log" ).string() );
+   const process_result r = run( { benchlog_exe().string(), "merge", "-d", db.string(), "-" }, { fixture( "ompl-1.6-two-planners.log" ) } );
    EXPECT_EQ( r.status, 0 ) << r.err;
    EXPECT_EQ( database( db ).query( "SELECT file FROM benchlog_logs" )[ 0 ][ 0 ].text, "<stdin>" );
-   const process_result again = run( { benchlog_exe().string(), "merge", "-d", db.string(), "-" }, fixture( "ompl-1.6-two-planners.log" ).string() );
+   const process_result again = run( { benchlog_exe().string(), "merge", "-d", db.string(), "-" }, { fixture( "ompl-1.6-two-planners.log" ) } );
    EXPECT_EQ( again.status, 0 );
    EXPECT_NE( again.err.find( "already in the database" ), std::string::npos ) << again.err;
 }

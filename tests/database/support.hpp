@@ -3,11 +3,7 @@
 // reference's while accounting for the deliberate fixes of spec/database.md.
 #pragma once
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -22,11 +18,10 @@
 #include <vector>
 
 #include "benchlog/storage.hpp"
+#include "process.hpp"
 #include "reference_cache.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
-
-extern char** environ;
 
 namespace benchlog::test {
 
@@ -34,17 +29,6 @@ namespace fs = std::filesystem;
 
 inline const char* reference_script() { return "/usr/bin/ompl_benchmark_statistics"; }
 inline bool have_reference() { return fs::exists( reference_script() ); }
-
-// A fresh folder, removed with everything in it at the end of the test.
-struct temp_dir : benchlog::test::temporary_folder {
-   temp_dir() : benchlog::test::temporary_folder( "benchlog-db-test" ) {}
-};
-
-struct process_result {
-   int status = -1;
-   std::string out;
-   std::string err;
-};
 
 inline std::string read_file( const fs::path& p )
 {
@@ -57,51 +41,6 @@ inline std::string read_file( const fs::path& p )
 inline void write_file( const fs::path& p, const std::string& text )
 {
    std::ofstream( p, std::ios::binary ) << text;
-}
-
-// Runs argv[0] (a path), standard input from `input_file` (or /dev/null).
-inline pid_t spawn( const std::vector< std::string >& argv, const fs::path& out, const fs::path& err, const std::string& input_file = "/dev/null" )
-{
-   std::vector< char* > args;
-   for( const auto& a : argv ) {
-      args.push_back( const_cast< char* >( a.c_str() ) );
-   }
-   args.push_back( nullptr );
-   posix_spawn_file_actions_t actions;
-   posix_spawn_file_actions_init( &actions );
-   posix_spawn_file_actions_addopen( &actions, STDIN_FILENO, input_file.c_str(), O_RDONLY, 0 );
-   posix_spawn_file_actions_addopen( &actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644 );
-   posix_spawn_file_actions_addopen( &actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644 );
-   pid_t pid = -1;
-   if( posix_spawn( &pid, args[ 0 ], &actions, nullptr, args.data(), environ ) != 0 ) {
-      pid = -1;
-   }
-   posix_spawn_file_actions_destroy( &actions );
-   return pid;
-}
-
-inline int wait_for( pid_t pid )
-{
-   int status = 0;
-   if( pid < 0 || ::waitpid( pid, &status, 0 ) < 0 ) {
-      return -1;
-   }
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : 128 + WTERMSIG( status );
-}
-
-inline process_result run( const std::vector< std::string >& argv, const std::string& input_file = "/dev/null" )
-{
-   static int counter = 0;
-   const fs::path base = fs::temp_directory_path() / ( "benchlog-db-run-" + std::to_string( ::getpid() ) + "-" + std::to_string( counter++ ) );
-   const fs::path out = base.string() + ".out";
-   const fs::path err = base.string() + ".err";
-   process_result r;
-   r.status = wait_for( spawn( argv, out, err, input_file ) );
-   r.out = read_file( out );
-   r.err = read_file( err );
-   fs::remove( out );
-   fs::remove( err );
-   return r;
 }
 
 inline process_result merge( const std::vector< std::string >& args )
@@ -163,7 +102,11 @@ inline process_result reference( const fs::path& db, const std::vector< fs::path
    }
    const reference_cache cache( reference_script(), { moveit ? "--moveit" : "" }, logs );
    if( const auto kept = cache.find( db ) ) {
-      return process_result{ kept->status, kept->out, kept->err };
+      process_result r;
+      r.status = kept->status;
+      r.out = kept->out;
+      r.err = kept->err;
+      return r;
    }
    const process_result r = run( argv );
    cache.keep( r.status, r.out, r.err, db );

@@ -2,12 +2,6 @@
 // (crash_preload.cpp), its trace, and which crash points a run sweeps.
 #pragma once
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -23,10 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "process.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
-
-extern char** environ;
 
 namespace benchlog::test {
 
@@ -39,48 +32,24 @@ inline constexpr int died = -3;
 inline const char* const crash_modes[] = { "drop", "keep", "torn" };
 
 // Runs argv with `env` added (and any inherited LD_PRELOAD/BENCHLOG_CRASH_* dropped),
-// stdout and stderr into `output`; the exit code, or timed_out/died.
-inline int run_process( const std::vector< std::string >& argv_s, const std::vector< std::string >& env, const fs::path& output )
+// stdout and stderr into `output`; the exit code, or timed_out/died. Its $TMPDIR is the
+// folder "tmp" beside `output`, emptied first: what a killed merge leaves there (its
+// temporary copy) goes with the test's folder.
+inline int run_process( const std::vector< std::string >& argv, const std::vector< std::string >& env, const fs::path& output )
 {
-   std::vector< char* > argv;
-   for( const auto& a : argv_s ) {
-      argv.push_back( const_cast< char* >( a.c_str() ) );
-   }
-   argv.push_back( nullptr );
-   std::vector< std::string > env_s = env;
-   for( char** e = environ; *e != nullptr; ++e ) {
-      const std::string var = *e;
-      if( var.rfind( "LD_PRELOAD=", 0 ) != 0 && var.rfind( "BENCHLOG_CRASH_", 0 ) != 0 ) {
-         env_s.push_back( var );
-      }
-   }
-   std::vector< char* > envp;
-   for( auto& e : env_s ) {
-      envp.push_back( e.data() );
-   }
-   envp.push_back( nullptr );
-   posix_spawn_file_actions_t actions;
-   posix_spawn_file_actions_init( &actions );
-   posix_spawn_file_actions_addopen( &actions, 0, "/dev/null", O_RDONLY, 0 );
-   posix_spawn_file_actions_addopen( &actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644 );
-   posix_spawn_file_actions_adddup2( &actions, 1, 2 );
-   pid_t pid = -1;
-   const int rc = posix_spawn( &pid, argv[ 0 ], &actions, nullptr, argv.data(), envp.data() );
-   posix_spawn_file_actions_destroy( &actions );
-   if( rc != 0 ) {
-      return died;
-   }
-   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds( 120 );
-   int status = 0;
-   while( ::waitpid( pid, &status, WNOHANG ) != pid ) {
-      if( std::chrono::steady_clock::now() > deadline ) {
-         ::kill( pid, SIGKILL );
-         ::waitpid( pid, &status, 0 );
-         return timed_out;
-      }
-      std::this_thread::sleep_for( std::chrono::milliseconds( 1 ) );
-   }
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : died;
+   const fs::path tmp = output.parent_path() / "tmp";
+   std::error_code ec;
+   fs::remove_all( tmp, ec );
+   fs::create_directories( tmp );
+   process_options o;
+   o.env = env;
+   o.env.push_back( "TMPDIR=" + tmp.string() );
+   o.drop_env = { "LD_PRELOAD=", "BENCHLOG_CRASH_" };
+   o.timeout_seconds = 120;
+   o.merge_stderr = true;
+   const process_result r = run( argv, o );
+   std::ofstream( output, std::ios::binary ) << r.out;
+   return r.timed_out ? timed_out : r.status < 0 || r.signal != 0 ? died : r.status;
 }
 
 inline std::vector< std::string > joined( std::vector< std::string > a, const std::vector< std::string >& b )

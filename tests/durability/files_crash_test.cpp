@@ -24,9 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace t = benchlog::test;
 
-struct scratch : t::temporary_folder {
-   explicit scratch( where w = where::memory ) : temporary_folder( "benchlog-durability", w ) {}
-};
+using scratch = t::memory_dir;
 
 const std::string old_content = "the old file, which must survive until the new one is complete\n";
 
@@ -257,7 +255,7 @@ TEST( disk_full, merge_export_convert_keep_the_old_state )
    if( !t::have_shared_corpus() ) {
       GTEST_SKIP() << "no ../shared/corpus";
    }
-   scratch dir( scratch::where::tmpdir );
+   t::temp_dir dir;
    const tiny_disk disk( dir.path(), "96k" );
    if( disk.path.empty() ) {
       GTEST_SKIP() << "needs root and a tmpfs mount for a full disk";

@@ -55,7 +55,7 @@ std::vector< std::string > merge_args( const std::string& uri, int writer, const
 }
 
 struct writer_result {
-   int code = -1;
+   int status = -1;
    std::string err;
 };
 
@@ -83,7 +83,7 @@ std::vector< writer_result > run_writers( const std::string& uri, const fs::path
          }
          std::this_thread::sleep_for( std::chrono::milliseconds( 5 ) );
       }
-      r.code = pid > 0 && WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
+      r.status = pid > 0 && WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
       r.err = pg::read_file( dir / ( "w" + std::to_string( w ) + ".err" ) );
       out.push_back( r );
    }
@@ -129,9 +129,12 @@ void stop_immediately( const std::string& socket )
          bin = ( d.path() / "bin" / "pg_ctl" ).string();
       }
    }
-   const std::string as = ::geteuid() == 0 ? "runuser -u postgres -- " : "";
-   const std::string line = as + "'" + bin + "' -D '" + socket + "/data' -m immediate -w stop >/dev/null 2>&1";
-   EXPECT_EQ( std::system( line.c_str() ), 0 ) << line;
+   std::vector< std::string > argv = { bin, "-D", socket + "/data", "-m", "immediate", "-w", "stop" };
+   if( ::geteuid() == 0 ) {
+      argv.insert( argv.begin(), { "runuser", "-u", "postgres", "--" } );
+   }
+   const auto r = t::run( argv );
+   EXPECT_EQ( r.status, 0 ) << r.out << r.err;
 }
 
 // Run counts per log file (by benchlog_logs), and the runs as a set.
@@ -155,7 +158,7 @@ fs::path exported( const std::string& uri, const fs::path& file, bool may_be_emp
    fs::remove( file );
    const auto e = pg::run( { "export", uri, "--to", "sqlite", "-o", file.string() } );
    if( !( may_be_empty && e.err.find( "no table experiments" ) != std::string::npos ) ) {
-      EXPECT_EQ( e.code, 0 ) << e.err;
+      EXPECT_EQ( e.status, 0 ) << e.err;
    }
    return file;
 }
@@ -174,14 +177,14 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
    }
    const std::uint64_t seed = t::sweep_seed();
    std::mt19937_64 rng( seed );
-   const auto dir = pg::scratch( "durability-crash" );
+   const pg::temp_dir dir( "benchlog-pgtest-durability-crash" );
    const auto logs = writer_logs();
 
    // The uncrashed result, and how long the writers take together.
    const std::string reference_uri = own->create_database( "reference" );
    const auto started = std::chrono::steady_clock::now();
    for( const auto& r : run_writers( reference_uri, dir, logs, [] {} ) ) {
-      ASSERT_EQ( r.code, 0 ) << r.err;
+      ASSERT_EQ( r.status, 0 ) << r.err;
    }
    const auto took = std::chrono::duration_cast< std::chrono::milliseconds >( std::chrono::steady_clock::now() - started );
    const fs::path reference = exported( reference_uri, dir / "reference.db" );
@@ -208,13 +211,7 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
          }
       } );
       if( !own->restart() ) {
-         std::string errors;   // cluster.sh's messages (pg_support.hpp names its state file so)
-         for( const auto& e : fs::directory_iterator( fs::temp_directory_path() ) ) {
-            if( e.path().filename().string().rfind( "benchlog-pgstate-" + std::to_string( ::getpid() ) + "-", 0 ) == 0 && e.path().extension() == ".err" ) {
-               errors += pg::read_file( e.path() );
-            }
-         }
-         FAIL() << what << ": the server does not restart\n" << errors << pg::read_file( own->socket() + "/server.log" ).substr( 0, 4000 );
+         FAIL() << what << ": the server does not restart\n" << own->errors() << pg::read_file( own->socket() + "/server.log" ).substr( 0, 4000 );
       }
       const fs::path after = exported( uri, dir / "after.db", true );
       const auto present = runs_per_log( after );
@@ -223,14 +220,14 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
       }
       for( int w = 0; w < writers; ++w ) {
          const auto& r = results[ std::size_t( w ) ];
-         interrupted += r.code != 0 ? 1 : 0;
-         if( r.code == 0 ) {
+         interrupted += r.status != 0 ? 1 : 0;
+         if( r.status == 0 ) {
             for( const auto& log : logs[ std::size_t( w ) ] ) {
                EXPECT_EQ( present.count( log ), 1u ) << what << ": writer " << w << " exited 0 but " << log << " is missing";
             }
             continue;
          }
-         EXPECT_EQ( r.code, 3 ) << what << ": writer " << w << "\n" << r.err;
+         EXPECT_EQ( r.status, 3 ) << what << ": writer " << w << "\n" << r.err;
          EXPECT_NE( r.err.find( "error" ), std::string::npos ) << what << ": writer " << w << " failed without a message";
          // A failure inside the merge lists the logs it did not merge (the others are
          // in); one before it (no connection) claims none.
@@ -243,17 +240,17 @@ TEST( postgres_crash, server_killed_under_concurrent_writers )
       }
       // Again, without a crash: the uncrashed result.
       for( const auto& r : run_writers( uri, dir, logs, [] {} ) ) {
-         EXPECT_EQ( r.code, 0 ) << what << ": re-run\n" << r.err;
+         EXPECT_EQ( r.status, 0 ) << what << ": re-run\n" << r.err;
       }
       EXPECT_EQ( pg::runs_as_set( exported( uri, dir / "again.db" ) ), reference_set ) << what << ": the re-run differs from the uncrashed result";
       std::cout << "[durability] PostgreSQL " << what << ": " << present.size() << " of " << reference_runs.size() << " logs there after the restart, exit codes";
       for( const auto& r : results ) {
-         std::cout << " " << r.code;
+         std::cout << " " << r.status;
       }
       for( const auto& r : results ) {
-         if( r.code != 0 ) {
+         if( r.status != 0 ) {
             const std::size_t at = r.err.rfind( "benchlog merge: error:" );
-            std::cout << "\n   exit " << r.code << ": " << ( at == std::string::npos ? r.err.substr( 0, 200 ) : r.err.substr( at, std::min< std::size_t >( 200, r.err.find( '\n', at ) - at ) ) );
+            std::cout << "\n   exit " << r.status << ": " << ( at == std::string::npos ? r.err.substr( 0, 200 ) : r.err.substr( at, std::min< std::size_t >( 200, r.err.find( '\n', at ) - at ) ) );
          }
       }
       std::cout << std::endl;   // before the next fork
@@ -273,10 +270,10 @@ TEST( postgres_crash, export_to_sqlite_under_power_cuts )
    }
    const std::string uri = own->create_database( "source" );
    const auto logs = writer_logs();
-   ASSERT_EQ( pg::run( merge_args( uri, 1, logs[ 0 ] ) ).code, 0 );
+   ASSERT_EQ( pg::run( merge_args( uri, 1, logs[ 0 ] ) ).status, 0 );
    t::durability_scratch base;
    const fs::path old = base / "old.db";
-   ASSERT_EQ( pg::run( { "merge", "-q", "-d", old.string(), logs[ 1 ][ 0 ] } ).code, 0 );
+   ASSERT_EQ( pg::run( { "merge", "-q", "-d", old.string(), logs[ 1 ][ 0 ] } ).status, 0 );
    t::sweep( { "export --to sqlite from PostgreSQL", [ old ]( const fs::path& d ) { fs::copy_file( old, d / "target.db" ); },
                [ uri ]( const fs::path& d ) { return t::benchlog_command( { "export", uri, "--to", "sqlite", "-o", ( d / "target.db" ).string() } ); }, {}, 12 } );
 }

@@ -14,9 +14,7 @@
 
 namespace benchlog::test {
 
-struct durability_scratch : temporary_folder {
-   durability_scratch() : temporary_folder( "benchlog-durability", where::memory ) {}
-};
+using durability_scratch = memory_dir;
 
 struct scenario {
    std::string name;

@@ -1,19 +1,18 @@
-// Helpers of the format test suite: files, expected diagnostics, child processes.
+// Helpers of the format test suite: files, expected diagnostics.
 #pragma once
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 #include "benchlog/validator.hpp"
+#include "process.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::test {
@@ -32,64 +31,6 @@ inline void spit( const fs::path& p, const std::string& text )
 {
    std::ofstream out( p, std::ios::binary | std::ios::trunc );
    out << text;
-}
-
-// A fresh directory under the build tree, removed at the end of the test.
-class scratch_dir {
-public:
-   explicit scratch_dir( const std::string& name )
-      : m_path( binary_dir() / "tests" / "format" / "scratch" / ( name + "-" + std::to_string( ::getpid() ) ) )
-   {
-      fs::remove_all( m_path );
-      fs::create_directories( m_path );
-   }
-   ~scratch_dir()
-   {
-      std::error_code ec;
-      fs::remove_all( m_path, ec );
-   }
-   scratch_dir( const scratch_dir& ) = delete;
-   scratch_dir& operator=( const scratch_dir& ) = delete;
-   const fs::path& path() const noexcept { return m_path; }
-   fs::path operator/( const std::string& name ) const { return m_path / name; }
-
-private:
-   fs::path m_path;
-};
-
-inline std::string shell_quote( const std::string& s )
-{
-   std::string out = "'";
-   for( const char c : s ) {
-      out += c == '\'' ? std::string( "'\\''" ) : std::string( 1, c );
-   }
-   return out + "'";
-}
-
-struct process_result {
-   int status = -1;   // exit code; 128 + signal when killed
-   std::string out;
-   std::string err;
-};
-
-// Runs `command` through /bin/sh with stdout and stderr captured (stdin from
-// `input` when given, else /dev/null).
-inline process_result run_shell( const std::string& command, const scratch_dir& dir, const std::optional< fs::path >& input = std::nullopt )
-{
-   const fs::path out = dir / "stdout.txt";
-   const fs::path err = dir / "stderr.txt";
-   const std::string full = "( " + command + " ) < " + shell_quote( input ? input->string() : std::string( "/dev/null" ) ) + " > " + shell_quote( out.string() ) + " 2> " + shell_quote( err.string() );
-   const int raw = std::system( full.c_str() );
-   process_result r;
-   if( raw != -1 && WIFEXITED( raw ) ) {
-      r.status = WEXITSTATUS( raw );
-   }
-   else if( raw != -1 && WIFSIGNALED( raw ) ) {
-      r.status = 128 + WTERMSIG( raw );
-   }
-   r.out = slurp( out );
-   r.err = slurp( err );
-   return r;
 }
 
 // The fixture's expected diagnostics: "LINE:COLUMN CODE" lines and an optional

@@ -17,6 +17,8 @@
 #include "benchlog/log_writer.hpp"
 #include "benchlog/validator.hpp"
 #include "benchlog/value.hpp"
+#include "process.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -30,13 +32,6 @@ std::string slurp( const fs::path& p )
 {
    std::ifstream in( p, std::ios::binary );
    return std::string( ( std::istreambuf_iterator< char >( in ) ), std::istreambuf_iterator< char >() );
-}
-
-fs::path scratch( const std::string& name )
-{
-   const fs::path dir = benchlog::test::binary_dir() / "tests" / "tools" / "log_writer";
-   fs::create_directories( dir );
-   return dir / name;
 }
 
 log_writer fixed_header( const std::string& name = "unit" )
@@ -311,7 +306,8 @@ TEST( log_writer, rejects_what_would_break_the_log )
 
 TEST( log_writer, write_file_is_atomic )
 {
-   const fs::path target = scratch( "atomic.log" );
+   const benchlog::test::temp_dir dir;
+   const fs::path target = dir / "atomic.log";
    std::ofstream( target ) << "old content\n";
    log_writer log = fixed_header();
    log.add_planner( "p" ).add_run( { { "time", 0.5 } } );
@@ -323,7 +319,7 @@ TEST( log_writer, write_file_is_atomic )
    EXPECT_THROW( log.write_file( ( target.parent_path() / "no" / "such" / "dir.log" ).string() ), std::runtime_error );
 
    // An invalid log is never written, not even partly.
-   const fs::path untouched = scratch( "untouched.log" );
+   const fs::path untouched = dir / "untouched.log";
    fs::remove( untouched );
    log.add_planner( "q" ).add_run( { { "mode", benchlog::property_value::enum_index( 0 ) } } );
    EXPECT_THROW( log.write_file( untouched.string() ), std::invalid_argument );
@@ -456,12 +452,12 @@ TEST( log_writer, read_by_the_reference_script )
    auto p = log.add_planner( "toy_Walk", { { "range", 0.5 } } );
    p.add_run( { { "time", 0.25 }, { "solved", true }, { "solution length", 3.5 } } ).set_status( planner_status::exact_solution ).add_progress( 0.1, { { "best cost", 4.0 } } );
    p.add_run( { { "time", 1.5 }, { "solved", false } } ).set_status( planner_status::timeout );
-   const fs::path file = scratch( "reference.log" );
-   const fs::path db = scratch( "reference.db" );
-   fs::remove( db );
+   const benchlog::test::temp_dir dir;
+   const fs::path file = dir / "reference.log";
+   const fs::path db = dir / "reference.db";
    log.write_file( file.string() );
-   const std::string command = std::string( script ) + " '" + file.string() + "' -d '" + db.string() + "' > '" + scratch( "reference.out" ).string() + "' 2>&1";
-   EXPECT_EQ( std::system( command.c_str() ), 0 ) << slurp( scratch( "reference.out" ) );
+   const auto reference = benchlog::test::run( { script, file.string(), "-d", db.string() } );
+   EXPECT_EQ( reference.status, 0 ) << reference.out << reference.err;
    sqlite3* handle = nullptr;
    ASSERT_EQ( sqlite3_open_v2( db.string().c_str(), &handle, SQLITE_OPEN_READONLY, nullptr ), SQLITE_OK );
    const auto count = [ & ]( const char* sql ) {

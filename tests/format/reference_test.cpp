@@ -70,7 +70,7 @@ struct job {
 
 // Runs the reference on the jobs through reference_reader.py (one interpreter,
 // a forked reader per log): 60 s at most for each, 3 s for those expected to hang.
-void run_reference( std::vector< job >& jobs, const scratch_dir& dir )
+void run_reference( std::vector< job >& jobs, const temp_dir& dir )
 {
    if( jobs.empty() ) {
       return;
@@ -82,7 +82,7 @@ void run_reference( std::vector< job >& jobs, const scratch_dir& dir )
    }
    spit( input, lines );
    const fs::path driver = source_dir() / "tests" / "format" / "reference_reader.py";
-   const auto r = run_shell( "/usr/bin/python3 " + shell_quote( driver.string() ) + " " + shell_quote( reference.string() ), dir, input );
+   const auto r = run_shell( "/usr/bin/python3 " + shell_quote( driver.string() ) + " " + shell_quote( reference.string() ), { input } );
    ASSERT_EQ( r.status, 0 ) << r.err;
    std::istringstream out( r.out );
    std::size_t k = 0;
@@ -99,7 +99,7 @@ TEST( reference_reader, agrees_with_the_warnings_on_every_valid_fixture )
    if( !fs::exists( reference ) || !fs::exists( "/usr/bin/python3" ) ) {
       GTEST_SKIP() << reference << " is not installed (Debian package ompl-demos)";
    }
-   scratch_dir dir( "reference" );
+   temp_dir dir( "reference" );
    std::vector< fs::path > logs = valid_fixtures();
    for( auto& l : strict_fixtures() ) {
       logs.push_back( l );

@@ -11,7 +11,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -21,7 +20,9 @@
 #include "benchlog/document.hpp"
 #include "benchlog/json.hpp"
 #include "benchlog/writer.hpp"
+#include "process.hpp"
 #include "reference_cache.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -30,7 +31,10 @@ using benchlog::test::benchlog_exe;
 using benchlog::test::files_in;
 using benchlog::test::fixtures_dir;
 using benchlog::test::shared_dir;
+using benchlog::test::run_shell;
+using benchlog::test::shell_quote;
 using benchlog::test::source_dir;
+using benchlog::test::temp_dir;
 
 namespace {
 
@@ -51,43 +55,9 @@ void spit( const fs::path& p, const std::string& text )
    out << text;
 }
 
-std::string quote( const std::string& s )
-{
-   std::string out = "'";
-   for( char c : s ) {
-      if( c == '\'' ) {
-         out += "'\\''";
-      }
-      else {
-         out += c;
-      }
-   }
-   return out + "'";
-}
-
-std::string quote( const fs::path& p )
-{
-   return quote( p.string() );
-}
-
-int shell( const std::string& command )
-{
-   const int status = std::system( command.c_str() );
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
-}
-
 std::string exe()
 {
-   return quote( benchlog_exe() );
-}
-
-// A fresh directory for one test.
-fs::path scratch( const std::string& name )
-{
-   const fs::path dir = fs::temp_directory_path() / ( "benchlog-convert-" + std::to_string( ::getpid() ) ) / name;
-   fs::remove_all( dir );
-   fs::create_directories( dir );
-   return dir;
+   return shell_quote( benchlog_exe() );
 }
 
 std::vector< fs::path > sample_logs()
@@ -120,7 +90,7 @@ bool have_reference()
 
 bool python_has( const std::string& module )
 {
-   return shell( std::string( python ) + " -c 'import " + module + "' 2>/dev/null" ) == 0;
+   return run_shell( std::string( python ) + " -c 'import " + module + "' 2>/dev/null" ).status == 0;
 }
 
 // Everything of the five tables of an OMPL database, values with their storage class.
@@ -158,7 +128,7 @@ std::string dump( const fs::path& db_path )
                   break;
                }
                default:
-                  out << " t:" << quote( std::string( reinterpret_cast< const char* >( sqlite3_column_text( s, c ) ) ) );
+                  out << " t:" << shell_quote( std::string( reinterpret_cast< const char* >( sqlite3_column_text( s, c ) ) ) );
                   break;
             }
          }
@@ -174,11 +144,11 @@ std::string dump( const fs::path& db_path )
 bool reference_merge( const fs::path& db, const std::vector< fs::path >& logs )
 {
    // It loops forever on some logs (a setup block without final newline and no cpuinfo).
-   std::string command = std::string( "timeout 60 " ) + reference + " -d " + quote( db );
+   std::string command = std::string( "timeout 60 " ) + reference + " -d " + shell_quote( db );
    for( const auto& l : logs ) {
-      command += ' ' + quote( l );
+      command += ' ' + shell_quote( l );
    }
-   return shell( command + " >/dev/null 2>&1" ) == 0;
+   return run_shell( command + " >/dev/null 2>&1" ).status == 0;
 }
 
 // The logs of sample_logs() that are valid and that the reference reads, each with
@@ -199,6 +169,9 @@ const std::set< std::string > reference_selection = {
    "nlspector__comp450_project4__logs__carf0.log", "coma6440__ASEN-5519-Final-Project__report__w1_benchmark.log",
 };
 
+// For the whole program (temp_dir.hpp).
+const temp_dir reference_folder( "benchlog-convert-reference" );
+
 const std::vector< reference_db >& reference_dbs()
 {
    static const std::vector< reference_db > dbs = [] {
@@ -206,7 +179,7 @@ const std::vector< reference_db >& reference_dbs()
       if( !have_reference() ) {
          return out;
       }
-      const fs::path dir = scratch( "reference" );
+      const fs::path& dir = reference_folder;
       std::vector< reference_db > candidates;
       for( const auto& log : sample_logs() ) {
          if( reference_selection.count( log.filename().string() ) > 0 && read_file( log.string() ).report.valid() ) {
@@ -226,9 +199,9 @@ const std::vector< reference_db >& reference_dbs()
          std::string command;
          for( std::size_t m = k; m < std::min( k + 4, missing.size() ); ++m ) {
             const reference_db& c = candidates[ missing[ m ] ];
-            command += "( timeout 30 " + std::string( reference ) + " -d " + quote( c.db ) + ' ' + quote( c.log ) + " >/dev/null 2>&1 || rm -f " + quote( c.db ) + " ) & ";
+            command += "( timeout 30 " + std::string( reference ) + " -d " + shell_quote( c.db ) + ' ' + shell_quote( c.log ) + " >/dev/null 2>&1 || rm -f " + shell_quote( c.db ) + " ) & ";
          }
-         shell( command + "wait" );
+         run_shell( command + "wait" );
          for( std::size_t m = k; m < std::min( k + 4, missing.size() ); ++m ) {
             const reference_db& c = candidates[ missing[ m ] ];
             // A timeout cannot be told from a log the script rejects here: only successes are kept.
@@ -417,58 +390,58 @@ TEST( JsonErrors, DiagnosticsAndNoOutputFile )
    ASSERT_FALSE( invalid.ok() );
    EXPECT_EQ( std::string( code_text( invalid.diagnostics[ 0 ].id ) ), "E302" );
 
-   const fs::path dir = scratch( "errors" );
+   const temp_dir dir( "benchlog-convert-errors" );
    spit( dir / "bad.json", "{\"format\": \"benchlog\", oops}" );
-   EXPECT_EQ( shell( exe() + " convert " + quote( dir / "bad.json" ) + " --to log -o " + quote( dir / "out.log" ) + " 2>" + quote( dir / "err" ) ), 1 );
+   EXPECT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "bad.json" ) + " --to log -o " + shell_quote( dir / "out.log" ) + " 2>" + shell_quote( dir / "err" ) ).status, 1 );
    EXPECT_FALSE( fs::exists( dir / "out.log" ) );
    EXPECT_NE( slurp( dir / "err" ).find( "bad.json:1:" ), std::string::npos ) << slurp( dir / "err" );
    // An invalid log: the validate diagnostics, exit 1, no output file, for every target.
    spit( dir / "bad.log", std::string( odd_values_log ).replace( std::string( odd_values_log ).find( "+7" ), 2, "xx" ) );
    for( const char* target : { "json", "jsonl", "csv", "log" } ) {
-      EXPECT_EQ( shell( exe() + " convert " + quote( dir / "bad.log" ) + " --to " + target + " -o " + quote( dir / "out" ) + " 2>" + quote( dir / "err" ) ), 1 ) << target;
+      EXPECT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "bad.log" ) + " --to " + target + " -o " + shell_quote( dir / "out" ) + " 2>" + shell_quote( dir / "err" ) ).status, 1 ) << target;
       EXPECT_FALSE( fs::exists( dir / "out" ) ) << target;
       EXPECT_NE( slurp( dir / "err" ).find( "bad.log:33:" ), std::string::npos ) << slurp( dir / "err" );
       EXPECT_NE( slurp( dir / "err" ).find( "[E302]" ), std::string::npos );
    }
-   EXPECT_EQ( shell( exe() + " convert " + quote( dir / "bad.log" ) + " --to json > " + quote( dir / "stdout" ) + " 2>/dev/null" ), 1 );
+   EXPECT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "bad.log" ) + " --to json > " + shell_quote( dir / "stdout" ) + " 2>/dev/null" ).status, 1 );
    EXPECT_EQ( slurp( dir / "stdout" ), "" ) << "nothing on standard output either";
-   EXPECT_EQ( shell( exe() + " convert " + quote( dir / "bad.log" ) + " --to json --table runs 2>/dev/null" ), 2 );
+   EXPECT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "bad.log" ) + " --to json --table runs 2>/dev/null" ).status, 2 );
 }
 
 TEST( Convert, StandardInputAndOutput )
 {
-   const fs::path dir = scratch( "stdio" );
+   const temp_dir dir( "benchlog-convert-stdio" );
    spit( dir / "odd.log", odd_values_log );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to json -o " + quote( dir / "file.json" ) ), 0 );
-   ASSERT_EQ( shell( "cat " + quote( dir / "odd.log" ) + " | " + exe() + " convert - --to json > " + quote( dir / "pipe.json" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to json -o " + shell_quote( dir / "file.json" ) ).status, 0 );
+   ASSERT_EQ( run_shell( "cat " + shell_quote( dir / "odd.log" ) + " | " + exe() + " convert - --to json > " + shell_quote( dir / "pipe.json" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "file.json" ), slurp( dir / "pipe.json" ) );
    // Detected from the content, also on standard input; --from forces it.
-   ASSERT_EQ( shell( "cat " + quote( dir / "pipe.json" ) + " | " + exe() + " convert - > " + quote( dir / "back.log" ) ), 0 );
+   ASSERT_EQ( run_shell( "cat " + shell_quote( dir / "pipe.json" ) + " | " + exe() + " convert - > " + shell_quote( dir / "back.log" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "back.log" ), odd_values_log );
-   ASSERT_EQ( shell( exe() + " convert --from json " + quote( dir / "file.json" ) + " --to csv -o " + quote( dir / "from-json.csv" ) ), 0 );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv -o " + quote( dir / "from-log.csv" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert --from json " + shell_quote( dir / "file.json" ) + " --to csv -o " + shell_quote( dir / "from-json.csv" ) ).status, 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to csv -o " + shell_quote( dir / "from-log.csv" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "from-json.csv" ), slurp( dir / "from-log.csv" ) );
-   EXPECT_EQ( shell( exe() + " convert --from log " + quote( dir / "file.json" ) + " 2>/dev/null >/dev/null" ), 1 );
+   EXPECT_EQ( run_shell( exe() + " convert --from log " + shell_quote( dir / "file.json" ) + " 2>/dev/null >/dev/null" ).status, 1 );
 }
 
 // An output file gets the mode a shell redirection would give it (0666 less the
 // umask), or keeps its own when it exists, as `cp` onto it does: not mkstemp's 0600.
 TEST( Convert, OutputFileModeAsARedirectionGivesIt )
 {
-   const fs::path dir = scratch( "mode" );
+   const temp_dir dir( "benchlog-convert-mode" );
    spit( dir / "odd.log", odd_values_log );
    const auto mode = []( const fs::path& p ) { return unsigned( fs::status( p ).permissions() ) & 0777u; };
    for( const char* target : { "csv", "jsonl", "json", "log" } ) {
       const fs::path out = dir / ( std::string( "new." ) + target );
-      ASSERT_EQ( shell( "umask 027 && " + exe() + " convert " + quote( dir / "odd.log" ) + " --to " + target + " -o " + quote( out ) ), 0 );
+      ASSERT_EQ( run_shell( "umask 027 && " + exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to " + target + " -o " + shell_quote( out ) ).status, 0 );
       EXPECT_EQ( mode( out ), 0640u ) << target;
       fs::permissions( out, fs::perms( 0604 ) );
-      ASSERT_EQ( shell( "umask 077 && " + exe() + " convert " + quote( dir / "odd.log" ) + " --to " + target + " -o " + quote( out ) ), 0 );
+      ASSERT_EQ( run_shell( "umask 077 && " + exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to " + target + " -o " + shell_quote( out ) ).status, 0 );
       EXPECT_EQ( mode( out ), 0604u ) << target << ": an existing file keeps its mode";
    }
    // export writes its files through the same atomic output.
-   ASSERT_EQ( shell( exe() + " merge -q -d " + quote( dir / "odd.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
-   ASSERT_EQ( shell( "umask 022 && " + exe() + " export " + quote( dir / "odd.db" ) + " -o " + quote( dir / "export" ) + " >/dev/null" ), 0 );
+   ASSERT_EQ( run_shell( exe() + " merge -q -d " + shell_quote( dir / "odd.db" ) + ' ' + shell_quote( dir / "odd.log" ) + " >/dev/null" ).status, 0 );
+   ASSERT_EQ( run_shell( "umask 022 && " + exe() + " export " + shell_quote( dir / "odd.db" ) + " -o " + shell_quote( dir / "export" ) + " >/dev/null" ).status, 0 );
    std::size_t files = 0;
    for( const auto& e : fs::recursive_directory_iterator( dir / "export" ) ) {
       if( e.is_regular_file() ) {
@@ -478,38 +451,38 @@ TEST( Convert, OutputFileModeAsARedirectionGivesIt )
    }
    EXPECT_GT( files, 0u );
    // merge: a new database as SQLite creates it; --replace builds a new file that keeps the mode of the one it replaces.
-   ASSERT_EQ( shell( "umask 027 && " + exe() + " merge -q -d " + quote( dir / "new.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   ASSERT_EQ( run_shell( "umask 027 && " + exe() + " merge -q -d " + shell_quote( dir / "new.db" ) + ' ' + shell_quote( dir / "odd.log" ) + " >/dev/null" ).status, 0 );
    EXPECT_EQ( mode( dir / "new.db" ), 0640u );
    fs::permissions( dir / "new.db", fs::perms( 0664 ) );
-   ASSERT_EQ( shell( "umask 077 && " + exe() + " merge -q --replace -d " + quote( dir / "new.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   ASSERT_EQ( run_shell( "umask 077 && " + exe() + " merge -q --replace -d " + shell_quote( dir / "new.db" ) + ' ' + shell_quote( dir / "odd.log" ) + " >/dev/null" ).status, 0 );
    EXPECT_EQ( mode( dir / "new.db" ), 0664u ) << "merge --replace keeps the database's mode";
-   ASSERT_EQ( shell( "umask 022 && " + exe() + " merge -q --replace -d " + quote( dir / "fresh.db" ) + ' ' + quote( dir / "odd.log" ) + " >/dev/null" ), 0 );
+   ASSERT_EQ( run_shell( "umask 022 && " + exe() + " merge -q --replace -d " + shell_quote( dir / "fresh.db" ) + ' ' + shell_quote( dir / "odd.log" ) + " >/dev/null" ).status, 0 );
    EXPECT_EQ( mode( dir / "fresh.db" ), 0644u ) << "merge --replace of a database that does not exist yet";
 }
 
 TEST( Csv, ValuesAndQuoting )
 {
-   const fs::path dir = scratch( "csv" );
+   const temp_dir dir( "benchlog-convert-csv" );
    spit( dir / "odd.log", odd_values_log );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv -o " + quote( dir / "runs.csv" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to csv -o " + shell_quote( dir / "runs.csv" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "runs.csv" ),
               "experimentid,experiment,planner,run,flag,count,label,status,time,value\n"
               "1,values,geometric_X,0,1,5,a b,2,1.94679,0.10000000000000001\n"
               "1,values,geometric_X,1,1,7,,0,NaN,inf\n"
               "1,values,geometric_X,2,0,0,\"x,y\"\"z\",1,inf,-inf\n" );
    // DuckDB's form (spec/csv.md): infinity as 1e999; --nonfinite is for csv and jsonl only.
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --nonfinite overflow -o " + quote( dir / "overflow.csv" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to csv --nonfinite overflow -o " + shell_quote( dir / "overflow.csv" ) ).status, 0 );
    EXPECT_NE( slurp( dir / "overflow.csv" ).find( "\n1,values,geometric_X,2,0,0,\"x,y\"\"z\",1,1e999,-1e999\n" ), std::string::npos );
-   EXPECT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to json --nonfinite null >/dev/null 2>&1" ), 2 );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table progress -o " + quote( dir / "progress.csv" ) ), 0 );
+   EXPECT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to json --nonfinite null >/dev/null 2>&1" ).status, 2 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to csv --table progress -o " + shell_quote( dir / "progress.csv" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "progress.csv" ),
               "experimentid,experiment,planner,run,time,best_cost\n"
               "1,values,geometric_X,0,0.1,1.5\n"
               "1,values,geometric_X,0,0.2,NaN\n"
               "1,values,geometric_X,2,0.05,2.000000\n" );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table planners -o " + quote( dir / "planners.csv" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to csv --table planners -o " + shell_quote( dir / "planners.csv" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "planners.csv" ), "experimentid,experiment,planner,range\n1,values,geometric_X,0\n" );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to csv --table experiments -o " + quote( dir / "experiments.csv" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to csv --table experiments -o " + shell_quote( dir / "experiments.csv" ) ).status, 0 );
    EXPECT_EQ( slurp( dir / "experiments.csv" ),
               "id,name,totaltime,timelimit,memorylimit,runcount,version,hostname,cpuinfo,date,seed,setup,long,robot\n"
               "1,values,0.5,1.50,1000.0,3,OMPL 1.6.0,host,,2026-01-01 00:00:00,18439175917001470142,\"setup \"\"quoted\"\" \\ and\ttab\n\",0.10000000000000001,panda arm\n" );
@@ -517,7 +490,7 @@ TEST( Csv, ValuesAndQuoting )
       // Python's csv module reads back every field.
       const std::string script = "import csv,sys; rows=list(csv.reader(open(sys.argv[1],newline=''))); "
                                  "assert rows[3][6]=='x,y\"z', rows; assert len(rows)==4 and all(len(r)==10 for r in rows), rows";
-      EXPECT_EQ( shell( std::string( python ) + " -c " + quote( script ) + ' ' + quote( dir / "runs.csv" ) ), 0 );
+      EXPECT_EQ( run_shell( std::string( python ) + " -c " + shell_quote( script ) + ' ' + shell_quote( dir / "runs.csv" ) ).status, 0 );
    }
    if( python_has( "pandas" ) ) {
       // pandas read_csv with default options: the right types.
@@ -526,7 +499,7 @@ TEST( Csv, ValuesAndQuoting )
                                  "assert d['time']=='float64' and d['value']=='float64', d; assert d['label']=='object', d; "
                                  "import math; assert math.isnan(f['time'][1]) and f['value'][1]==float('inf') and f['value'][2]==float('-inf'); "
                                  "assert f['value'][0]==0.1 and f['label'][2]=='x,y\"z'";
-      EXPECT_EQ( shell( std::string( python ) + " -c " + quote( script ) + ' ' + quote( dir / "runs.csv" ) ), 0 );
+      EXPECT_EQ( run_shell( std::string( python ) + " -c " + shell_quote( script ) + ' ' + shell_quote( dir / "runs.csv" ) ).status, 0 );
    }
 }
 
@@ -535,32 +508,32 @@ TEST( Csv, MatchesTheReferenceDatabase )
    if( !have_reference() || !python_has( "csv" ) ) {
       GTEST_SKIP() << "needs " << reference << " and " << python;
    }
-   const fs::path dir = scratch( "differential" );
-   std::string command = std::string( python ) + ' ' + quote( fs::path( BENCHLOG_CONVERT_TEST_DIR ) / "compare_csv.py" );
+   const temp_dir dir( "benchlog-convert-differential" );
+   std::string command = std::string( python ) + ' ' + shell_quote( fs::path( BENCHLOG_CONVERT_TEST_DIR ) / "compare_csv.py" );
    std::size_t k = 0;
    for( const auto& [ log, db ] : reference_dbs() ) {
       SCOPED_TRACE( log.string() );
       const fs::path runs = dir / ( std::to_string( k ) + "-runs.csv" );
       const fs::path progress = dir / ( std::to_string( k++ ) + "-progress.csv" );
-      ASSERT_EQ( shell( exe() + " convert " + quote( log ) + " --to csv -o " + quote( runs ) ), 0 );
-      ASSERT_EQ( shell( exe() + " convert " + quote( log ) + " --to csv --table progress -o " + quote( progress ) ), 0 );
-      command += ' ' + quote( db ) + ' ' + quote( runs ) + ' ' + quote( progress );
+      ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( log ) + " --to csv -o " + shell_quote( runs ) ).status, 0 );
+      ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( log ) + " --to csv --table progress -o " + shell_quote( progress ) ).status, 0 );
+      command += ' ' + shell_quote( db ) + ' ' + shell_quote( runs ) + ' ' + shell_quote( progress );
    }
    ASSERT_GT( k, 0u );
-   EXPECT_EQ( shell( command ), 0 );
+   EXPECT_EQ( run_shell( command ).status, 0 );
    std::cout << "[ info ] " << k << " logs compared with the database of the reference\n";
 }
 
 TEST( JsonLines, OneObjectPerRun )
 {
-   const fs::path dir = scratch( "jsonl" );
+   const temp_dir dir( "benchlog-convert-jsonl" );
    for( const auto& log : sample_logs() ) {
       const read_result read = read_file( log.string() );
       if( !read.report.valid() ) {
          continue;
       }
       SCOPED_TRACE( log.string() );
-      ASSERT_EQ( shell( exe() + " convert " + quote( log ) + " --to jsonl -o " + quote( dir / "out.jsonl" ) ), 0 );
+      ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( log ) + " --to jsonl -o " + shell_quote( dir / "out.jsonl" ) ).status, 0 );
       std::ifstream in( dir / "out.jsonl" );
       std::string line;
       std::size_t lines = 0;
@@ -587,7 +560,7 @@ TEST( JsonLines, OneObjectPerRun )
 
 TEST( JsonSchema, EveryJsonOutputValidates )
 {
-   const fs::path dir = scratch( "schema" );
+   const temp_dir dir( "benchlog-convert-schema" );
    std::vector< fs::path > documents;
    std::size_t n = 0;
    for( const auto& log : sample_logs() ) {
@@ -595,17 +568,17 @@ TEST( JsonSchema, EveryJsonOutputValidates )
          continue;
       }
       const fs::path out = dir / ( std::to_string( n++ ) + ".json" );
-      ASSERT_EQ( shell( exe() + " convert " + quote( log ) + " --to json -o " + quote( out ) ), 0 ) << log;
+      ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( log ) + " --to json -o " + shell_quote( out ) ).status, 0 ) << log;
       documents.push_back( out );
    }
    spit( dir / "odd.log", odd_values_log );
-   ASSERT_EQ( shell( exe() + " convert " + quote( dir / "odd.log" ) + " --to json -o " + quote( dir / "odd.json" ) ), 0 );
+   ASSERT_EQ( run_shell( exe() + " convert " + shell_quote( dir / "odd.log" ) + " --to json -o " + shell_quote( dir / "odd.json" ) ).status, 0 );
    documents.push_back( dir / "odd.json" );
    // The documents of exported databases too.
    if( have_reference() ) {
       ASSERT_TRUE( reference_merge( dir / "ref.db", { shared_dir() / "corpus" / "dialects" / "ompl-1.5.2.log" } ) || !fs::exists( shared_dir() / "corpus" ) );
       if( fs::exists( dir / "ref.db" ) ) {
-         ASSERT_EQ( shell( exe() + " export " + quote( dir / "ref.db" ) + " --to json -o " + quote( dir / "export" ) ), 0 );
+         ASSERT_EQ( run_shell( exe() + " export " + shell_quote( dir / "ref.db" ) + " --to json -o " + shell_quote( dir / "export" ) ).status, 0 );
          for( const auto& p : sorted_files( dir / "export", ".json" ) ) {
             documents.push_back( p );
          }
@@ -613,17 +586,17 @@ TEST( JsonSchema, EveryJsonOutputValidates )
    }
    for( const auto& db : files_in( shared_dir() / "corpus" / "public-db", ".db" ) ) {
       const fs::path out = dir / ( "db-" + db.stem().string() );
-      if( shell( exe() + " export " + quote( db ) + " --to json -o " + quote( out ) + " 2>/dev/null" ) == 0 ) {
+      if( run_shell( exe() + " export " + shell_quote( db ) + " --to json -o " + shell_quote( out ) + " 2>/dev/null" ).status == 0 ) {
          for( const auto& p : sorted_files( out, ".json" ) ) {
             documents.push_back( p );
          }
       }
    }
-   std::string command = std::string( python ) + ' ' + quote( fs::path( BENCHLOG_CONVERT_TEST_DIR ) / "validate_schema.py" ) + ' ' + quote( source_dir() / "spec" / "benchlog.schema.json" );
+   std::string command = std::string( python ) + ' ' + shell_quote( fs::path( BENCHLOG_CONVERT_TEST_DIR ) / "validate_schema.py" ) + ' ' + shell_quote( source_dir() / "spec" / "benchlog.schema.json" );
    for( const auto& d : documents ) {
-      command += ' ' + quote( d );
+      command += ' ' + shell_quote( d );
    }
-   const int status = shell( command + " > " + quote( dir / "report" ) );
+   const int status = run_shell( command + " > " + shell_quote( dir / "report" ) ).status;
    if( status == 77 || !fs::exists( python ) ) {
       GTEST_SKIP() << "python3-jsonschema is not installed";
    }
@@ -637,7 +610,7 @@ TEST( Export, ReferenceDatabaseComesBackEqual )
    if( !have_reference() ) {
       GTEST_SKIP() << "needs " << reference;
    }
-   const fs::path dir = scratch( "export" );
+   const temp_dir dir( "benchlog-convert-export" );
    // Sets of logs merged into one database: one log; several with different columns and progress.
    std::vector< std::vector< fs::path > > sets;
    std::vector< fs::path > all;
@@ -654,7 +627,7 @@ TEST( Export, ReferenceDatabaseComesBackEqual )
       sets.push_back( all );
    }
    std::size_t k = 0;
-   std::string csv_checks = std::string( python ) + ' ' + quote( fs::path( BENCHLOG_CONVERT_TEST_DIR ) / "compare_csv.py" );
+   std::string csv_checks = std::string( python ) + ' ' + shell_quote( fs::path( BENCHLOG_CONVERT_TEST_DIR ) / "compare_csv.py" );
    for( const auto& logs : sets ) {
       SCOPED_TRACE( logs.size() == 1 ? logs[ 0 ].string() : std::to_string( logs.size() ) + " logs in one database" );
       const fs::path work = dir / std::to_string( k );
@@ -666,7 +639,7 @@ TEST( Export, ReferenceDatabaseComesBackEqual )
          ASSERT_TRUE( reference_merge( work / "original.db", logs ) );
       }
       ++k;
-      ASSERT_EQ( shell( exe() + " export " + quote( work / "original.db" ) + " --to log -o " + quote( work / "logs" ) ), 0 );
+      ASSERT_EQ( run_shell( exe() + " export " + shell_quote( work / "original.db" ) + " --to log -o " + shell_quote( work / "logs" ) ).status, 0 );
       const auto exported = sorted_files( work / "logs", ".log" );
       ASSERT_FALSE( exported.empty() );
       for( const auto& e : exported ) {
@@ -675,7 +648,7 @@ TEST( Export, ReferenceDatabaseComesBackEqual )
       ASSERT_TRUE( reference_merge( work / "again.db", exported ) );
       EXPECT_EQ( dump( work / "again.db" ), dump( work / "original.db" ) );
       // JSON and CSV exports of the same database.
-      ASSERT_EQ( shell( exe() + " export " + quote( work / "original.db" ) + " --to json -o " + quote( work / "json" ) ), 0 );
+      ASSERT_EQ( run_shell( exe() + " export " + shell_quote( work / "original.db" ) + " --to json -o " + shell_quote( work / "json" ) ).status, 0 );
       const auto documents = sorted_files( work / "json", ".json" );
       ASSERT_EQ( documents.size(), exported.size() );
       for( std::size_t d = 0; d < documents.size(); ++d ) {
@@ -683,18 +656,18 @@ TEST( Export, ReferenceDatabaseComesBackEqual )
          ASSERT_TRUE( back.ok() );
          EXPECT_EQ( to_log_string( back.doc ), slurp( exported[ d ] ) );
       }
-      ASSERT_EQ( shell( exe() + " export " + quote( work / "original.db" ) + " --to csv -o " + quote( work / "csv" ) ), 0 );
-      csv_checks += ' ' + quote( work / "original.db" ) + ' ' + quote( work / "csv" / "runs.csv" ) + ' ' + quote( work / "csv" / "progress.csv" );
+      ASSERT_EQ( run_shell( exe() + " export " + shell_quote( work / "original.db" ) + " --to csv -o " + shell_quote( work / "csv" ) ).status, 0 );
+      csv_checks += ' ' + shell_quote( work / "original.db" ) + ' ' + shell_quote( work / "csv" / "runs.csv" ) + ' ' + shell_quote( work / "csv" / "progress.csv" );
    }
    if( python_has( "csv" ) ) {
-      EXPECT_EQ( shell( csv_checks ), 0 );
+      EXPECT_EQ( run_shell( csv_checks ).status, 0 );
    }
 }
 
 TEST( Export, BenchlogMergeDatabaseComesBackEqual )
 {
-   const fs::path dir = scratch( "export-merge" );
-   if( shell( exe() + " merge --help >/dev/null 2>&1" ) != 0 ) {
+   const temp_dir dir( "benchlog-convert-export-merge" );
+   if( run_shell( exe() + " merge --help >/dev/null 2>&1" ).status != 0 ) {
       GTEST_SKIP() << "benchlog merge is not built";
    }
    std::vector< fs::path > logs;
@@ -702,24 +675,24 @@ TEST( Export, BenchlogMergeDatabaseComesBackEqual )
       if( reference_selection.count( log.filename().string() ) == 0 ) {
          continue;
       }
-      if( read_file( log.string() ).report.valid() && shell( exe() + " merge -q -d " + quote( dir / "probe.db" ) + ' ' + quote( log ) + " >/dev/null 2>&1" ) == 0 ) {
+      if( read_file( log.string() ).report.valid() && run_shell( exe() + " merge -q -d " + shell_quote( dir / "probe.db" ) + ' ' + shell_quote( log ) + " >/dev/null 2>&1" ).status == 0 ) {
          logs.push_back( log );
       }
       fs::remove( dir / "probe.db" );
    }
    ASSERT_FALSE( logs.empty() );
    // --allow-duplicates: merge keeps a log whose content it has seen (two fixtures are alike).
-   std::string merge = exe() + " merge -q --allow-duplicates -d " + quote( dir / "original.db" );
+   std::string merge = exe() + " merge -q --allow-duplicates -d " + shell_quote( dir / "original.db" );
    for( const auto& l : logs ) {
-      merge += ' ' + quote( l );
+      merge += ' ' + shell_quote( l );
    }
-   ASSERT_EQ( shell( merge + " >/dev/null" ), 0 );
-   ASSERT_EQ( shell( exe() + " export " + quote( dir / "original.db" ) + " -o " + quote( dir / "logs" ) ), 0 );
-   std::string again = exe() + " merge -q --allow-duplicates -d " + quote( dir / "again.db" );
+   ASSERT_EQ( run_shell( merge + " >/dev/null" ).status, 0 );
+   ASSERT_EQ( run_shell( exe() + " export " + shell_quote( dir / "original.db" ) + " -o " + shell_quote( dir / "logs" ) ).status, 0 );
+   std::string again = exe() + " merge -q --allow-duplicates -d " + shell_quote( dir / "again.db" );
    for( const auto& l : sorted_files( dir / "logs", ".log" ) ) {
-      again += ' ' + quote( l );
+      again += ' ' + shell_quote( l );
    }
-   ASSERT_EQ( shell( again + " >/dev/null" ), 0 );
+   ASSERT_EQ( run_shell( again + " >/dev/null" ).status, 0 );
    EXPECT_EQ( dump( dir / "again.db" ), dump( dir / "original.db" ) );
 }
 
@@ -729,11 +702,11 @@ TEST( Export, PublicDatabases )
    if( dbs.empty() ) {
       GTEST_SKIP() << "no shared corpus";
    }
-   const fs::path dir = scratch( "public-db" );
+   const temp_dir dir( "benchlog-convert-public-db" );
    for( const auto& db : dbs ) {
       SCOPED_TRACE( db.string() );
       const fs::path out = dir / db.stem();
-      const int status = shell( exe() + " export " + quote( db ) + " -o " + quote( out ) + " 2>" + quote( dir / "err" ) );
+      const int status = run_shell( exe() + " export " + shell_quote( db ) + " -o " + shell_quote( out ) + " 2>" + shell_quote( dir / "err" ) ).status;
       if( status != 0 ) {
          // Only databases without the OMPL tables (MoveIt's legacy schema) may be refused.
          EXPECT_NE( slurp( dir / "err" ).find( "not a benchmark database" ), std::string::npos ) << slurp( dir / "err" );
@@ -748,10 +721,10 @@ TEST( Export, PublicDatabases )
 
 TEST( Export, Errors )
 {
-   const fs::path dir = scratch( "export-errors" );
-   EXPECT_EQ( shell( exe() + " export " + quote( dir / "missing.db" ) + " -o " + quote( dir / "out" ) + " 2>/dev/null" ), 3 );
+   const temp_dir dir( "benchlog-convert-export-errors" );
+   EXPECT_EQ( run_shell( exe() + " export " + shell_quote( dir / "missing.db" ) + " -o " + shell_quote( dir / "out" ) + " 2>/dev/null" ).status, 3 );
    spit( dir / "junk.db", "not a database at all, not even close to one........................................" );
    // Read but not a database: invalid input (1), not I/O (README, "Commands").
-   EXPECT_EQ( shell( exe() + " export " + quote( dir / "junk.db" ) + " -o " + quote( dir / "out" ) + " 2>/dev/null" ), 1 );
-   EXPECT_EQ( shell( exe() + " export " + quote( dir / "junk.db" ) + " 2>/dev/null" ), 2 ) << "-o is required";
+   EXPECT_EQ( run_shell( exe() + " export " + shell_quote( dir / "junk.db" ) + " -o " + shell_quote( dir / "out" ) + " 2>/dev/null" ).status, 1 );
+   EXPECT_EQ( run_shell( exe() + " export " + shell_quote( dir / "junk.db" ) + " 2>/dev/null" ).status, 2 ) << "-o is required";
 }

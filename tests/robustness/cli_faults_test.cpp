@@ -5,11 +5,7 @@
 // behind, and the target either byte for byte as before or the complete result.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,9 +18,8 @@
 #include <vector>
 
 #include "fault_sweep.hpp"
+#include "process.hpp"
 #include "test_paths.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -34,7 +29,7 @@ using benchlog::test::fault_plan;
 using benchlog::test::read_bytes;
 using benchlog::test::read_state;
 using benchlog::test::state;
-using benchlog::test::temp_dir;
+using temp_dir = benchlog::test::memory_dir;
 
 constexpr bool sanitized = benchlog::test::under_address_sanitizer;
 
@@ -42,53 +37,25 @@ constexpr int crashed = -3;
 constexpr int timed_out = -2;
 
 // Runs benchlog with the fault library preloaded (plan empty: count only); the
-// counts of the run in `counts`.
+// counts of the run in `counts`, stdout and stderr in `output`. Its $TMPDIR is the folder
+// "tmp" beside `output`: what a failed or killed merge leaves goes with the test's folder.
 int run_with_faults( const std::vector< std::string >& args, const std::string& plan, const fs::path& output, const fs::path& counts )
 {
-   std::vector< std::string > argv_s{ benchlog::test::benchlog_exe().string() };
-   argv_s.insert( argv_s.end(), args.begin(), args.end() );
-   std::vector< char* > argv;
-   for( auto& a : argv_s ) {
-      argv.push_back( a.data() );
-   }
-   argv.push_back( nullptr );
-   std::vector< std::string > env_s{ std::string( "LD_PRELOAD=" ) + BENCHLOG_FAULT_PRELOAD, "BENCHLOG_FAULT_COUNTS=" + counts.string() };
+   std::vector< std::string > argv{ benchlog::test::benchlog_exe().string() };
+   argv.insert( argv.end(), args.begin(), args.end() );
+   const fs::path tmp = output.parent_path() / "tmp";
+   fs::create_directories( tmp );
+   benchlog::test::process_options o;
+   o.env = { std::string( "LD_PRELOAD=" ) + BENCHLOG_FAULT_PRELOAD, "BENCHLOG_FAULT_COUNTS=" + counts.string(), "TMPDIR=" + tmp.string() };
    if( !plan.empty() ) {
-      env_s.push_back( "BENCHLOG_FAULT=" + plan );
+      o.env.push_back( "BENCHLOG_FAULT=" + plan );
    }
-   for( char** e = environ; *e != nullptr; ++e ) {
-      const std::string var = *e;
-      if( var.rfind( "LD_PRELOAD=", 0 ) != 0 && var.rfind( "BENCHLOG_FAULT", 0 ) != 0 ) {
-         env_s.push_back( var );
-      }
-   }
-   std::vector< char* > envp;
-   for( auto& e : env_s ) {
-      envp.push_back( e.data() );
-   }
-   envp.push_back( nullptr );
-   posix_spawn_file_actions_t actions;
-   posix_spawn_file_actions_init( &actions );
-   posix_spawn_file_actions_addopen( &actions, 0, "/dev/null", O_RDONLY, 0 );
-   posix_spawn_file_actions_addopen( &actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644 );
-   posix_spawn_file_actions_adddup2( &actions, 1, 2 );
-   pid_t pid = -1;
-   const int rc = posix_spawn( &pid, argv[ 0 ], &actions, nullptr, argv.data(), envp.data() );
-   posix_spawn_file_actions_destroy( &actions );
-   if( rc != 0 ) {
-      return crashed;
-   }
-   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds( 60 );
-   int status = 0;
-   while( ::waitpid( pid, &status, WNOHANG ) != pid ) {
-      if( std::chrono::steady_clock::now() > deadline ) {
-         ::kill( pid, SIGKILL );
-         ::waitpid( pid, &status, 0 );
-         return timed_out;
-      }
-      std::this_thread::sleep_for( std::chrono::milliseconds( 2 ) );
-   }
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : crashed;
+   o.drop_env = { "LD_PRELOAD=", "BENCHLOG_FAULT" };
+   o.timeout_seconds = 60;
+   o.merge_stderr = true;
+   const auto r = benchlog::test::run( argv, o );
+   std::ofstream( output, std::ios::binary ) << r.out;
+   return r.timed_out ? timed_out : r.status < 0 || r.signal != 0 ? crashed : r.status;
 }
 
 // write sync truncate read delete bytes injected

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <sqlite3.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -105,10 +104,8 @@ TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
    // where there is ample room (a container's /dev/shm may be 64 MB).
    std::error_code ec;
    const bool roomy_shm = fs::is_directory( "/dev/shm" ) && fs::space( "/dev/shm", ec ).available > ( std::uintmax_t( 512 ) << 20 );
-   const fs::path base = roomy_shm ? fs::path( "/dev/shm" ) : fs::temp_directory_path();
-   std::string pattern = ( base / "benchlog-damaged-merge-XXXXXX" ).string();
-   ASSERT_NE( ::mkdtemp( pattern.data() ), nullptr );
-   const fs::path dir = pattern;
+   using benchlog::test::temp_dir;
+   const temp_dir dir( "benchlog-damaged-merge", roomy_shm ? temp_dir::where::memory : temp_dir::where::tmpdir );
    const fs::path db_path = dir / "target.db";
    const fs::path log_path = dir / "damaged.log";
 
@@ -178,5 +175,4 @@ TEST( damaged_merge, thousands_of_damaged_logs_whole_or_not_at_all )
    EXPECT_GT( rejected, std::size_t( rounds / 4 ) );
    std::cout << "[ damaged  ] " << rounds << " damaged logs merged in process: " << merged << " merged, " << rejected << " rejected (" << valid_but_rejected
              << " of them valid for the validator); database " << fs::file_size( db_path ) << " bytes\n";
-   fs::remove_all( dir, ec );
 }

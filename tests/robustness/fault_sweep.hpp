@@ -25,11 +25,6 @@ namespace benchlog::test {
 
 namespace fs = std::filesystem;
 
-// In memory when possible: every commit syncs.
-struct temp_dir : temporary_folder {
-   temp_dir() : temporary_folder( "benchlog-faults", where::memory ) {}
-};
-
 inline std::string read_bytes( const fs::path& p )
 {
    std::ifstream in( p, std::ios::binary );

@@ -5,13 +5,10 @@
 // passes PRAGMA integrity_check and holds each log whole or not at all.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sqlite3.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -28,10 +25,9 @@
 
 #include "benchlog/validator.hpp"
 #include "damage.hpp"
+#include "process.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -39,9 +35,7 @@ namespace fs = std::filesystem;
 using benchlog::test::slurp;
 
 // In $TMPDIR, not /dev/shm: the read-only tests need chattr, which tmpfs lacks.
-struct temp_dir : benchlog::test::temporary_folder {
-   temp_dir() : benchlog::test::temporary_folder( "benchlog-faults" ) {}
-};
+using benchlog::test::temp_dir;
 
 void write_file( const fs::path& p, const std::string& text )
 {
@@ -51,59 +45,36 @@ void write_file( const fs::path& p, const std::string& text )
 constexpr int timed_out = -2;
 constexpr int crashed = -3;
 
-struct process {
-   pid_t pid = -1;
-};
-
-// Starts the benchlog executable with its output in `log` (stdout and stderr).
-process start( const std::vector< std::string >& args, const fs::path& log )
+// benchlog ARGS..., stdout and stderr into `log`; its $TMPDIR is the folder "tmp" beside
+// `log`, so that what a killed merge leaves (its temporary copy) goes with the test's folder.
+std::vector< std::string > benchlog_argv( const std::vector< std::string >& args, const fs::path& log, benchlog::test::process_options& o )
 {
-   std::vector< std::string > argv_s{ benchlog::test::benchlog_exe().string() };
-   argv_s.insert( argv_s.end(), args.begin(), args.end() );
-   std::vector< char* > argv;
-   for( auto& a : argv_s ) {
-      argv.push_back( a.data() );
-   }
-   argv.push_back( nullptr );
-   posix_spawn_file_actions_t actions;
-   posix_spawn_file_actions_init( &actions );
-   posix_spawn_file_actions_addopen( &actions, 0, "/dev/null", O_RDONLY, 0 );
-   posix_spawn_file_actions_addopen( &actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644 );
-   posix_spawn_file_actions_adddup2( &actions, 1, 2 );
-   process p;
-   if( posix_spawn( &p.pid, argv[ 0 ], &actions, nullptr, argv.data(), environ ) != 0 ) {
-      p.pid = -1;
-   }
-   posix_spawn_file_actions_destroy( &actions );
-   return p;
+   const fs::path tmp = log.parent_path() / "tmp";
+   fs::create_directories( tmp );
+   o.env = { "TMPDIR=" + tmp.string() };
+   o.merge_stderr = true;
+   std::vector< std::string > argv{ benchlog::test::benchlog_exe().string() };
+   argv.insert( argv.end(), args.begin(), args.end() );
+   return argv;
+}
+
+// Started, not waited for.
+pid_t start( const std::vector< std::string >& args, const fs::path& log )
+{
+   benchlog::test::process_options o;
+   const auto argv = benchlog_argv( args, log, o );
+   return benchlog::test::spawn( argv, log, {}, o );
 }
 
 // The exit code, `crashed` for a signal, `timed_out` (after killing it) for a hang.
-int wait_for( process p, std::chrono::milliseconds limit )
-{
-   if( p.pid < 0 ) {
-      return crashed;
-   }
-   const auto deadline = std::chrono::steady_clock::now() + limit;
-   int status = 0;
-   while( true ) {
-      const pid_t r = ::waitpid( p.pid, &status, WNOHANG );
-      if( r == p.pid ) {
-         break;
-      }
-      if( std::chrono::steady_clock::now() > deadline ) {
-         ::kill( p.pid, SIGKILL );
-         ::waitpid( p.pid, &status, 0 );
-         return timed_out;
-      }
-      std::this_thread::sleep_for( std::chrono::milliseconds( 5 ) );
-   }
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : crashed;
-}
-
 int run( const std::vector< std::string >& args, const fs::path& log, std::chrono::milliseconds limit = std::chrono::seconds( 60 ) )
 {
-   return wait_for( start( args, log ), limit );
+   benchlog::test::process_options o;
+   const auto argv = benchlog_argv( args, log, o );
+   o.timeout_seconds = std::chrono::duration< double >( limit ).count();
+   const auto r = benchlog::test::run( argv, o );
+   write_file( log, r.out );
+   return r.timed_out ? timed_out : r.status < 0 || r.signal != 0 ? crashed : r.status;
 }
 
 // Every table's row count and the benchlog_logs rows, read-only: what "no trace" compares.
@@ -275,12 +246,13 @@ TEST( merge_faults, sigkill_during_a_large_merge )
    write_file( dir / "big.log", big_log( runs ) );
    int killed_midway = 0;
    for( const int delay_ms : { 5, 20, 60, 150, 300 } ) {
-      const process p = start( { "merge", "-q", "-d", db.string(), ( dir / "big.log" ).string() }, dir / "out" );
+      const pid_t pid = start( { "merge", "-q", "-d", db.string(), ( dir / "big.log" ).string() }, dir / "out" );
       // Never kill( -1 ): that is every process the user may signal.
-      ASSERT_GT( p.pid, 0 ) << "cannot start " << benchlog::test::benchlog_exe();
+      ASSERT_GT( pid, 0 ) << "cannot start " << benchlog::test::benchlog_exe();
       std::this_thread::sleep_for( std::chrono::milliseconds( delay_ms ) );
-      ::kill( p.pid, SIGKILL );
-      const int code = wait_for( p, std::chrono::seconds( 30 ) );
+      ::kill( pid, SIGKILL );
+      const int status = benchlog::test::wait_for( pid );
+      const int code = status < 0 || status > 128 ? crashed : status;
       const snapshot after = take_snapshot( db );
       ASSERT_EQ( after.integrity, "ok" ) << "killed after " << delay_ms << " ms";
       if( after == before ) {
@@ -315,7 +287,7 @@ TEST( merge_faults, read_only_database_and_folder )
    write_file( dir / "new.log", big_log( 20, "new" ) );
    bool immutable = false;
    if( is_root() ) {
-      if( std::system( ( "chattr +i '" + db.string() + "' 2>/dev/null" ).c_str() ) != 0 ) {
+      if( benchlog::test::run( { "chattr", "+i", db.string() } ).status != 0 ) {
          GTEST_SKIP() << "running as root (permissions are ignored) and chattr +i is not supported here";
       }
       immutable = true;
@@ -326,7 +298,7 @@ TEST( merge_faults, read_only_database_and_folder )
    const int code = run( { "merge", "-q", "-d", db.string(), ( dir / "new.log" ).string() }, dir / "out" );
    const std::string out = slurp( dir / "out" );
    if( immutable ) {
-      std::system( ( "chattr -i '" + db.string() + "'" ).c_str() );
+      benchlog::test::run( { "chattr", "-i", db.string() } );
    }
    EXPECT_EQ( code, 3 ) << out;
    EXPECT_NE( out.find( "error" ), std::string::npos ) << out;
@@ -337,7 +309,7 @@ TEST( merge_faults, read_only_database_and_folder )
    const fs::path folder = dir / "ro";
    fs::create_directory( folder );
    if( is_root() ) {
-      if( std::system( ( "chattr +i '" + folder.string() + "' 2>/dev/null" ).c_str() ) != 0 ) {
+      if( benchlog::test::run( { "chattr", "+i", folder.string() } ).status != 0 ) {
          return;
       }
    }
@@ -348,7 +320,7 @@ TEST( merge_faults, read_only_database_and_folder )
    const std::string out2 = slurp( dir / "out" );
    const bool created = fs::exists( folder / "new.db" );
    if( is_root() ) {
-      std::system( ( "chattr -i '" + folder.string() + "'" ).c_str() );
+      benchlog::test::run( { "chattr", "-i", folder.string() } );
    }
    EXPECT_EQ( code2, 3 ) << out2;
    EXPECT_FALSE( created );

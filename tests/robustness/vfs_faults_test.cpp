@@ -36,7 +36,7 @@ using benchlog::test::first_difference;
 using benchlog::test::read_state;
 using benchlog::test::remove_database;
 using benchlog::test::state;
-using benchlog::test::temp_dir;
+using temp_dir = benchlog::test::memory_dir;   // in memory when possible: every commit syncs
 
 // How the code under test ended.
 struct outcome {

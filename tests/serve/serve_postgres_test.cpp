@@ -21,20 +21,21 @@ TEST( ServePostgres, NewRunsAppearWithoutARestart )
    const std::string uri = cluster.create_database( "serve_live" );
    const auto logs = benchlog::test::fixtures_dir() / "valid";
    const auto first = pg::run( { "merge", "-q", "-d", uri, ( logs / "ompl-0.9.0.log" ).string() } );
-   ASSERT_EQ( first.code, 0 ) << first.err;
+   ASSERT_EQ( first.status, 0 ) << first.err;
    detail::store s( uri, {}, false );
    EXPECT_TRUE( s.postgresql() );
    EXPECT_EQ( s.get_catalog()->experiments.size(), 1u );
    const auto before = detail::render( s, {}, "performance", "csv" ).body;
    const auto second = pg::run( { "merge", "-q", "-d", uri, ( logs / "edge-crlf.log" ).string() } );
-   ASSERT_EQ( second.code, 0 ) << second.err;
+   ASSERT_EQ( second.status, 0 ) << second.err;
    std::this_thread::sleep_for( std::chrono::milliseconds( 1100 ) );
    s.refresh();
    EXPECT_EQ( s.get_catalog()->experiments.size(), 2u );
    // The same logs in SQLite give the same CSV.
-   const auto sqlite = pg::scratch( "serve-live" ) / "live.db";
+   const pg::temp_dir dir( "benchlog-pgtest-serve-live" );
+   const auto sqlite = dir / "live.db";
    const auto both = pg::run( { "merge", "-q", "-d", sqlite.string(), ( logs / "ompl-0.9.0.log" ).string(), ( logs / "edge-crlf.log" ).string() } );
-   ASSERT_EQ( both.code, 0 ) << both.err;
+   ASSERT_EQ( both.status, 0 ) << both.err;
    detail::store l( sqlite.string(), {}, false );
    // Run ids differ (PostgreSQL hands them out in batches): compare without them.
    const auto without_ids = []( const std::string& csv ) {

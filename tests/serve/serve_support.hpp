@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,32 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::serve::test {
 
 namespace fs = std::filesystem;
 
-// Removed when the test program ends.
-struct temp_root {
-   fs::path path = fs::temp_directory_path() / ( "benchlog-serve-test-" + std::to_string( ::getpid() ) );
-   ~temp_root()
-   {
-      std::error_code ec;
-      fs::remove_all( path, ec );
-   }
-};
-inline temp_root temp_root_instance;
+// One folder for the whole program (temp_dir.hpp): the fixture databases are built once.
+inline const benchlog::test::temp_dir program_scratch( "benchlog-serve-test" );
 
-inline fs::path temp_dir()
-{
-   static const fs::path dir = [] {
-      const fs::path d = temp_root_instance.path;
-      fs::create_directories( d );
-      return d;
-   }();
-   return dir;
-}
+inline const fs::path& temp_dir() { return program_scratch.path(); }
 
 inline void exec( const fs::path& db, const std::string& sql )
 {

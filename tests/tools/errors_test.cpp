@@ -6,17 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
 #include <functional>
 #include <regex>
 #include <sstream>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
+#include "process.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
 
@@ -28,15 +27,6 @@ using namespace benchlog::test;
 std::string produce_exe()
 {
    return BENCHLOG_PRODUCE_EXE;
-}
-
-std::string quote( const std::string& s )
-{
-   std::string out = "'";
-   for( const char c : s ) {
-      out += c == '\'' ? std::string( "'\\''" ) : std::string( 1, c );
-   }
-   return out + "'";
 }
 
 std::string slurp( const fs::path& p )
@@ -52,32 +42,19 @@ void spit( const fs::path& p, const std::string& text )
    std::ofstream( p, std::ios::binary | std::ios::trunc ) << text;
 }
 
-struct result {
-   int status = -1;
-   std::string out;
-   std::string err;
-};
-
-// `command` through /bin/sh in `cwd`, stdin from /dev/null, output captured.
-result run_in( const fs::path& cwd, const std::string& command )
+// `command` through /bin/sh in `cwd`, stdin from /dev/null, output captured, 120 s at most.
+process_result run_in( const fs::path& cwd, const std::string& command )
 {
-   const fs::path out = cwd / ".stdout";
-   const fs::path err = cwd / ".stderr";
-   const std::string full = "cd " + quote( cwd.string() ) + " && ( timeout 120 " + command + " ) < /dev/null > " + quote( out.string() ) + " 2> " + quote( err.string() );
-   const int raw = std::system( full.c_str() );
-   result r;
-   r.status = raw != -1 && WIFEXITED( raw ) ? WEXITSTATUS( raw ) : -1;
-   r.out = slurp( out );
-   r.err = slurp( err );
-   fs::remove( out );
-   fs::remove( err );
-   return r;
+   process_options o;
+   o.directory = cwd;
+   o.timeout_seconds = 120;
+   return run_shell( command, o );
 }
 
 // The inputs of every class, made once in a folder that another user can enter
 // (the unreadable class runs the command as `nobody` when the test runs as root).
-struct inputs : temporary_folder {
-   inputs() : temporary_folder( "benchlog-errors" )
+struct inputs : temp_dir {
+   inputs() : temp_dir( "benchlog-errors" )
    {
       fs::permissions( path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec );
       fs::create_directory( path() / "empty-dir" );
@@ -87,8 +64,7 @@ struct inputs : temporary_folder {
          bytes += char( ( k * 7919 + k / 13 ) & 0xff );
       }
       spit( path() / "data.bin", bytes );
-      const int made = std::system( ( "sqlite3 " + quote( ( path() / "other.db" ).string() ) + " 'CREATE TABLE t(x); INSERT INTO t VALUES (1);'" ).c_str() );
-      EXPECT_EQ( made, 0 ) << "sqlite3 is needed (scripts/setup.sh test installs it)";
+      made_database = run( { "sqlite3", ( path() / "other.db" ).string(), "CREATE TABLE t(x); INSERT INTO t VALUES (1);" } ).status == 0;
       spit( path() / "locked.log", slurp( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ) );
       fs::permissions( path() / "locked.log", fs::perms::none );
       fs::copy_file( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log", path() / "good.log" );
@@ -96,12 +72,16 @@ struct inputs : temporary_folder {
       fs::create_directory( path() / "out" );
       fs::permissions( path() / "out", fs::perms::all );
    }
+   bool made_database = false;
 };
+
+// For the whole program (temp_dir.hpp).
+const inputs made_inputs;
 
 const inputs& shared_inputs()
 {
-   static const inputs made;
-   return made;
+   EXPECT_TRUE( made_inputs.made_database ) << "sqlite3 is needed (scripts/setup.sh test installs it)";
+   return made_inputs;
 }
 
 // How a command is run as another user that cannot read locked.log: `nobody`
@@ -120,10 +100,10 @@ std::string unreadable_skip_reason( const fs::path& dir )
    if( ::geteuid() != 0 ) {
       return "";
    }
-   if( std::system( "command -v setpriv > /dev/null 2>&1" ) != 0 ) {
+   if( run_shell( "command -v setpriv" ).status != 0 ) {
       return "running as root without setpriv (util-linux): a file of mode 000 is readable by root";
    }
-   const result r = run_in( dir, as_unprivileged() + "test -x " + quote( benchlog_exe().string() ) );
+   const process_result r = run_in( dir, as_unprivileged() + "test -x " + shell_quote( benchlog_exe().string() ) );
    if( r.status != 0 ) {
       return "the benchlog executable cannot be run as nobody from here (" + benchlog_exe().string() + ")";
    }
@@ -200,8 +180,8 @@ TEST( cli_errors, every_command_against_every_input_class )
          if( unreadable && !skip_unreadable.empty() ) {
             continue;
          }
-         const std::string line = ( unreadable ? as_unprivileged() : std::string() ) + quote( benchlog_exe().string() ) + " " + with( c.line, k.file, in.path() );
-         const result r = run_in( in.path(), line );
+         const std::string line = ( unreadable ? as_unprivileged() : std::string() ) + shell_quote( benchlog_exe().string() ) + " " + with( c.line, k.file, in.path() );
+         const process_result r = run_in( in.path(), line );
          clear_outputs( in.path() );
          SCOPED_TRACE( std::string( c.name ) + ", " + k.name + ": " + line );
          EXPECT_EQ( r.status, k.expected ) << r.out << r.err;
@@ -226,7 +206,7 @@ TEST( cli_errors, bad_option_value_is_usage_in_words )
       if( c.bad_value.empty() ) {
          continue;
       }
-      const result r = run_in( in.path(), quote( benchlog_exe().string() ) + " " + with( c.bad_value, "", in.path() ) );
+      const process_result r = run_in( in.path(), shell_quote( benchlog_exe().string() ) + " " + with( c.bad_value, "", in.path() ) );
       clear_outputs( in.path() );
       SCOPED_TRACE( c.bad_value );
       EXPECT_EQ( r.status, 2 ) << r.err;
@@ -240,7 +220,7 @@ TEST( cli_errors, typo_of_an_option_is_usage_with_a_suggestion )
 {
    const auto& in = shared_inputs();
    for( const auto& c : commands() ) {
-      const result r = run_in( in.path(), quote( benchlog_exe().string() ) + " " + with( c.line, "good.log", in.path() ) + " --fromat json" );
+      const process_result r = run_in( in.path(), shell_quote( benchlog_exe().string() ) + " " + with( c.line, "good.log", in.path() ) + " --fromat json" );
       clear_outputs( in.path() );
       SCOPED_TRACE( c.name );
       EXPECT_EQ( r.status, 2 ) << r.err;
@@ -249,7 +229,7 @@ TEST( cli_errors, typo_of_an_option_is_usage_with_a_suggestion )
          EXPECT_NE( r.err.find( "did you mean '--format'?" ), std::string::npos ) << r.err;
       }
    }
-   const result j = run_in( in.path(), quote( benchlog_exe().string() ) + " validate --jbos 2 good.log" );
+   const process_result j = run_in( in.path(), shell_quote( benchlog_exe().string() ) + " validate --jbos 2 good.log" );
    EXPECT_EQ( j.status, 2 );
    EXPECT_NE( j.err.find( "did you mean '--jobs'?" ), std::string::npos ) << j.err;
 }
@@ -258,12 +238,12 @@ TEST( cli_errors, typo_of_a_command_is_usage_with_a_suggestion )
 {
    const auto& in = shared_inputs();
    for( const auto& c : commands() ) {
-      const result r = run_in( in.path(), quote( benchlog_exe().string() ) + " " + c.typo + " good.log" );
+      const process_result r = run_in( in.path(), shell_quote( benchlog_exe().string() ) + " " + c.typo + " good.log" );
       SCOPED_TRACE( c.typo );
       EXPECT_EQ( r.status, 2 ) << r.err;
       EXPECT_NE( r.err.find( std::string( "unknown command '" ) + c.typo + "'; did you mean '" + c.name + "'?" ), std::string::npos ) << r.err;
    }
-   const result far = run_in( in.path(), quote( benchlog_exe().string() ) + " frobnicate good.log" );
+   const process_result far = run_in( in.path(), shell_quote( benchlog_exe().string() ) + " frobnicate good.log" );
    EXPECT_EQ( far.status, 2 );
    EXPECT_EQ( far.err.find( "did you mean" ), std::string::npos ) << far.err;
    EXPECT_NE( far.err.find( "commands:" ), std::string::npos ) << "the list of commands instead";
@@ -278,29 +258,29 @@ TEST( cli_errors, produce_follows_the_rule )
       GTEST_SKIP() << "benchlog-produce is tested without the sanitizers (OMPL is not instrumented; CI excludes the produce label there)";
    }
    const auto& in = shared_inputs();
-   const std::string produce = quote( produce_exe() );
-   const result t = run_in( in.path(), produce + " -t 0" );
+   const std::string produce = shell_quote( produce_exe() );
+   const process_result t = run_in( in.path(), produce + " -t 0" );
    EXPECT_EQ( t.status, 2 );
    EXPECT_NE( t.err.find( "--time: must be greater than 0 (not 0)" ), std::string::npos ) << t.err;
    EXPECT_EQ( t.err.find( "179769" ), std::string::npos ) << t.err;
-   const result typo = run_in( in.path(), produce + " --tiem 1" );
+   const process_result typo = run_in( in.path(), produce + " --tiem 1" );
    EXPECT_EQ( typo.status, 2 );
    EXPECT_NE( typo.err.find( "did you mean '--time'?" ), std::string::npos ) << typo.err;
-   const result dir = run_in( in.path(), produce + " -q -t 0.01 -n 1 -p RRTConnect -o empty-dir" );
+   const process_result dir = run_in( in.path(), produce + " -q -t 0.01 -n 1 -p RRTConnect -o empty-dir" );
    EXPECT_EQ( dir.status, 3 ) << dir.err;
-   const result missing = run_in( in.path(), produce + " -q -t 0.01 -n 1 -p RRTConnect -o no-such-dir/x.log" );
+   const process_result missing = run_in( in.path(), produce + " -q -t 0.01 -n 1 -p RRTConnect -o no-such-dir/x.log" );
    EXPECT_EQ( missing.status, 3 ) << missing.err;
 }
 
 // `validate DIR`: its *.log files, sorted, said on stderr; a directory without one is I/O (3).
 TEST( cli_errors, validate_reads_a_directory_as_its_logs )
 {
-   temporary_folder dir( "benchlog-dir" );
+   temp_dir dir( "benchlog-dir" );
    fs::create_directory( dir / "logs" );
    fs::copy_file( fixtures_dir() / "valid" / "moveit2.log", dir / "logs" / "b.log" );
    fs::copy_file( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log", dir / "logs" / "a.log" );
    spit( dir / "logs" / "README.txt", "not a log\n" );
-   const result r = run_in( dir.path(), quote( benchlog_exe().string() ) + " validate logs" );
+   const process_result r = run_in( dir.path(), shell_quote( benchlog_exe().string() ) + " validate logs" );
    EXPECT_EQ( r.status, 0 ) << r.err;
    EXPECT_NE( r.err.find( "logs: 2 logs (its *.log files, sorted by name)" ), std::string::npos ) << r.err;
    const auto a = r.out.find( "logs/a.log: valid" );
@@ -313,8 +293,8 @@ TEST( cli_errors, validate_reads_a_directory_as_its_logs )
 // One log: "1 planner", "1 run", "1 error" (not "1 errors").
 TEST( cli_errors, plurals )
 {
-   temporary_folder dir( "benchlog-plural" );
-   const result r = run_in( dir.path(), quote( benchlog_exe().string() ) + " validate " + quote( ( fixtures_dir() / "invalid" / "count-cells-low.log" ).string() ) );
+   temp_dir dir( "benchlog-plural" );
+   const process_result r = run_in( dir.path(), shell_quote( benchlog_exe().string() ) + " validate " + shell_quote( ( fixtures_dir() / "invalid" / "count-cells-low.log" ).string() ) );
    EXPECT_EQ( r.status, 1 );
    EXPECT_TRUE( std::regex_search( r.out, std::regex( ", 1 error, " ) ) ) << r.out;
    EXPECT_EQ( r.out.find( " 1 errors" ), std::string::npos ) << r.out;
@@ -324,7 +304,7 @@ TEST( cli_errors, plurals )
 TEST( cli_errors, binary_input_is_named_with_a_hint )
 {
    const auto& in = shared_inputs();
-   const result r = run_in( in.path(), quote( benchlog_exe().string() ) + " validate other.db" );
+   const process_result r = run_in( in.path(), shell_quote( benchlog_exe().string() ) + " validate other.db" );
    EXPECT_EQ( r.status, 1 );
    EXPECT_NE( r.err.find( "other.db: error: not a text log but an SQLite database: try `benchlog info`" ), std::string::npos ) << r.err;
    EXPECT_NE( r.err.find( "[E003]" ), std::string::npos ) << r.err;
@@ -336,7 +316,7 @@ TEST( cli_errors, info_wraps_long_lists )
 {
    const auto& in = shared_inputs();
    for( const char* columns : { "100", "60" } ) {
-      const result r = run_in( in.path(), std::string( "env COLUMNS=" ) + columns + " " + quote( benchlog_exe().string() ) + " info " + quote( ( fixtures_dir() / "valid" / "moveit-benchmark-suite-2021.log" ).string() ) );
+      const process_result r = run_in( in.path(), std::string( "env COLUMNS=" ) + columns + " " + shell_quote( benchlog_exe().string() ) + " info " + shell_quote( ( fixtures_dir() / "valid" / "moveit-benchmark-suite-2021.log" ).string() ) );
       EXPECT_EQ( r.status, 0 ) << r.err;
       std::istringstream lines( r.out );
       std::size_t longest = 0;
@@ -353,34 +333,14 @@ TEST( cli_errors, info_wraps_long_lists )
 
 // ---- SIGINT -------------------------------------------------------------------
 
-// Starts `argv` with SIGINT at its default (a shell's background job ignores it),
-// stdin from `input`, stdout and stderr to files in `dir`.
+// Starts `argv` in `dir`, stdin from `input`, stdout and stderr to dir/.child-out.
 pid_t start( const std::vector< std::string >& argv, const fs::path& dir, const fs::path& input, const std::vector< std::string >& environment = {} )
 {
-   const pid_t pid = ::fork();
-   if( pid == 0 ) {
-      std::signal( SIGINT, SIG_DFL );
-      std::signal( SIGTERM, SIG_DFL );
-      const int in = ::open( input.c_str(), O_RDONLY );
-      const int out = ::open( ( dir / ".child-out" ).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644 );
-      if( in < 0 || out < 0 || ::chdir( dir.c_str() ) != 0 ) {
-         ::_exit( 127 );
-      }
-      ::dup2( in, 0 );
-      ::dup2( out, 1 );
-      ::dup2( out, 2 );
-      for( const auto& e : environment ) {
-         ::putenv( const_cast< char* >( e.c_str() ) );
-      }
-      std::vector< char* > args;
-      for( const auto& a : argv ) {
-         args.push_back( const_cast< char* >( a.c_str() ) );
-      }
-      args.push_back( nullptr );
-      ::execv( args[ 0 ], args.data() );
-      ::_exit( 127 );
-   }
-   return pid;
+   process_options o( input );
+   o.directory = dir;
+   o.env = environment;
+   o.merge_stderr = true;
+   return spawn( argv, dir / ".child-out", {}, o );
 }
 
 // Files in `dir` whose names contain `part`.
@@ -395,7 +355,7 @@ std::vector< std::string > named( const fs::path& dir, const std::string& part )
    return out;
 }
 
-bool wait_for( const std::function< bool() >& ready, double seconds )
+bool eventually( const std::function< bool() >& ready, double seconds )
 {
    for( int k = 0; k < int( seconds * 50 ); ++k ) {
       if( ready() ) {
@@ -406,13 +366,6 @@ bool wait_for( const std::function< bool() >& ready, double seconds )
    return ready();
 }
 
-int wait_status( pid_t pid )
-{
-   int status = 0;
-   ::waitpid( pid, &status, 0 );
-   return status;
-}
-
 TEST( cli_signals, produce_removes_its_temporary_log_on_sigint )
 {
    if( produce_exe().empty() ) {
@@ -421,16 +374,15 @@ TEST( cli_signals, produce_removes_its_temporary_log_on_sigint )
    if( under_address_sanitizer ) {
       GTEST_SKIP() << "benchlog-produce is tested without the sanitizers (OMPL is not instrumented; CI excludes the produce label there)";
    }
-   temporary_folder dir( "benchlog-sigint" );
+   temp_dir dir( "benchlog-sigint" );
    // 200 runs of up to 1 s: interrupted long before it ends.
    const pid_t pid = start( { produce_exe(), "-q", "-t", "1", "-n", "200", "-p", "RRT", "-o", "x.log" }, dir.path(), "/dev/null" );
    ASSERT_GT( pid, 0 );
-   const bool started = wait_for( [ & ] { return !named( dir.path(), ".x.log.tmp-" ).empty(); }, 30 );
+   const bool started = eventually( [ & ] { return !named( dir.path(), ".x.log.tmp-" ).empty(); }, 30 );
    EXPECT_TRUE( started ) << "no temporary log appeared";
    std::this_thread::sleep_for( std::chrono::milliseconds( 200 ) );
    ::kill( pid, SIGINT );
-   const int status = wait_status( pid );
-   EXPECT_TRUE( WIFSIGNALED( status ) && WTERMSIG( status ) == SIGINT ) << "status " << status << ": " << slurp( dir / ".child-out" );
+   EXPECT_EQ( wait_for( pid ), 128 + SIGINT ) << slurp( dir / ".child-out" );
    EXPECT_TRUE( named( dir.path(), ".x.log.tmp-" ).empty() );
    EXPECT_FALSE( fs::exists( dir / "x.log" ) );
 }
@@ -440,7 +392,7 @@ TEST( cli_signals, produce_removes_its_temporary_log_on_sigint )
 TEST( cli_signals, convert_removes_its_temporary_files )
 {
    for( const int signal_number : { SIGINT, SIGTERM } ) {
-      temporary_folder dir( "benchlog-sigint" );
+      temp_dir dir( "benchlog-sigint" );
       fs::create_directory( dir / "tmp" );
       const fs::path fifo = dir / "input";
       ASSERT_EQ( ::mkfifo( fifo.c_str(), 0600 ), 0 );
@@ -451,15 +403,51 @@ TEST( cli_signals, convert_removes_its_temporary_files )
       ASSERT_GE( writer, 0 );
       const std::string head = slurp( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).substr( 0, 200 );
       ASSERT_EQ( ::write( writer, head.data(), head.size() ), ssize_t( head.size() ) );
-      EXPECT_TRUE( wait_for( [ & ] { return !named( dir.path(), ".out.csv.tmp-" ).empty(); }, 30 ) );
+      EXPECT_TRUE( eventually( [ & ] { return !named( dir.path(), ".out.csv.tmp-" ).empty(); }, 30 ) );
       std::this_thread::sleep_for( std::chrono::milliseconds( 200 ) );
       ::kill( pid, signal_number );
-      const int status = wait_status( pid );
+      const int status = wait_for( pid );
       ::close( writer );
-      EXPECT_TRUE( WIFSIGNALED( status ) && WTERMSIG( status ) == signal_number ) << "status " << status;
+      EXPECT_EQ( status, 128 + signal_number );
       EXPECT_TRUE( named( dir.path(), ".out.csv" ).empty() );
       EXPECT_FALSE( fs::exists( dir / "out.csv" ) );
       EXPECT_TRUE( fs::is_empty( dir / "tmp" ) ) << "the spool of standard input is left in TMPDIR";
+   }
+}
+
+// compare and report merge logs into temporary databases in $TMPDIR: after SIGINT
+// (and SIGTERM) nothing of them is left there, not even a folder.
+TEST( cli_signals, compare_and_report_leave_nothing_in_tmpdir )
+{
+   for( const char* command : { "compare", "report" } ) {
+      for( const int signal_number : { SIGINT, SIGTERM } ) {
+         SCOPED_TRACE( std::string( command ) + " " + std::to_string( signal_number ) );
+         temp_dir dir( "benchlog-sigint" );
+         fs::create_directory( dir / "tmp" );
+         const fs::path fifo = dir / "input";
+         ASSERT_EQ( ::mkfifo( fifo.c_str(), 0600 ), 0 );
+         std::vector< std::string > argv = { benchlog_exe().string(), command, "-" };
+         if( std::string( command ) == "compare" ) {
+            argv.push_back( ( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).string() );
+         }
+         else {
+            argv.insert( argv.end(), { "-o", "out.html" } );
+         }
+         const pid_t pid = start( argv, dir.path(), fifo, { "TMPDIR=" + ( dir / "tmp" ).string() } );
+         ASSERT_GT( pid, 0 );
+         // The start of a log, the pipe held open: the merge into the scratch database waits.
+         const int writer = ::open( fifo.c_str(), O_WRONLY );
+         ASSERT_GE( writer, 0 );
+         const std::string head = slurp( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).substr( 0, 200 );
+         ASSERT_EQ( ::write( writer, head.data(), head.size() ), ssize_t( head.size() ) );
+         EXPECT_TRUE( eventually( [ & ] { return !named( dir / "tmp", "benchlog-compare-" ).empty(); }, 30 ) ) << slurp( dir / ".child-out" );
+         std::this_thread::sleep_for( std::chrono::milliseconds( 200 ) );
+         ::kill( pid, signal_number );
+         const int status = wait_for( pid );
+         ::close( writer );
+         EXPECT_EQ( status, 128 + signal_number ) << slurp( dir / ".child-out" );
+         EXPECT_EQ( named( dir / "tmp", "" ), std::vector< std::string >() ) << "left in TMPDIR";
+      }
    }
 }
 

@@ -14,10 +14,6 @@ using namespace benchlog::test;
 
 namespace {
 
-struct temp_dir : temporary_folder {
-   temp_dir() : temporary_folder( "benchlog-compare-calibration" ) {}
-};
-
 // Two versions of `groups` experiments in one database: candidate times x factor.
 bc::result compare_versions( const temp_dir& dir, std::size_t groups, std::size_t runs, double factor, std::uint64_t seed, bc::options o )
 {

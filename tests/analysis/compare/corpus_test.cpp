@@ -16,54 +16,14 @@ using namespace benchlog::test;
 
 namespace {
 
-struct temp_dir : temporary_folder {
-   temp_dir() : temporary_folder( "benchlog-compare-corpus" ) {}
-};
-
-struct outcome {
-   int code = 0;
-   std::string out;
-   std::string err;
-};
-
-std::string slurp( const fs::path& p )
-{
-   std::ifstream in( p );
-   return std::string( std::istreambuf_iterator< char >( in ), {} );
-}
-
-outcome run( const temp_dir& dir, const std::string& arguments )
-{
-   outcome o;
-   o.code = run_shell( "NO_COLOR= " + quote( benchlog_exe() ) + " " + arguments + " >" + quote( dir / "out.txt" ) + " 2>" + quote( dir / "err.txt" ) );
-   o.out = slurp( dir / "out.txt" );
-   o.err = slurp( dir / "err.txt" );
-   return o;
-}
-
-std::size_t widest_line( const std::string& text )
-{
-   std::size_t widest = 0;
-   std::size_t start = 0;
-   while( start < text.size() ) {
-      std::size_t end = text.find( '\n', start );
-      if( end == std::string::npos ) {
-         end = text.size();
-      }
-      widest = std::max( widest, end - start );
-      start = end + 1;
-   }
-   return widest;
-}
-
 fs::path merged_corpus( const temp_dir& dir )
 {
    const fs::path db = dir / "corpus.db";
    std::string logs;
    for( const auto& log : files_in( shared_dir() / "corpus" / "public", ".log" ) ) {
-      logs += ' ' + quote( log );
+      logs += ' ' + shell_quote( log );
    }
-   EXPECT_EQ( run( dir, "merge -q -d " + quote( db ) + logs ).code, 0 );
+   EXPECT_EQ( benchlog_command( "merge -q -d " + shell_quote( db ) + logs ).status, 0 );
    return db;
 }
 
@@ -104,8 +64,8 @@ TEST( compare_corpus, experiments_that_share_a_name_are_kept_apart_unless_pooled
    }
    temp_dir dir;
    const fs::path db = merged_corpus( dir );
-   const auto apart = run( dir, "compare " + quote( db ) + ' ' + quote( db ) + " --planners geometric_RRTstar,CustomOpt --experiment Benchmark --format json" );
-   ASSERT_EQ( apart.code, 0 ) << apart.out << apart.err;
+   const auto apart = benchlog_command( "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners geometric_RRTstar,CustomOpt --experiment Benchmark --format json" );
+   ASSERT_EQ( apart.status, 0 ) << apart.out << apart.err;
    const auto j = nlohmann::json::parse( apart.out );
    std::set< double > limits;
    std::set< std::string > names;
@@ -123,16 +83,16 @@ TEST( compare_corpus, experiments_that_share_a_name_are_kept_apart_unless_pooled
    EXPECT_EQ( names, ( std::set< std::string >{ "Benchmark (timelimit 2 s, host 0800db45dfe9)", "Benchmark (timelimit 4 s, host 0800db45dfe9)", "Benchmark (timelimit 4 s, host a1bb3846c093)" } ) )
       << apart.out;
    // --pool: one group, said so, and the time limits say how the runs were censored.
-   const auto pooled = run( dir, "compare " + quote( db ) + ' ' + quote( db ) + " --planners RRTstar,CustomOpt --experiment Benchmark --pool" );
-   ASSERT_EQ( pooled.code, 0 ) << pooled.out << pooled.err;
+   const auto pooled = benchlog_command( "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners RRTstar,CustomOpt --experiment Benchmark --pool" );
+   ASSERT_EQ( pooled.status, 0 ) << pooled.out << pooled.err;
    EXPECT_NE( pooled.out.find( "pooled (--pool)" ), std::string::npos ) << pooled.out;
    EXPECT_NE( pooled.out.find( "each run is censored at its own experiment's limit" ), std::string::npos ) << pooled.out;
    // The report keeps them apart too.
-   const auto report = run( dir, "report " + quote( db ) + " --experiment Benchmark -o -" );
-   ASSERT_EQ( report.code, 0 ) << report.err;
+   const auto report = benchlog_command( "report " + shell_quote( db ) + " --experiment Benchmark -o -" );
+   ASSERT_EQ( report.status, 0 ) << report.err;
    EXPECT_NE( report.out.find( "data-experiment=\"Benchmark (timelimit 0.01 s, host francesco)\"" ), std::string::npos );
    EXPECT_EQ( report.out.find( "data-experiment=\"Benchmark\"" ), std::string::npos );
-   const auto report_pooled = run( dir, "report " + quote( db ) + " --experiment Benchmark --pool -o -" );
+   const auto report_pooled = benchlog_command( "report " + shell_quote( db ) + " --experiment Benchmark --pool -o -" );
    EXPECT_NE( report_pooled.out.find( "data-experiment=\"Benchmark\"" ), std::string::npos );
    EXPECT_NE( report_pooled.out.find( "pooled (--pool) across timelimit" ), std::string::npos );
 }
@@ -142,7 +102,7 @@ TEST( compare_corpus, each_run_is_censored_at_its_own_time_limit_as_r_survival )
    if( !have_shared_corpus() ) {
       GTEST_SKIP() << "no shared corpus";
    }
-   if( run_shell( "Rscript -e 'library(survival)' >/dev/null 2>&1" ) != 0 ) {
+   if( run_shell( "Rscript -e 'library(survival)' >/dev/null 2>&1" ).status != 0 ) {
       GTEST_SKIP() << "R with the survival package is not installed";
    }
    temp_dir dir;
@@ -150,8 +110,8 @@ TEST( compare_corpus, each_run_is_censored_at_its_own_time_limit_as_r_survival )
    // Pooled on purpose: "Benchmarking for Car" ran with time limits of 20, 25 and 50 s,
    // and some runs of each did not solve: one log-rank test over runs censored at 20,
    // 25 and 50 s.
-   const auto o = run( dir, "compare " + quote( db ) + ' ' + quote( db ) + " --planners control_RRT,KPIECE1 --experiment 'Benchmarking for Car' --pool --attribute time --format json --min-runs 5" );
-   ASSERT_EQ( o.code, 1 ) << o.out << o.err;   // KPIECE1 is much slower: a regression
+   const auto o = benchlog_command( "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners control_RRT,KPIECE1 --experiment 'Benchmarking for Car' --pool --attribute time --format json --min-runs 5" );
+   ASSERT_EQ( o.status, 1 ) << o.out << o.err;   // KPIECE1 is much slower: a regression
    const auto j = nlohmann::json::parse( o.out );
    ASSERT_EQ( j[ "groups" ].size(), 1u ) << o.out;
    const auto& time = j[ "groups" ][ 0 ][ "attributes" ][ 0 ];
@@ -162,7 +122,7 @@ TEST( compare_corpus, each_run_is_censored_at_its_own_time_limit_as_r_survival )
       EXPECT_NE( ( ',' + t2 + ',' ).find( std::string( "," ) + limit ), std::string::npos ) << "KPIECE1 runs censored at " << limit << " s: " << t2;
    }
    std::ofstream( dir / "cases.txt" ) << "1\tlogrank\t" << t1 << '\t' << e1 << '\t' << t2 << '\t' << e2 << "\n2\tkm\t" << t1 << '\t' << e1 << "\n3\tkm\t" << t2 << '\t' << e2 << '\n';
-   ASSERT_EQ( run_shell( "Rscript " + quote( fs::path( BENCHLOG_COMPARE_TEST_DIR ) / "r_reference.R" ) + ' ' + quote( dir / "cases.txt" ) + ' ' + quote( dir / "r.txt" ) ), 0 );
+   ASSERT_EQ( run_shell( "Rscript " + shell_quote( fs::path( BENCHLOG_COMPARE_TEST_DIR ) / "r_reference.R" ) + ' ' + shell_quote( dir / "cases.txt" ) + ' ' + shell_quote( dir / "r.txt" ) ).status, 0 );
    const auto r = read_results( dir / "r.txt" );
    EXPECT_NEAR( time[ "p" ].get< double >(), r.at( 1 )[ 1 ], 1e-9 * std::max( 1.0, r.at( 1 )[ 1 ] ) );
    const auto same = []( const nlohmann::json& v, double x ) { return v.is_null() ? std::isnan( x ) : std::abs( v.get< double >() - x ) <= 1e-12 * std::max( 1.0, std::abs( x ) ); };
@@ -180,10 +140,10 @@ TEST( compare_corpus, every_text_comparison_fits_100_columns )
    const fs::path db = merged_corpus( dir );
    const fs::path logs = shared_dir() / "corpus" / "public";
    std::vector< std::string > calls = {
-      "compare " + quote( db ) + ' ' + quote( db ) + " --planners RRTConnect,RRT",
-      "compare " + quote( db ) + ' ' + quote( db ) + " --planners RRTConnect,RRT --attribute all --runs-needed",
-      "compare " + quote( db ) + ' ' + quote( db ) + " --planners RRTConnect,RRT --pool --attribute all",
-      "compare " + quote( db ) + ' ' + quote( db ) + " --planners PRM,RRTstar --attribute all",
+      "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners RRTConnect,RRT",
+      "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners RRTConnect,RRT --attribute all --runs-needed",
+      "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners RRTConnect,RRT --pool --attribute all",
+      "compare " + shell_quote( db ) + ' ' + shell_quote( db ) + " --planners PRM,RRTstar --attribute all",
    };
    // Every pair of the corpus's logs of one project, one after the other.
    std::vector< fs::path > all = files_in( logs, ".log" );
@@ -191,13 +151,13 @@ TEST( compare_corpus, every_text_comparison_fits_100_columns )
       const std::string a = all[ i ].filename().string();
       const std::string b = all[ i + 1 ].filename().string();
       if( a.substr( 0, a.find( "__" ) ) == b.substr( 0, b.find( "__" ) ) ) {
-         calls.push_back( "compare " + quote( all[ i ] ) + ' ' + quote( all[ i + 1 ] ) + " --attribute all" );
+         calls.push_back( "compare " + shell_quote( all[ i ] ) + ' ' + shell_quote( all[ i + 1 ] ) + " --attribute all" );
       }
    }
    std::size_t tables = 0;
    for( const auto& call : calls ) {
-      const auto o = run( dir, call );
-      EXPECT_LE( o.code, 1 ) << call << '\n' << o.err;
+      const auto o = benchlog_command( call );
+      EXPECT_LE( o.status, 1 ) << call << '\n' << o.err;
       EXPECT_LE( widest_line( o.out ), 100u ) << call << '\n' << o.out;
       tables += o.out.find( "  attribute " ) != std::string::npos ? 1 : 0;
    }

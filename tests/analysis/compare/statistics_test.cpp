@@ -21,10 +21,6 @@ using namespace benchlog::test;
 
 namespace {
 
-struct temp_dir : temporary_folder {
-   temp_dir() : temporary_folder( "benchlog-compare-statistics" ) {}
-};
-
 const fs::path test_dir = BENCHLOG_COMPARE_TEST_DIR;
 
 bool close( double a, double b, double relative, double absolute = 1e-12 )
@@ -116,7 +112,7 @@ TEST( compare_statistics, newcombe_published_examples )
 
 TEST( compare_statistics, scipy_agrees )
 {
-   if( run_shell( "/usr/bin/python3 -c 'import scipy' 2>/dev/null" ) != 0 ) {
+   if( run_shell( "/usr/bin/python3 -c 'import scipy' 2>/dev/null" ).status != 0 ) {
       GTEST_SKIP() << "python3-scipy is not installed";
    }
    temp_dir dir;
@@ -157,7 +153,7 @@ TEST( compare_statistics, scipy_agrees )
       cases << "{\"id\": " << id << ", \"kind\": \"fisher\", \"table\": [[" << x1 << ", " << n1 - x1 << "], [" << x2 << ", " << n2 - x2 << "]]}\n";
    }
    cases.close();
-   ASSERT_EQ( run_shell( "/usr/bin/python3 " + quote( test_dir / "scipy_reference.py" ) + ' ' + quote( dir / "cases.jsonl" ) + ' ' + quote( dir / "out.txt" ) ), 0 );
+   ASSERT_EQ( run_shell( "/usr/bin/python3 " + shell_quote( test_dir / "scipy_reference.py" ) + ' ' + shell_quote( dir / "cases.jsonl" ) + ' ' + shell_quote( dir / "out.txt" ) ).status, 0 );
    const auto expected = read_results( dir / "out.txt" );
    ASSERT_EQ( expected.size(), mwu.size() + fisher.size() );
    std::size_t exact_cases = 0;
@@ -179,7 +175,7 @@ TEST( compare_statistics, scipy_agrees )
 
 TEST( compare_statistics, r_agrees )
 {
-   if( run_shell( "Rscript -e 'library(survival)' >/dev/null 2>&1" ) != 0 ) {
+   if( run_shell( "Rscript -e 'library(survival)' >/dev/null 2>&1" ).status != 0 ) {
       GTEST_SKIP() << "R with the survival package is not installed";
    }
    temp_dir dir;
@@ -232,7 +228,7 @@ TEST( compare_statistics, r_agrees )
       cases << id << "\twilson\t" << wilson[ id ][ 0 ] << '\t' << n << '\n';
    }
    cases.close();
-   ASSERT_EQ( run_shell( "Rscript " + quote( test_dir / "r_reference.R" ) + ' ' + quote( dir / "cases.txt" ) + ' ' + quote( dir / "out.txt" ) ), 0 );
+   ASSERT_EQ( run_shell( "Rscript " + shell_quote( test_dir / "r_reference.R" ) + ' ' + shell_quote( dir / "cases.txt" ) + ' ' + shell_quote( dir / "out.txt" ) ).status, 0 );
    const auto expected = read_results( dir / "out.txt" );
    ASSERT_EQ( expected.size(), static_cast< std::size_t >( id ) );
    std::size_t defined_intervals = 0;

@@ -1,12 +1,12 @@
-// Shared by the compare tests: random samples, running the reference interpreters,
-// writing small benchmark databases.
+// Shared by the compare tests: random samples, running benchlog, writing small
+// benchmark databases.
 #pragma once
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,24 +15,40 @@
 #include <string>
 #include <vector>
 
+#include "process.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::test {
 
-inline std::string quote( const std::filesystem::path& p )
+// benchlog ARGUMENTS (split by the shell), without colours.
+inline process_result benchlog_command( const std::string& arguments )
 {
-   std::string out = "'";
-   for( char c : p.string() ) {
-      out += c == '\'' ? std::string( "'\\''" ) : std::string( 1, c );
-   }
-   return out + "'";
+   process_options o;
+   o.env = { "NO_COLOR=" };
+   return run_shell( shell_quote( benchlog_exe().string() ) + " " + arguments, o );
 }
 
-inline int run_shell( const std::string& command )
+inline std::string slurp( const std::filesystem::path& p )
 {
-   const int status = std::system( command.c_str() );
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
+   std::ifstream in( p );
+   return std::string( std::istreambuf_iterator< char >( in ), {} );
+}
+
+// The width of the widest line of a text.
+inline std::size_t widest_line( const std::string& text )
+{
+   std::size_t widest = 0;
+   std::size_t start = 0;
+   while( start < text.size() ) {
+      std::size_t end = text.find( '\n', start );
+      if( end == std::string::npos ) {
+         end = text.size();
+      }
+      widest = std::max( widest, end - start );
+      start = end + 1;
+   }
+   return widest;
 }
 
 inline std::string numbers( const std::vector< double >& v )

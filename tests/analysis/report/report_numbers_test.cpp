@@ -73,7 +73,7 @@ TEST_P( ReportNumbers, SummaryMatchesSqlAndHtmlIsWellFormed )
       GTEST_SKIP() << "shared corpus absent";
    }
    const source& s = GetParam();
-   temporary_directory tmp;
+   temp_dir tmp;
    fs::path db_path;
    if( !s.logs.empty() ) {
       db_path = tmp / "reference.db";

@@ -40,7 +40,7 @@ void build_hostile( const fs::path& path )
 
 TEST( ReportRobustness, HostileTextIsEscapedAndOddValuesAreCounted )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "hostile.db";
    build_hostile( db );
    const std::string html = report_string( db );
@@ -72,7 +72,7 @@ TEST( ReportRobustness, HostileTextIsEscapedAndOddValuesAreCounted )
 
 TEST( ReportRobustness, RobowflexSuccessColumnAndNoProgressTable )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "robowflex.db";
    {
       connection c( db );
@@ -98,7 +98,7 @@ TEST( ReportRobustness, RobowflexSuccessColumnAndNoProgressTable )
 
 TEST( ReportRobustness, NoSolvedNoTimeNoRuns )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "bare.db";
    {
       connection c( db );
@@ -129,7 +129,7 @@ TEST( ReportRobustness, NoSolvedNoTimeNoRuns )
 
 TEST( ReportRobustness, ExperimentAndAttributeSelection )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "hostile.db";
    build_hostile( db );
    report_options options;
@@ -175,7 +175,7 @@ report_error::kind error_kind_of( const fs::path& path )
 
 TEST( ReportErrors, MissingNonDatabaseAndForeignSchema )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    EXPECT_EQ( error_kind_of( tmp / "missing.db" ), report_error::kind::io );
    EXPECT_EQ( error_kind_of( tmp.path() ), report_error::kind::io );
    write_file( tmp / "text.db", "Experiment wall\nnot a database at all, just some text that is long enough\n" );
@@ -196,7 +196,7 @@ TEST( ReportErrors, MissingNonDatabaseAndForeignSchema )
 
 TEST( ReportErrors, DatabaseIsOpenedReadOnly )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "ro.db";
    build_hostile( db );
    fs::permissions( db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read );
@@ -219,44 +219,44 @@ std::size_t leftovers( const fs::path& dir, const std::string& name )
 
 TEST( ReportCli, ExitCodesAndOutput )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "hostile.db";
    build_hostile( db );
    const std::string exe = shell_quote( benchlog::test::benchlog_exe().string() );
    const fs::path html = tmp / "out.html";
-   std::string output;
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " 2>&1", &output ), 0 ) << output;
+   benchlog::test::process_result output;
+   EXPECT_EQ( ( output = run_shell( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " 2>&1" ) ).status, 0 ) << output.out;
    EXPECT_TRUE( fs::exists( html ) );
    EXPECT_EQ( leftovers( tmp.path(), "out.html" ), 0u );
-   EXPECT_NE( output.find( "wrote" ), std::string::npos );
+   EXPECT_NE( output.out.find( "wrote" ), std::string::npos );
    // A report written over another keeps that file's mode (as the other outputs do).
    fs::permissions( html, fs::perms( 0604 ) );
-   EXPECT_EQ( run_command( "umask 077 && " + exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " >/dev/null 2>&1" ), 0 );
+   EXPECT_EQ( run_shell( "umask 077 && " + exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( html.string() ) + " >/dev/null 2>&1" ).status, 0 );
    EXPECT_EQ( unsigned( fs::status( html ).permissions() ) & 0777u, 0604u );
 
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o - 2>/dev/null", &output ), 0 );
-   EXPECT_EQ( output.rfind( "<!DOCTYPE html>", 0 ), 0u );
+   EXPECT_EQ( ( output = run_shell( exe + " report " + shell_quote( db.string() ) + " -o - 2>/dev/null" ) ).status, 0 );
+   EXPECT_EQ( output.out.rfind( "<!DOCTYPE html>", 0 ), 0u );
 
-   EXPECT_EQ( run_command( exe + " report --attribute memory " + shell_quote( db.string() ) + " --attribute time -o - 2>&1", &output ), 0 ) << output;
-   EXPECT_NE( output.find( "data-attribute=\"memory\"" ), std::string::npos );
-   EXPECT_NE( output.find( "data-attribute=\"time\"" ), std::string::npos );
-   EXPECT_EQ( output.find( "data-attribute=\"solution_length\"" ), std::string::npos );
+   EXPECT_EQ( ( output = run_shell( exe + " report --attribute memory " + shell_quote( db.string() ) + " --attribute time -o - 2>&1" ) ).status, 0 ) << output.out;
+   EXPECT_NE( output.out.find( "data-attribute=\"memory\"" ), std::string::npos );
+   EXPECT_NE( output.out.find( "data-attribute=\"time\"" ), std::string::npos );
+   EXPECT_EQ( output.out.find( "data-attribute=\"solution_length\"" ), std::string::npos );
 
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "missing.db" ).string() ) + " -o - 2>&1", &output ), 3 ) << output;
-   EXPECT_NE( output.find( "no such file" ), std::string::npos ) << output;
+   EXPECT_EQ( ( output = run_shell( exe + " report " + shell_quote( ( tmp / "missing.db" ).string() ) + " -o - 2>&1" ) ).status, 3 ) << output.out;
+   EXPECT_NE( output.out.find( "no such file" ), std::string::npos ) << output.out;
    write_file( tmp / "text.db", "this is not a database, it is a text file of some length\n" );
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o - 2>&1", &output ), 1 ) << output;
+   EXPECT_EQ( ( output = run_shell( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o - 2>&1" ) ).status, 1 ) << output.out;
    // report takes logs too: a text file is read as one, and its first error shown.
-   EXPECT_NE( output.find( "cannot be read as a benchmark log (nor is it an SQLite database)" ), std::string::npos ) << output;
-   EXPECT_NE( output.find( "[E101]" ), std::string::npos ) << output;
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " --experiment nope -o - 2>&1", &output ), 1 ) << output;
-   EXPECT_EQ( run_command( exe + " report 2>&1", &output ), 2 ) << output;
-   EXPECT_EQ( run_command( exe + " report --help 2>&1", &output ), 0 ) << output;
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( db.string() ) + " 2>&1", &output ), 2 ) << output;
+   EXPECT_NE( output.out.find( "cannot be read as a benchmark log (nor is it an SQLite database)" ), std::string::npos ) << output.out;
+   EXPECT_NE( output.out.find( "[E101]" ), std::string::npos ) << output.out;
+   EXPECT_EQ( ( output = run_shell( exe + " report " + shell_quote( db.string() ) + " --experiment nope -o - 2>&1" ) ).status, 1 ) << output.out;
+   EXPECT_EQ( ( output = run_shell( exe + " report 2>&1" ) ).status, 2 ) << output.out;
+   EXPECT_EQ( ( output = run_shell( exe + " report --help 2>&1" ) ).status, 0 ) << output.out;
+   EXPECT_EQ( ( output = run_shell( exe + " report " + shell_quote( db.string() ) + " -o " + shell_quote( db.string() ) + " 2>&1" ) ).status, 2 ) << output.out;
    EXPECT_NO_THROW( report_string( db ) ) << "the database is untouched";
    // A failed report leaves no file behind.
    const fs::path failed = tmp / "failed.html";
-   EXPECT_EQ( run_command( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o " + shell_quote( failed.string() ) + " 2>/dev/null" ), 1 );
+   EXPECT_EQ( run_shell( exe + " report " + shell_quote( ( tmp / "text.db" ).string() ) + " -o " + shell_quote( failed.string() ) + " 2>/dev/null" ).status, 1 );
    EXPECT_FALSE( fs::exists( failed ) );
    EXPECT_EQ( leftovers( tmp.path(), "failed.html" ), 0u );
 }
@@ -264,7 +264,7 @@ TEST( ReportCli, ExitCodesAndOutput )
 // 100,000 runs with progress: the report summarises, so it stays small.
 TEST( ReportScale, HundredThousandRunsGiveACompactReport )
 {
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "large.db";
    {
       connection c( db );

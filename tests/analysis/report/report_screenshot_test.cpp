@@ -12,7 +12,7 @@ namespace {
 std::string chromium()
 {
    for( const char* name : { "chromium", "chromium-browser", "google-chrome" } ) {
-      if( run_command( std::string( "command -v " ) + name + " >/dev/null 2>&1" ) == 0 ) {
+      if( run_shell( std::string( "command -v " ) + name + " >/dev/null 2>&1" ).status == 0 ) {
          return name;
       }
    }
@@ -25,7 +25,7 @@ TEST( ReportScreenshot, HeadlessChromiumRendersTheReport )
    if( browser.empty() ) {
       GTEST_SKIP() << "chromium not installed (apt-get install chromium)";
    }
-   temporary_directory tmp;
+   temp_dir tmp;
    fs::path db = tmp / "ompl.db";
    if( !reference_database( { benchlog::test::shared_dir() / "corpus" / "dialects" / "ompl-1.5.2.log" }, db ) ) {
       // Without the corpus or the script, a database built with SQL.
@@ -44,9 +44,9 @@ TEST( ReportScreenshot, HeadlessChromiumRendersTheReport )
    const std::string command = "timeout 120 " + browser + " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update --disable-sync --no-first-run"
                                " --user-data-dir=" + shell_quote( profile.string() ) + " --screenshot=" + shell_quote( png.string() ) + " --window-size=1400,2000 " +
                                shell_quote( "file://" + html.string() ) + " 2>&1";
-   std::string output;
-   const int rc = run_command( command, &output );
-   ASSERT_EQ( rc, 0 ) << output;
+   const auto chromium_run = run_shell( command );
+   const std::string& output = chromium_run.out;
+   ASSERT_EQ( chromium_run.status, 0 ) << output;
    ASSERT_TRUE( fs::exists( png ) ) << output;
    EXPECT_GT( fs::file_size( png ), 20000u ) << "a blank page compresses to a few KB";
    std::ifstream file( png, std::ios::binary );
@@ -72,16 +72,17 @@ TEST( ReportScreenshot, ComparisonTableFits1280PixelsWithItsVerdictColumn )
    if( !benchlog::test::have_shared_corpus() ) {
       GTEST_SKIP() << "no shared corpus";
    }
-   temporary_directory tmp;
+   temp_dir tmp;
    const fs::path db = tmp / "corpus.db";
    std::string logs;
    for( const auto& log : benchlog::test::files_in( benchlog::test::shared_dir() / "corpus" / "public", ".log" ) ) {
       logs += ' ' + shell_quote( log.string() );
    }
    const std::string exe = shell_quote( benchlog::test::benchlog_exe().string() );
-   ASSERT_EQ( run_command( exe + " merge -q -d " + shell_quote( db.string() ) + logs + " 2>&1" ), 0 );
-   std::string html;
-   ASSERT_EQ( run_command( exe + " report " + shell_quote( db.string() ) + " --planners RRT,Custom --experiment Benchmark -o - 2>/dev/null", &html ), 0 );
+   ASSERT_EQ( run_shell( exe + " merge -q -d " + shell_quote( db.string() ) + logs + " 2>&1" ).status, 0 );
+   const auto report = run_shell( exe + " report " + shell_quote( db.string() ) + " --planners RRT,Custom --experiment Benchmark -o - 2>/dev/null" );
+   ASSERT_EQ( report.status, 0 );
+   std::string html = report.out;
    const std::string probe =
       "<script>const cells = [...document.querySelectorAll('table.compare td:last-child')];"
       "const right = Math.max(0, ...cells.map(e => e.getBoundingClientRect().right));"
@@ -94,11 +95,10 @@ TEST( ReportScreenshot, ComparisonTableFits1280PixelsWithItsVerdictColumn )
    write_file( page, html );
    const fs::path profile = tmp / "profile";
    fs::create_directories( profile );
-   std::string dom;
-   const int rc = run_command( "timeout 120 " + browser + " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update --disable-sync --no-first-run --user-data-dir=" +
-                                  shell_quote( profile.string() ) + " --window-size=1280,900 --dump-dom " + shell_quote( "file://" + page.string() ) + " 2>/dev/null",
-                               &dom );
-   ASSERT_EQ( rc, 0 );
+   const auto dumped = run_shell( "timeout 120 " + browser + " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update --disable-sync --no-first-run --user-data-dir=" +
+                                  shell_quote( profile.string() ) + " --window-size=1280,900 --dump-dom " + shell_quote( "file://" + page.string() ) + " 2>/dev/null" );
+   ASSERT_EQ( dumped.status, 0 );
+   const std::string& dom = dumped.out;
    const std::smatch m = [ & ] {
       std::smatch found;
       std::regex_search( dom, found, std::regex( "data-probe=\"([0-9.]+) ([0-9.]+) ([0-9]+) ([0-9]+)\"" ) );

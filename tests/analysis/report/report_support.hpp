@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -20,6 +18,8 @@
 #include <vector>
 
 #include "benchlog/report.hpp"
+#include "process.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::report::test {
@@ -28,59 +28,10 @@ namespace fs = std::filesystem;
 
 inline const fs::path reference_script = "/usr/bin/ompl_benchmark_statistics";
 
-// A fresh directory per test, removed at the end.
-class temporary_directory {
-public:
-   temporary_directory()
-   {
-      const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-      m_path = fs::temp_directory_path() / ( std::string( "benchlog-report-" ) + info->test_suite_name() + "-" + info->name() + "-" + std::to_string( ::getpid() ) );
-      fs::remove_all( m_path );
-      fs::create_directories( m_path );
-   }
-   ~temporary_directory()
-   {
-      std::error_code ec;
-      fs::remove_all( m_path, ec );
-   }
-   temporary_directory( const temporary_directory& ) = delete;
-   temporary_directory& operator=( const temporary_directory& ) = delete;
-
-   [[nodiscard]] const fs::path& path() const { return m_path; }
-   fs::path operator/( const std::string& name ) const { return m_path / name; }
-
-private:
-   fs::path m_path;
-};
-
-inline std::string shell_quote( const std::string& s )
-{
-   std::string out = "'";
-   for( char c : s ) {
-      out += c == '\'' ? std::string( "'\\''" ) : std::string( 1, c );
-   }
-   return out + "'";
-}
-
-// Runs a shell command; returns its exit status and (optionally) its standard output.
-inline int run_command( const std::string& command, std::string* output = nullptr )
-{
-   FILE* pipe = ::popen( command.c_str(), "r" );
-   if( pipe == nullptr ) {
-      return -1;
-   }
-   std::array< char, 4096 > buffer{};
-   std::string text;
-   std::size_t n = 0;
-   while( ( n = std::fread( buffer.data(), 1, buffer.size(), pipe ) ) > 0 ) {
-      text.append( buffer.data(), n );
-   }
-   const int status = ::pclose( pipe );
-   if( output != nullptr ) {
-      *output = text;
-   }
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
-}
+using benchlog::test::temp_dir;
+using benchlog::test::run;
+using benchlog::test::run_shell;
+using benchlog::test::shell_quote;
 
 // Builds a database from logs with Debian's ompl_benchmark_statistics; false if unavailable.
 inline bool reference_database( const std::vector< fs::path >& logs, const fs::path& db )
@@ -88,14 +39,14 @@ inline bool reference_database( const std::vector< fs::path >& logs, const fs::p
    if( !fs::exists( reference_script ) ) {
       return false;
    }
-   std::string command = shell_quote( reference_script.string() ) + " -d " + shell_quote( db.string() );
+   std::vector< std::string > argv = { reference_script.string(), "-d", db.string() };
    for( const auto& log : logs ) {
       if( !fs::exists( log ) ) {
          return false;
       }
-      command += " " + shell_quote( log.string() );
+      argv.push_back( log.string() );
    }
-   return run_command( command + " >/dev/null 2>&1" ) == 0 && fs::exists( db );
+   return run( argv ).status == 0 && fs::exists( db );
 }
 
 class connection {
@@ -186,14 +137,13 @@ inline void expect_well_formed( const std::string& html, const fs::path& scratch
 {
    // Debian's interpreter directly: version-manager shims cost seconds per call.
    const std::string python = fs::exists( "/usr/bin/python3" ) ? "/usr/bin/python3" : "python3";
-   if( run_command( "command -v " + python + " >/dev/null 2>&1" ) != 0 ) {
+   if( run_shell( "command -v " + python + " >/dev/null 2>&1" ).status != 0 ) {
       GTEST_SKIP() << "python3 not installed";
    }
    const fs::path file = scratch / "check.html";
    write_file( file, html );
-   std::string output;
-   const int rc = run_command( python + " " + shell_quote( ( benchlog::test::source_dir() / "tests" / "analysis" / "report" / "check_html.py" ).string() ) + " " + shell_quote( file.string() ) + " 2>&1", &output );
-   EXPECT_EQ( rc, 0 ) << output;
+   const auto r = run( { python, ( benchlog::test::source_dir() / "tests" / "analysis" / "report" / "check_html.py" ).string(), file.string() } );
+   EXPECT_EQ( r.status, 0 ) << r.out << r.err;
 }
 
 inline std::string unescape( const std::string& s )

@@ -1,8 +1,6 @@
 // `benchlog migrate` and `benchlog info` as a user runs them: output and exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "db_util.hpp"
@@ -10,27 +8,12 @@
 namespace benchlog::test {
 namespace {
 
-struct result {
-   int status = -1;
-   std::string out;   // standard output and error together
-};
-
-result run( const std::string& arguments )
+// benchlog with these arguments (split by the shell); standard output and error together in out.
+process_result run( const std::string& arguments )
 {
-   result r;
-   const std::string command = benchlog_exe().string() + " " + arguments + " 2>&1";
-   FILE* p = ::popen( command.c_str(), "r" );
-   if( p == nullptr ) {
-      return r;
-   }
-   char buffer[ 4096 ];
-   std::size_t n = 0;
-   while( ( n = std::fread( buffer, 1, sizeof( buffer ), p ) ) > 0 ) {
-      r.out.append( buffer, n );
-   }
-   const int status = ::pclose( p );
-   r.status = WIFEXITED( status ) ? WEXITSTATUS( status ) : -1;
-   return r;
+   process_options o;
+   o.merge_stderr = true;
+   return run_shell( shell_quote( benchlog_exe().string() ) + " " + arguments, o );
 }
 
 bool contains( const std::string& text, const std::string& part )
@@ -40,23 +23,23 @@ bool contains( const std::string& text, const std::string& part )
 
 TEST( migrate_cli, check_then_migrate_then_nothing_to_do )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-2" );
    const std::string original = read_bytes( path );
 
-   const result check = run( "migrate --check " + path.string() );
+   const process_result check = run( "migrate --check " + path.string() );
    EXPECT_EQ( check.status, 1 ) << check.out;
    EXPECT_TRUE( contains( check.out, "layout moveit-script" ) ) << check.out;
    EXPECT_TRUE( contains( check.out, "would apply step 3 (all-experiments)" ) ) << check.out;
    EXPECT_TRUE( contains( check.out, "runs.solved: 6 text booleans (true/false) -> 1/0" ) ) << check.out;
    EXPECT_EQ( read_bytes( path ), original );
 
-   const result migrate = run( "migrate " + path.string() );
+   const process_result migrate = run( "migrate " + path.string() );
    EXPECT_EQ( migrate.status, 0 ) << migrate.out;
    EXPECT_TRUE( contains( migrate.out, "applied step 5 (benchlog-layout)" ) ) << migrate.out;
    EXPECT_TRUE( contains( migrate.out, "migrated to the current layout" ) ) << migrate.out;
 
-   const result again = run( "migrate " + path.string() );
+   const process_result again = run( "migrate " + path.string() );
    EXPECT_EQ( again.status, 0 );
    EXPECT_TRUE( contains( again.out, "nothing to do" ) ) << again.out;
    EXPECT_EQ( run( "migrate --check " + path.string() ).status, 0 );
@@ -64,7 +47,7 @@ TEST( migrate_cli, check_then_migrate_then_nothing_to_do )
 
 TEST( migrate_cli, keep_all_experiments )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-1" );
    EXPECT_EQ( run( "migrate -q --keep-all-experiments " + path.string() ).status, 0 );
    db d( path, true );
@@ -73,10 +56,10 @@ TEST( migrate_cli, keep_all_experiments )
 
 TEST( migrate_cli, exit_codes_of_bad_input )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto text = dir / "text.db";
    write_bytes( text, "hello\n" );
-   const result not_sqlite = run( "migrate " + text.string() );
+   const process_result not_sqlite = run( "migrate " + text.string() );
    EXPECT_EQ( not_sqlite.status, 1 );
    EXPECT_TRUE( contains( not_sqlite.out, "benchlog migrate: error: " + text.string() + ": not an SQLite database" ) ) << not_sqlite.out;
 
@@ -85,17 +68,17 @@ TEST( migrate_cli, exit_codes_of_bad_input )
       db d( unknown );
       d.exec( "CREATE TABLE t (x)" );
    }
-   const result unknown_layout = run( "migrate " + unknown.string() );
+   const process_result unknown_layout = run( "migrate " + unknown.string() );
    EXPECT_EQ( unknown_layout.status, 1 );
    EXPECT_TRUE( contains( unknown_layout.out, "not a benchmark database layout that benchlog knows" ) ) << unknown_layout.out;
 
-   const result missing = run( "migrate " + ( dir / "missing.db" ).string() );
+   const process_result missing = run( "migrate " + ( dir / "missing.db" ).string() );
    EXPECT_EQ( missing.status, 3 );
    EXPECT_TRUE( contains( missing.out, "No such file or directory" ) ) << missing.out;
 
    const auto read_only = make_fixture( dir, "ompl-1.x" );
    fs::permissions( read_only, fs::perms::owner_read );
-   const result ro = run( "migrate " + read_only.string() );
+   const process_result ro = run( "migrate " + read_only.string() );
    EXPECT_EQ( ro.status, 3 );
    EXPECT_TRUE( contains( ro.out, "the file is read-only" ) ) << ro.out;
 
@@ -105,9 +88,9 @@ TEST( migrate_cli, exit_codes_of_bad_input )
 
 TEST( info_cli, a_database )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-2" );
-   const result r = run( "info " + path.string() );
+   const process_result r = run( "info " + path.string() );
    EXPECT_EQ( r.status, 0 ) << r.out;
    for( const char* part : { "SQLite database, layout moveit-script, user_version 0", "experiments: 5", "planners: 2", "runs: 12, progress rows: 0",
                              "1 RRTConnectkConfigDefault (ompl): 6 runs", "run properties (7): average_waypoint_distance REAL, final_path_correct BOOLEAN",
@@ -115,7 +98,7 @@ TEST( info_cli, a_database )
       EXPECT_TRUE( contains( r.out, part ) ) << part << "\n" << r.out;
    }
    run( "migrate -q " + path.string() );
-   const result after = run( "info " + path.string() );
+   const process_result after = run( "info " + path.string() );
    EXPECT_TRUE( contains( after.out, "layout benchlog, user_version 1" ) ) << after.out;
    EXPECT_TRUE( contains( after.out, "benchlog migrate: nothing to do" ) ) << after.out;
    EXPECT_TRUE( contains( after.out, "step 4 (values) at " ) ) << after.out;
@@ -123,9 +106,9 @@ TEST( info_cli, a_database )
 
 TEST( info_cli, a_legacy_database_as_json )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-legacy" );
-   const result r = run( "info --format json " + path.string() );
+   const process_result r = run( "info --format json " + path.string() );
    ASSERT_EQ( r.status, 0 ) << r.out;
    const auto j = nlohmann::json::parse( r.out );
    EXPECT_EQ( j[ "layout" ], "moveit-legacy" );
@@ -140,18 +123,18 @@ TEST( info_cli, a_legacy_database_as_json )
 
 TEST( info_cli, a_log_and_bad_files )
 {
-   const result r = run( "info " + ( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).string() );
+   const process_result r = run( "info " + ( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).string() );
    EXPECT_EQ( r.status, 0 ) << r.out;
    for( const char* part : { "log, dialect ompl, valid", "experiment: base", "version: OMPL 1.6.0", "planners: 2", "runs: 4", "num_obstacles INTEGER = 1" } ) {
       EXPECT_TRUE( contains( r.out, part ) ) << part << "\n" << r.out;
    }
-   temp_dir dir;
+   memory_dir dir;
    const auto unknown = dir / "unknown.db";
    {
       db d( unknown );
       d.exec( "CREATE TABLE t (x)" );
    }
-   const result u = run( "info " + unknown.string() );
+   const process_result u = run( "info " + unknown.string() );
    EXPECT_EQ( u.status, 1 );
    EXPECT_TRUE( contains( u.out, "layout unknown" ) ) << u.out;
    EXPECT_TRUE( contains( u.out, "tables: t" ) ) << u.out;
@@ -160,13 +143,13 @@ TEST( info_cli, a_log_and_bad_files )
 
 TEST( merge_cli, databases_and_logs_in_one_call )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto source = make_fixture( dir, "moveit-script-2" );
    const auto legacy = make_fixture( dir, "moveit-legacy" );
    const std::string source_bytes = read_bytes( source );
    const auto target = dir / "target.db";
    const std::string log = ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string();
-   const result r = run( "merge -d " + target.string() + " " + log + " " + source.string() + " " + legacy.string() );
+   const process_result r = run( "merge -d " + target.string() + " " + log + " " + source.string() + " " + legacy.string() );
    EXPECT_EQ( r.status, 0 ) << r.out;
    EXPECT_TRUE( contains( r.out, "database " + source.string() + " merged (3 experiments, 6 runs, 0 progress rows" ) ) << r.out;
    EXPECT_TRUE( contains( r.out, "a copy of it was migrated from the layout moveit-legacy first (steps 1, 2, 5)" ) ) << r.out;
@@ -179,7 +162,7 @@ TEST( merge_cli, databases_and_logs_in_one_call )
    }
    expect_planner_arena_reads( target );
    const std::string merged = read_bytes( target );
-   const result again = run( "merge -d " + target.string() + " " + source.string() );
+   const process_result again = run( "merge -d " + target.string() + " " + source.string() );
    EXPECT_EQ( again.status, 0 ) << again.out;
    EXPECT_TRUE( contains( again.out, "(0 experiments, 0 runs, 0 progress rows, 3 experiments skipped (already in the target))" ) ) << again.out;
    EXPECT_EQ( read_bytes( target ), merged );
@@ -187,10 +170,10 @@ TEST( merge_cli, databases_and_logs_in_one_call )
 
 TEST( merge_cli, a_target_in_an_old_layout_is_refused )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = make_fixture( dir, "ompl-1.x" );
    const std::string bytes = read_bytes( target );
-   const result r = run( "merge -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() );
+   const process_result r = run( "merge -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() );
    EXPECT_EQ( r.status, 1 ) << r.out;
    EXPECT_TRUE( contains( r.out, "has the layout ompl-1.x" ) ) << r.out;
    EXPECT_TRUE( contains( r.out, "run 'benchlog migrate " + target.string() + "' first" ) ) << r.out;
@@ -201,7 +184,7 @@ TEST( merge_cli, a_target_in_an_old_layout_is_refused )
 
 TEST( merge_cli, a_failing_database_input )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = dir / "target.db";
    ASSERT_EQ( run( "merge -q -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() ).status, 0 );
    const std::string bytes = read_bytes( target );
@@ -210,12 +193,12 @@ TEST( merge_cli, a_failing_database_input )
       db d( unknown );
       d.exec( "CREATE TABLE t (x)" );
    }
-   const result r = run( "merge -d " + target.string() + " " + unknown.string() );
+   const process_result r = run( "merge -d " + target.string() + " " + unknown.string() );
    EXPECT_EQ( r.status, 1 ) << r.out;
    EXPECT_TRUE( contains( r.out, "not a benchmark database layout that benchlog knows" ) ) << r.out;
    EXPECT_EQ( read_bytes( target ), bytes );
    // --replace keeps the old database when a database input fails.
-   const result replace = run( "merge --replace -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() + " " + unknown.string() );
+   const process_result replace = run( "merge --replace -d " + target.string() + " " + ( fixtures_dir() / "valid" / "ompl-2.0.log" ).string() + " " + unknown.string() );
    EXPECT_EQ( replace.status, 1 ) << replace.out;
    EXPECT_TRUE( contains( replace.out, "left as it was" ) ) << replace.out;
    EXPECT_EQ( read_bytes( target ), bytes );

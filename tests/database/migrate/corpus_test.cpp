@@ -71,7 +71,7 @@ TEST( migrate_corpus, every_public_database )
             k = &entry;
          }
       }
-      temp_dir dir;
+      memory_dir dir;
       const auto path = dir / source.filename().string();
       fs::copy_file( source, path );
       fs::permissions( path, fs::perms::owner_read | fs::perms::owner_write );

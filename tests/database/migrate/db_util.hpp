@@ -16,17 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "process.hpp"
 #include "test_env.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::test {
 
 namespace fs = std::filesystem;
-
-// In memory when possible: the migrations sync every commit.
-struct temp_dir : benchlog::test::temporary_folder {
-   temp_dir() : benchlog::test::temporary_folder( "benchlog-migrate-test", where::memory ) {}
-};
 
 inline std::string read_bytes( const fs::path& p )
 {
@@ -172,7 +168,7 @@ inline fs::path fixture_sql( const std::string& name )
 }
 
 // Builds DIR/NAME.db from fixtures/db/NAME.sql.
-inline fs::path make_fixture( const temp_dir& dir, const std::string& name )
+inline fs::path make_fixture( const memory_dir& dir, const std::string& name )
 {
    const fs::path target = dir / ( name + ".db" );
    fs::remove( target );

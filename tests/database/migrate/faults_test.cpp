@@ -20,7 +20,7 @@ struct injected_fault : std::runtime_error {
 
 std::vector< int > steps_applied_to( const std::string& fixture )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, fixture );
    std::vector< int > out;
    for( const auto& s : m::check_file( path.string() ).steps ) {
@@ -34,7 +34,7 @@ TEST( migrate_faults, a_step_that_fails_before_commit_leaves_the_database_as_bef
    for( const auto& fixture : fixture_names() ) {
       for( const int failing : steps_applied_to( fixture ) ) {
          SCOPED_TRACE( fixture + " step " + std::to_string( failing ) );
-         temp_dir dir;
+         memory_dir dir;
          const auto path = make_fixture( dir, fixture );
          std::string before_step;
          m::options o;
@@ -55,7 +55,7 @@ TEST( migrate_faults, a_step_that_fails_before_commit_leaves_the_database_as_bef
 
          // The next migrate finishes the job, with the same result as one without a fault.
          m::migrate_file( path.string() );
-         temp_dir other;
+         memory_dir other;
          const auto reference = make_fixture( other, fixture );
          m::migrate_file( reference.string() );
          db a( path, true );
@@ -67,7 +67,7 @@ TEST( migrate_faults, a_step_that_fails_before_commit_leaves_the_database_as_bef
 
 TEST( migrate_faults, an_error_thrown_by_sqlite_inside_a_step_rolls_it_back )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-2" );
    const std::string original = read_bytes( path );
    m::options o;
@@ -93,7 +93,7 @@ TEST( migrate_faults, a_process_killed_inside_a_step_leaves_the_step_undone )
 {
    for( const int killed_at : { 1, 2 } ) {
       SCOPED_TRACE( killed_at );
-      temp_dir dir;
+      memory_dir dir;
       const auto path = make_fixture( dir, "ompl-0.14" );
       const auto snapshot = dir / "snapshot";
       const pid_t child = ::fork();
@@ -137,7 +137,7 @@ TEST( migrate_faults, a_full_database_is_an_io_error_and_changes_nothing )
 {
    for( const auto& fixture : fixture_names() ) {
       SCOPED_TRACE( fixture );
-      temp_dir dir;
+      memory_dir dir;
       const auto path = make_fixture( dir, fixture );
       const std::string original = read_bytes( path );
       m::options o;
@@ -187,14 +187,14 @@ private:
 
 TEST( migrate_faults, a_full_disk_is_an_io_error_and_changes_nothing )
 {
-   temp_dir dir;
+   memory_dir dir;
    const tmpfs small( dir / "mnt", "256k" );
    if( !small.mounted() ) {
       GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
    }
    const auto path = dir / "mnt" / "moveit-script-2.db";
    {
-      temp_dir build;
+      memory_dir build;
       fs::copy_file( make_fixture( build, "moveit-script-2" ), path );
    }
    // Fill the rest of the file system.
@@ -220,14 +220,14 @@ TEST( migrate_faults, a_full_disk_is_an_io_error_and_changes_nothing )
 
 TEST( migrate_faults, a_read_only_file_system_is_an_io_error )
 {
-   temp_dir dir;
+   memory_dir dir;
    tmpfs mounted( dir / "mnt", "1m" );
    if( !mounted.mounted() ) {
       GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
    }
    const auto path = dir / "mnt" / "ompl-1.x.db";
    {
-      temp_dir build;
+      memory_dir build;
       fs::copy_file( make_fixture( build, "ompl-1.x" ), path );
    }
    ASSERT_TRUE( mounted.remount_read_only() );
@@ -247,7 +247,7 @@ TEST( migrate_faults, a_read_only_file_system_is_an_io_error )
 
 TEST( migrate_faults, a_read_only_file_is_refused_even_for_root )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "ompl-1.x" );
    fs::permissions( path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read );
    const std::string original = read_bytes( path );
@@ -270,7 +270,7 @@ TEST( migrate_faults, a_read_only_file_is_refused_even_for_root )
 
 TEST( migrate_faults, a_file_that_is_not_sqlite )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = dir / "log.db";
    write_bytes( path, "OMPL version 1.5.2\nExperiment x\n" );
    try {
@@ -288,7 +288,7 @@ TEST( migrate_faults, a_file_that_is_not_sqlite )
 
 TEST( migrate_faults, a_damaged_database )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto good = make_fixture( dir, "moveit-script-2" );
    const std::string bytes = read_bytes( good );
    ASSERT_GT( bytes.size(), 8192u );
@@ -316,7 +316,7 @@ TEST( migrate_faults, a_damaged_database )
 
 TEST( migrate_faults, unknown_and_newer_layouts_are_refused )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto unknown = dir / "unknown.db";
    {
       db d( unknown );
@@ -353,7 +353,7 @@ TEST( migrate_faults, unknown_and_newer_layouts_are_refused )
 
 TEST( migrate_faults, a_missing_file_is_an_io_error_and_is_not_created )
 {
-   temp_dir dir;
+   memory_dir dir;
    try {
       m::migrate_file( ( dir / "missing.db" ).string() );
       FAIL() << "no error";

@@ -52,7 +52,7 @@ class each_layout : public ::testing::TestWithParam< expectation > {};
 TEST_P( each_layout, migrates_to_the_current_layout_and_a_second_time_changes_nothing )
 {
    const expectation& e = GetParam();
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, e.fixture );
 
    const m::detected_layout before = m::detect_file( path.string() );
@@ -97,7 +97,7 @@ TEST_P( each_layout, migrates_to_the_current_layout_and_a_second_time_changes_no
 TEST_P( each_layout, tables_have_the_current_layout_column_by_column )
 {
    const expectation& e = GetParam();
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, e.fixture );
    m::migrate_file( path.string() );
 
@@ -135,7 +135,7 @@ INSTANTIATE_TEST_SUITE_P( fixtures, each_layout, ::testing::ValuesIn( expectatio
 
 TEST( migrate_values, legacy_moveit_runs_become_runs_in_the_references_order )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-legacy" );
    m::migrate_file( path.string() );
    db d( path, true );
@@ -170,7 +170,7 @@ TEST( migrate_values, legacy_moveit_runs_become_runs_in_the_references_order )
 
 TEST( migrate_values, ompl_per_planner_tables_keep_progress_and_enums )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "ompl-0.14" );
    const m::report r = m::migrate_file( path.string() );
    db d( path, true );
@@ -197,7 +197,7 @@ TEST( migrate_values, ompl_per_planner_tables_keep_progress_and_enums )
 
 TEST( migrate_values, pre_1_0_experiments_get_version_and_cpuinfo )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "ompl-pre-1.0" );
    std::vector< std::vector< std::string > > runs_before;
    std::vector< std::vector< std::string > > progress_before;
@@ -215,7 +215,7 @@ TEST( migrate_values, pre_1_0_experiments_get_version_and_cpuinfo )
 
 TEST( migrate_values, ompl_1_x_text_values_become_numbers_or_null )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "ompl-1.x" );
    m::migrate_file( path.string() );
    db d( path, true );
@@ -236,7 +236,7 @@ TEST( migrate_values, ompl_1_x_text_values_become_numbers_or_null )
 
 TEST( migrate_values, moveit_script_all_experiments_removed_and_booleans_fixed )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-2" );
    {
       db d( path, true );
@@ -258,7 +258,7 @@ TEST( migrate_values, moveit_script_all_experiments_removed_and_booleans_fixed )
 
 TEST( migrate_values, moveit_1_nan_text_becomes_null )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-1" );
    m::migrate_file( path.string() );
    db d( path, true );
@@ -268,7 +268,7 @@ TEST( migrate_values, moveit_1_nan_text_becomes_null )
 
 TEST( migrate_values, keep_all_experiments_keeps_them )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-2" );
    m::options o;
    o.keep_all_experiments = true;
@@ -286,7 +286,7 @@ TEST( migrate_values, keep_all_experiments_keeps_them )
 
 TEST( migrate_values, all_experiments_that_is_not_a_copy_is_kept )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-2" );
    {
       db d( path );
@@ -303,7 +303,7 @@ TEST( migrate_values, all_experiments_that_is_not_a_copy_is_kept )
 TEST( migrate_values, copies_found_when_not_right_after_their_original )
 {
    // all_experiments appended at the end (not MoveIt's interleaving): found by value.
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "ompl-1.x" );
    {
       db d( path );
@@ -318,7 +318,7 @@ TEST( migrate_values, copies_found_when_not_right_after_their_original )
 
 TEST( migrate_values, hostile_column_names_survive_the_rebuild )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = make_fixture( dir, "moveit-script-1" );
    {
       db d( path );
@@ -339,7 +339,7 @@ TEST( migrate_values, hostile_column_names_survive_the_rebuild )
 
 TEST( migrate_values, empty_database_gets_the_current_layout )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = dir / "empty.db";
    write_bytes( path, "" );
    EXPECT_EQ( m::detect_file( path.string() ).kind, m::layout::empty );
@@ -350,7 +350,7 @@ TEST( migrate_values, empty_database_gets_the_current_layout )
 
 TEST( migrate_values, reference_layout_only_needs_the_last_step )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto path = dir / "reference.db";
    {
       db d( path );

@@ -11,7 +11,7 @@ namespace {
 
 namespace m = benchlog::migrate;
 
-fs::path migrated_fixture( const temp_dir& dir, const std::string& name )
+fs::path migrated_fixture( const memory_dir& dir, const std::string& name )
 {
    const auto path = make_fixture( dir, name );
    m::migrate_file( path.string() );
@@ -20,7 +20,7 @@ fs::path migrated_fixture( const temp_dir& dir, const std::string& name )
 
 TEST( merge_databases, ids_are_remapped_and_columns_added )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = migrated_fixture( dir, "ompl-1.x" );
    const auto source = make_fixture( dir, "moveit-script-2" );   // not migrated: its copy is
    const std::string source_bytes = read_bytes( source );
@@ -55,7 +55,7 @@ TEST( merge_databases, ids_are_remapped_and_columns_added )
 
 TEST( merge_databases, merging_again_adds_and_writes_nothing )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = migrated_fixture( dir, "ompl-pre-1.0" );
    const auto source = make_fixture( dir, "ompl-0.14" );
    const m::merge_report first = m::merge_database_file( target.string(), source.string() );
@@ -80,7 +80,7 @@ TEST( merge_databases, merging_again_adds_and_writes_nothing )
 
 TEST( merge_databases, progress_follows_its_runs )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = migrated_fixture( dir, "ompl-1.x" );
    const auto source = make_fixture( dir, "ompl-pre-1.0" );
    const m::merge_report r = m::merge_database_file( target.string(), source.string() );
@@ -97,8 +97,8 @@ TEST( merge_databases, progress_follows_its_runs )
 
 TEST( merge_databases, planner_configurations_are_shared_by_name_and_settings )
 {
-   temp_dir dir;
-   temp_dir other;
+   memory_dir dir;
+   memory_dir other;
    const auto target = migrated_fixture( dir, "moveit-script-1" );
    const auto source = make_fixture( other, "moveit-script-1" );
    {
@@ -116,7 +116,7 @@ TEST( merge_databases, planner_configurations_are_shared_by_name_and_settings )
 
 TEST( merge_databases, enum_values_the_target_lacks_are_added )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = migrated_fixture( dir, "ompl-0.14" );   // 8 status values
    const auto source = make_fixture( dir, "ompl-1.x" );         // 9
    const m::merge_report r = m::merge_database_file( target.string(), source.string() );
@@ -127,7 +127,7 @@ TEST( merge_databases, enum_values_the_target_lacks_are_added )
 
 TEST( merge_databases, into_a_new_file )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto source = make_fixture( dir, "moveit-legacy" );
    const auto target = dir / "new.db";
    const m::merge_report r = m::merge_database_file( target.string(), source.string() );
@@ -138,7 +138,7 @@ TEST( merge_databases, into_a_new_file )
 
 TEST( merge_databases, a_target_in_an_old_layout_is_migrated_first )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = make_fixture( dir, "ompl-1.x" );
    const auto source = make_fixture( dir, "moveit-script-1" );
    const m::merge_report r = m::merge_database_file( target.string(), source.string() );
@@ -150,7 +150,7 @@ TEST( merge_databases, a_target_in_an_old_layout_is_migrated_first )
 
 TEST( merge_databases, a_failing_merge_leaves_the_target_untouched )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto target = migrated_fixture( dir, "ompl-1.x" );
    const std::string original = read_bytes( target );
    // A source that is not a database, one of an unknown layout, one that is missing.
@@ -200,7 +200,7 @@ TEST( merge_databases, a_failing_merge_leaves_the_target_untouched )
 
 TEST( merge_databases, merged_log_hashes_come_along )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto source = dir / "source.db";
    {
       benchlog::sqlite::connection c( source.string() );
@@ -248,7 +248,7 @@ void expect_log_merges( const fs::path& path )
 TEST( merge_logs_into_migrated, every_fixture_layout )
 {
    for( const auto& fixture : fixture_names() ) {
-      temp_dir dir;
+      memory_dir dir;
       expect_log_merges( migrated_fixture( dir, fixture ) );
    }
 }
@@ -260,7 +260,7 @@ TEST( merge_logs_into_migrated, every_public_database )
       GTEST_SKIP() << "no corpus";
    }
    for( const auto& source : files ) {
-      temp_dir dir;
+      memory_dir dir;
       const auto path = dir / source.filename().string();
       fs::copy_file( source, path );
       fs::permissions( path, fs::perms::owner_read | fs::perms::owner_write );
@@ -275,7 +275,7 @@ TEST( merge_databases, every_public_database_into_one )
    if( files.empty() ) {
       GTEST_SKIP() << "no corpus";
    }
-   temp_dir dir;
+   memory_dir dir;
    const auto target = dir / "all.db";
    std::size_t runs = 0;
    for( const auto& source : files ) {

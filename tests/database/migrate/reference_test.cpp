@@ -19,25 +19,15 @@ namespace m = benchlog::migrate;
 
 const fs::path reference_script = "/usr/bin/ompl_benchmark_statistics";
 
-std::string shell_quote( const std::string& s )
-{
-   std::string out = "'";
-   for( const char c : s ) {
-      out += c == '\'' ? std::string( "'\\''" ) : std::string( 1, c );
-   }
-   return out + "'";
-}
-
 // The reference's database of the logs, or an empty path when it cannot run.
-fs::path reference_database( const temp_dir& dir, const std::string& name, const std::vector< std::string >& logs )
+fs::path reference_database( const memory_dir& dir, const std::string& name, const std::vector< std::string >& logs )
 {
    const auto path = dir / ( name + ".db" );
-   std::string command = "python3 " + reference_script.string() + " -d " + shell_quote( path.string() );
+   std::vector< std::string > argv = { "/usr/bin/python3", reference_script.string(), "-d", path.string() };
    for( const auto& l : logs ) {
-      command += " " + shell_quote( ( fixtures_dir() / "valid" / l ).string() );
+      argv.push_back( ( fixtures_dir() / "valid" / l ).string() );
    }
-   command += " > /dev/null 2>&1";
-   if( std::system( command.c_str() ) != 0 || !fs::exists( path ) ) {
+   if( run( argv ).status != 0 || !fs::exists( path ) ) {
       return {};
    }
    return path;
@@ -183,10 +173,10 @@ protected:
    // The reference runs once for the suite (it takes seconds to start).
    static void SetUpTestSuite()
    {
-      if( !fs::exists( reference_script ) || std::system( "python3 -c 'import sqlite3' > /dev/null 2>&1" ) != 0 ) {
+      if( !fs::exists( reference_script ) || run( { "/usr/bin/python3", "-c", "import sqlite3" } ).status != 0 ) {
          return;
       }
-      s_dir = new temp_dir;
+      s_dir = new memory_dir;
       s_reference = reference_database( *s_dir, "reference", { "ompl-1.6-two-planners.log", "ompl-0.14-progress.log", "ompl-2.0.log" } );
    }
    static void TearDownTestSuite()
@@ -210,9 +200,9 @@ protected:
       return path;
    }
 
-   static inline temp_dir* s_dir = nullptr;
+   static inline memory_dir* s_dir = nullptr;
    static inline fs::path s_reference;
-   temp_dir m_dir;
+   memory_dir m_dir;
    fs::path m_reference;
 };
 
@@ -317,7 +307,7 @@ TEST_F( against_reference, moveit_legacy_tables_migrate_back_to_it )
 
 TEST_F( against_reference, moveit_script_layout_migrates_back_to_it_with_booleans_fixed )
 {
-   temp_dir dir;
+   memory_dir dir;
    const auto reference = reference_database( dir, "moveit", { "moveit2.log", "moveit1-1.1.log" } );
    ASSERT_FALSE( reference.empty() );
    const auto path = dir / "moveit-script.db";

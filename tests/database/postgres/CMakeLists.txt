@@ -14,7 +14,7 @@ set_tests_properties(postgres_cluster_stop PROPERTIES FIXTURES_CLEANUP postgres_
 
 # As benchlog_add_test (tests/CMakeLists.txt), plus the fixture and its state file.
 add_executable(postgres_test postgres_test.cpp)
-target_link_libraries(postgres_test PRIVATE benchlog::postgres PostgreSQL::PostgreSQL SQLite::SQLite3 GTest::gtest GTest::gtest_main Threads::Threads benchlog_warnings)
+target_link_libraries(postgres_test PRIVATE benchlog::postgres PostgreSQL::PostgreSQL SQLite::SQLite3 GTest::gtest GTest::gtest_main benchlog_tmp_guard Threads::Threads benchlog_warnings)
 # spool.hpp: an internal header of the back end, tested on its own.
 target_include_directories(postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/database/postgres/src)
 target_compile_definitions(postgres_test PRIVATE

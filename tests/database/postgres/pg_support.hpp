@@ -6,8 +6,6 @@
 #include <libpq-fe.h>
 #include <signal.h>
 #include <sqlite3.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "process.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace benchlog::test::pg {
@@ -34,77 +34,31 @@ inline std::string read_file( const fs::path& p )
    return s.str();
 }
 
-inline fs::path scratch( const std::string& name )
+using benchlog::test::process_result;
+using benchlog::test::temp_dir;
+using benchlog::test::wait_for;
+
+inline std::vector< std::string > benchlog_argv( const std::vector< std::string >& args )
 {
-   const fs::path dir = fs::temp_directory_path() / ( "benchlog-pgtest-" + std::to_string( ::getpid() ) ) / name;
-   fs::remove_all( dir );
-   fs::create_directories( dir );
-   return dir;
+   std::vector< std::string > argv = { benchlog_exe().string() };
+   argv.insert( argv.end(), args.begin(), args.end() );
+   return argv;
 }
 
-struct outcome {
-   int code = -1;   // exit code; 128 + signal when killed
-   std::string out;
-   std::string err;
-};
-
-// Starts `benchlog ARGS...` with its output in files beside `dir`; returns the pid.
+// benchlog ARGS... with `env` added, started with its output in files; returns the pid.
 inline pid_t spawn( const std::vector< std::string >& args, const fs::path& out, const fs::path& err, const std::vector< std::string >& env = {} )
 {
-   const pid_t pid = ::fork();
-   if( pid == 0 ) {
-      std::FILE* o = std::freopen( out.c_str(), "w", stdout );
-      std::FILE* e = std::freopen( err.c_str(), "w", stderr );
-      if( o == nullptr || e == nullptr ) {
-         ::_exit( 127 );
-      }
-      for( const auto& kv : env ) {
-         ::putenv( const_cast< char* >( kv.c_str() ) );
-      }
-      std::vector< char* > argv;
-      const std::string exe = benchlog_exe().string();
-      argv.push_back( const_cast< char* >( exe.c_str() ) );
-      for( const auto& a : args ) {
-         argv.push_back( const_cast< char* >( a.c_str() ) );
-      }
-      argv.push_back( nullptr );
-      ::execv( exe.c_str(), argv.data() );
-      ::_exit( 127 );
-   }
-   return pid;
+   process_options o;
+   o.env = env;
+   return benchlog::test::spawn( benchlog_argv( args ), out, err, o );
 }
 
-inline int wait_for( pid_t pid )
+// benchlog ARGS... with `env` added, to its end.
+inline process_result run( const std::vector< std::string >& args, const std::vector< std::string >& env = {} )
 {
-   int status = 0;
-   while( ::waitpid( pid, &status, 0 ) < 0 ) {
-   }
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : 128 + WTERMSIG( status );
-}
-
-// As wait_for(); also the peak resident memory of the process in KiB.
-inline int wait_for( pid_t pid, long& max_rss_kib )
-{
-   int status = 0;
-   struct rusage usage {};
-   while( ::wait4( pid, &status, 0, &usage ) < 0 ) {
-   }
-   max_rss_kib = usage.ru_maxrss;
-   return WIFEXITED( status ) ? WEXITSTATUS( status ) : 128 + WTERMSIG( status );
-}
-
-inline outcome run( const std::vector< std::string >& args, const std::vector< std::string >& env = {} )
-{
-   static int counter = 0;
-   const fs::path dir = fs::temp_directory_path() / ( "benchlog-pgtest-" + std::to_string( ::getpid() ) );
-   fs::create_directories( dir );
-   const fs::path out = dir / ( "out" + std::to_string( ++counter ) );
-   const fs::path err = dir / ( "err" + std::to_string( counter ) );
-   outcome r;
-   r.code = wait_for( spawn( args, out, err, env ) );
-   r.out = read_file( out );
-   r.err = read_file( err );
-   return r;
+   process_options o;
+   o.env = env;
+   return benchlog::test::run( benchlog_argv( args ), o );
 }
 
 // The cluster: the one of the ctest fixture (BENCHLOG_TEST_PG_STATE names its state
@@ -139,16 +93,32 @@ public:
          }
          return k;
       }();
+      // A cluster of this program's own stops with the last test, before tmp_guard.cpp
+      // looks into $TMPDIR (where its state file is); a static's destructor runs later.
+      static const bool stopped_at_the_end = c.m_owned && ::testing::AddGlobalTestEnvironment( new stop_at_the_end( c ) ) != nullptr;
+      static_cast< void >( stopped_at_the_end );
       return c;
    }
 
-   ~cluster()
+   ~cluster() { stop(); }
+
+   // Stops a cluster this program started and removes its state file.
+   void stop()
    {
-      if( m_owned && !m_socket.empty() ) {
-         script( "stop" );
+      if( m_owned && !m_state.empty() ) {
+         if( !m_socket.empty() ) {
+            script( "stop" );
+         }
+         std::error_code ec;
+         fs::remove( m_state, ec );
+         m_socket.clear();
+         m_owned = false;
       }
    }
-   cluster( cluster&& o ) noexcept : m_state( std::move( o.m_state ) ), m_socket( std::move( o.m_socket ) ), m_user( std::move( o.m_user ) ), m_why( std::move( o.m_why ) ), m_owned( o.m_owned ) { o.m_owned = false; }
+
+   // What cluster.sh said on its last call.
+   const std::string& errors() const { return m_errors; }
+   cluster( cluster&& o ) noexcept : m_state( std::move( o.m_state ) ), m_socket( std::move( o.m_socket ) ), m_user( std::move( o.m_user ) ), m_why( std::move( o.m_why ) ), m_errors( std::move( o.m_errors ) ), m_owned( o.m_owned ) { o.m_owned = false; }
 
    bool available() const { return !m_socket.empty(); }
    const std::string& why() const { return m_why; }
@@ -178,6 +148,12 @@ public:
    }
 
 private:
+   struct stop_at_the_end : ::testing::Environment {
+      explicit stop_at_the_end( cluster& c ) : m_cluster( c ) {}
+      void TearDown() override { m_cluster.stop(); }
+      cluster& m_cluster;
+   };
+
    cluster() = default;
    static int& private_count()
    {
@@ -186,15 +162,15 @@ private:
    }
    int script( const std::string& command ) const
    {
-      const std::string line = "sh '" + ( source_dir() / "tests" / "database" / "postgres" / "cluster.sh" ).string() + "' " + command + " '" + m_state + "' >/dev/null 2>'" + m_state + ".err'";
-      const int status = std::system( line.c_str() );
-      return WIFEXITED( status ) ? WEXITSTATUS( status ) : 1;
+      const auto r = benchlog::test::run( { "/bin/sh", ( source_dir() / "tests" / "database" / "postgres" / "cluster.sh" ).string(), command, m_state } );
+      m_errors = r.err;
+      return r.status;
    }
    bool start( std::string& why )
    {
       const int code = script( "start" );
       if( code != 0 ) {
-         why = code == 77 ? "no PostgreSQL server here: " + read_file( m_state + ".err" ) : "cannot start a PostgreSQL cluster: " + read_file( m_state + ".err" );
+         why = code == 77 ? "no PostgreSQL server here: " + m_errors : "cannot start a PostgreSQL cluster: " + m_errors;
          return false;
       }
       load();
@@ -211,6 +187,7 @@ private:
    std::string m_socket;
    std::string m_user;
    std::string m_why;
+   mutable std::string m_errors;
    bool m_owned = false;
 };
 

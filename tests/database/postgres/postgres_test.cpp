@@ -14,6 +14,8 @@ namespace {
 
 using namespace benchlog::test;
 using namespace benchlog::test::pg;
+using benchlog::test::pg::run;     // benchlog ARGS..., not any program (process.hpp)
+using benchlog::test::pg::spawn;
 
 std::vector< std::string > with( std::vector< std::string > head, const std::vector< std::string >& tail )
 {
@@ -28,23 +30,23 @@ TEST( Postgres, ExportEqualsSqliteMergeOnFixtures )
 {
    BENCHLOG_NEED_POSTGRES();
    const auto logs = fixture_logs();
-   const auto dir = scratch( "fixtures" );
+   const temp_dir dir( "benchlog-pgtest-fixtures" );
    const std::string uri = cluster::shared().create_database( "fixtures" );
 
    const auto s = run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) );
-   ASSERT_EQ( s.code, 0 ) << s.err;
+   ASSERT_EQ( s.status, 0 ) << s.err;
    const auto p = run( with( { "merge", "-q", "-d", uri }, logs ) );
-   ASSERT_EQ( p.code, 0 ) << p.err;
+   ASSERT_EQ( p.status, 0 ) << p.err;
    const auto e = run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } );
-   ASSERT_EQ( e.code, 0 ) << e.err;
+   ASSERT_EQ( e.status, 0 ) << e.err;
    expect_same_database( dir / "sqlite.db", dir / "export.db" );
 
    const auto again = run( with( { "merge", "-d", uri }, logs ) );
-   EXPECT_EQ( again.code, 0 ) << again.err;
+   EXPECT_EQ( again.status, 0 ) << again.err;
    EXPECT_NE( again.out.find( "0 logs merged (0 runs), " + std::to_string( logs.size() ) + " skipped" ), std::string::npos ) << again.out;
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM benchlog_logs" ), std::int64_t( logs.size() ) );
    const auto e2 = run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export2.db" ).string() } );
-   ASSERT_EQ( e2.code, 0 ) << e2.err;
+   ASSERT_EQ( e2.status, 0 ) << e2.err;
    expect_same_database( dir / "sqlite.db", dir / "export2.db" );
 }
 
@@ -54,14 +56,14 @@ TEST( Postgres, OneLogAtATimeEqualsOneCall )
    BENCHLOG_NEED_POSTGRES();
    auto logs = fixture_logs();
    logs.resize( std::min< std::size_t >( logs.size(), 16 ) );   // a process each: keep it short
-   const auto dir = scratch( "one-at-a-time" );
+   const temp_dir dir( "benchlog-pgtest-one-at-a-time" );
    const std::string uri = cluster::shared().create_database( "one_at_a_time" );
-   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) ).code, 0 );
+   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) ).status, 0 );
    for( const auto& log : logs ) {
       const auto p = run( { "merge", "-q", "-d", uri, log } );
-      ASSERT_EQ( p.code, 0 ) << log << ": " << p.err;
+      ASSERT_EQ( p.status, 0 ) << log << ": " << p.err;
    }
-   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).code, 0 );
+   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).status, 0 );
    expect_same_database( dir / "sqlite.db", dir / "export.db" );
 }
 
@@ -70,7 +72,7 @@ TEST( Postgres, OneLogAtATimeEqualsOneCall )
 TEST( Postgres, HostileNamesAndValues )
 {
    BENCHLOG_NEED_POSTGRES();
-   const auto dir = scratch( "hostile" );
+   const temp_dir dir( "benchlog-pgtest-hostile" );
    const std::string header = "OMPL version 1.6.0\nExperiment hostile NAME\n3 experiment properties\n"
                               "x CHECK(0) INTEGER = 5\ntime REAL); DROP TABLE experiments; -- REAL = 1.5\n"
                               "an experiment property whose name is far longer than sixty-three bytes of PostgreSQL STRING = it's\n"
@@ -96,11 +98,11 @@ TEST( Postgres, HostileNamesAndValues )
 
    const std::string uri = cluster::shared().create_database( "hostile" );
    const auto s = run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) );
-   ASSERT_EQ( s.code, 1 ) << s.err;   // the truncated log is rejected
+   ASSERT_EQ( s.status, 1 ) << s.err;   // the truncated log is rejected
    const auto p = run( with( { "merge", "-q", "-d", uri }, logs ) );
-   ASSERT_EQ( p.code, 1 ) << p.err;
+   ASSERT_EQ( p.status, 1 ) << p.err;
    EXPECT_NE( p.err.find( "truncated.log: error: log rejected" ), std::string::npos ) << p.err;
-   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).code, 0 );
+   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).status, 0 );
    expect_same_database( dir / "sqlite.db", dir / "export.db" );
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM experiments" ), 2 );
 }
@@ -117,7 +119,7 @@ TEST( Postgres, EightConcurrentWritersOverlapping )
 {
    BENCHLOG_NEED_POSTGRES();
    const auto logs = fixture_logs();
-   const auto dir = scratch( "concurrent" );
+   const temp_dir dir( "benchlog-pgtest-concurrent" );
    const std::string uri = cluster::shared().create_database( "concurrent" );
 
    std::set< std::string > covered;
@@ -147,8 +149,8 @@ TEST( Postgres, EightConcurrentWritersOverlapping )
 
    const auto order = column( uri, "SELECT file FROM benchlog_logs ORDER BY pg_xact_commit_timestamp(xmin), hash" );
    ASSERT_EQ( std::set< std::string >( order.begin(), order.end() ), covered );
-   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, order ) ).code, 0 );
-   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).code, 0 );
+   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, order ) ).status, 0 );
+   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).status, 0 );
    const auto expected = runs_as_set( dir / "sqlite.db" );
    const auto actual = runs_as_set( dir / "export.db" );
    ASSERT_EQ( expected.size(), actual.size() );
@@ -176,7 +178,7 @@ TEST( Postgres, EightConcurrentWritersOverlapping )
 TEST( Postgres, KilledWriterLeavesNothing )
 {
    BENCHLOG_NEED_POSTGRES();
-   const auto dir = scratch( "killed" );
+   const temp_dir dir( "benchlog-pgtest-killed" );
    const std::string uri = cluster::shared().create_database( "killed" );
    write_big_log( dir / "big.log", "victim", 60000 );
    const auto others = fixture_logs();
@@ -214,7 +216,7 @@ TEST( Postgres, KilledWriterLeavesNothing )
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM pg_attribute WHERE attrelid = 'runs'::regclass AND attname = 'states'" ), 0 );
 
    const auto again = run( { "merge", "-q", "-d", uri, ( dir / "big.log" ).string() } );
-   EXPECT_EQ( again.code, 0 ) << again.err;
+   EXPECT_EQ( again.status, 0 ) << again.err;
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM runs r JOIN experiments e ON e.id = r.experimentid WHERE e.name = 'victim'" ), 60000 );
 }
 
@@ -230,7 +232,7 @@ TEST( Postgres, WriterMemoryFlatInLogSize )
       // it, so the writer's peak grows with all it ever allocated: nothing to measure.
       GTEST_SKIP() << "peak memory is not meaningful under AddressSanitizer";
    }
-   const auto dir = scratch( "memory" );
+   const temp_dir dir( "benchlog-pgtest-memory" );
    long peak[ 2 ] = { 0, 0 };
    const std::size_t runs[ 2 ] = { 10000, 160000 };
    for( int k = 0; k < 2; ++k ) {
@@ -239,7 +241,7 @@ TEST( Postgres, WriterMemoryFlatInLogSize )
       write_progress_log( log, name, runs[ k ], 10 );
       const std::string uri = cluster::shared().create_database( name );
       const pid_t writer = spawn( { "merge", "-q", "-d", uri, log.string() }, dir / ( name + ".out" ), dir / ( name + ".err" ) );
-      ASSERT_EQ( wait_for( writer, peak[ k ] ), 0 ) << read_file( dir / ( name + ".err" ) );
+      ASSERT_EQ( wait_for( writer, &peak[ k ] ), 0 ) << read_file( dir / ( name + ".err" ) );
       EXPECT_EQ( scalar( uri, "SELECT count(*) FROM runs" ), std::int64_t( runs[ k ] ) );
       EXPECT_EQ( scalar( uri, "SELECT count(*) FROM progress" ), std::int64_t( runs[ k ] * 10 ) );
    }
@@ -304,21 +306,21 @@ TEST( Postgres, ServerRestartedBetweenMerges )
    std::string why;
    auto own = cluster::start_private( why );
    ASSERT_TRUE( own ) << why;
-   const auto dir = scratch( "restart" );
+   const temp_dir dir( "benchlog-pgtest-restart" );
    const auto logs = fixture_logs();
    const std::vector< std::string > first( logs.begin(), logs.begin() + std::ptrdiff_t( logs.size() / 2 ) );
    const std::vector< std::string > second( logs.begin() + std::ptrdiff_t( logs.size() / 2 ), logs.end() );
    const std::string uri = own->create_database( "restart" );
-   ASSERT_EQ( run( with( { "merge", "-q", "-d", uri }, first ) ).code, 0 );
+   ASSERT_EQ( run( with( { "merge", "-q", "-d", uri }, first ) ).status, 0 );
    ASSERT_TRUE( own->restart() );
-   ASSERT_EQ( run( with( { "merge", "-q", "-d", uri }, second ) ).code, 0 );
+   ASSERT_EQ( run( with( { "merge", "-q", "-d", uri }, second ) ).status, 0 );
    ASSERT_TRUE( own->restart() );
    // PG* variables and "pg:" instead of a URI; everything is already there.
    const auto p = run( with( { "merge", "-d", "pg:" }, logs ), { "PGHOST=" + own->socket(), "PGPORT=5432", "PGUSER=" + own->user(), "PGDATABASE=restart" } );
-   EXPECT_EQ( p.code, 0 ) << p.err;
+   EXPECT_EQ( p.status, 0 ) << p.err;
    EXPECT_NE( p.out.find( std::to_string( logs.size() ) + " skipped" ), std::string::npos ) << p.out;
-   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) ).code, 0 );
-   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).code, 0 );
+   ASSERT_EQ( run( with( { "merge", "-q", "-d", ( dir / "sqlite.db" ).string() }, logs ) ).status, 0 );
+   ASSERT_EQ( run( { "export", uri, "--to", "sqlite", "-o", ( dir / "export.db" ).string() } ).status, 0 );
    expect_same_database( dir / "sqlite.db", dir / "export.db" );
 }
 
@@ -328,17 +330,17 @@ TEST( Postgres, ConnectionRefused )
    const std::string uri = "postgresql://127.0.0.1:1/benchlog?connect_timeout=5";
    const auto log = ( fixtures_dir() / "valid" / "ompl-1.0.log" ).string();
    const auto m = run( { "merge", "-d", uri, log } );
-   EXPECT_EQ( m.code, 3 ) << m.err;
+   EXPECT_EQ( m.status, 3 ) << m.err;
    EXPECT_NE( m.err.find( "cannot connect to postgresql://127.0.0.1:1/benchlog" ), std::string::npos ) << m.err;
    EXPECT_NE( m.err.find( "refused" ), std::string::npos ) << m.err;
    for( const std::vector< std::string >& args : { std::vector< std::string >{ "info", uri }, { "export", uri, "--to", "sqlite", "-o", "/nonexistent/x.db" }, { "migrate", uri } } ) {
       const auto r = run( args );
-      EXPECT_EQ( r.code, 3 ) << args[ 0 ] << ": " << r.err;
+      EXPECT_EQ( r.status, 3 ) << args[ 0 ] << ": " << r.err;
       EXPECT_NE( r.err.find( "cannot connect" ), std::string::npos ) << r.err;
    }
    // A password never shows in a message.
    const auto secret = run( { "merge", "-d", "postgresql://me:s3cret@127.0.0.1:1/x", log } );
-   EXPECT_EQ( secret.code, 3 );
+   EXPECT_EQ( secret.status, 3 );
    EXPECT_EQ( secret.err.find( "s3cret" ), std::string::npos ) << secret.err;
 }
 
@@ -347,35 +349,35 @@ TEST( Postgres, ConnectionRefused )
 TEST( Postgres, MigrateInfoAndExperimentFilter )
 {
    BENCHLOG_NEED_POSTGRES();
-   const auto dir = scratch( "migrate" );
+   const temp_dir dir( "benchlog-pgtest-migrate" );
    const std::string uri = cluster::shared().create_database( "migrate" );
-   EXPECT_EQ( run( { "migrate", "--check", uri } ).code, 1 );
+   EXPECT_EQ( run( { "migrate", "--check", uri } ).status, 1 );
    const auto m = run( { "migrate", uri } );
-   EXPECT_EQ( m.code, 0 ) << m.err;
+   EXPECT_EQ( m.status, 0 ) << m.err;
    EXPECT_NE( m.out.find( "created the benchlog tables" ), std::string::npos ) << m.out;
    const auto again = run( { "migrate", uri } );
-   EXPECT_EQ( again.code, 0 );
+   EXPECT_EQ( again.status, 0 );
    EXPECT_NE( again.out.find( "nothing to do" ), std::string::npos ) << again.out;
 
    const std::string a = ( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).string();
    const std::string b = ( fixtures_dir() / "valid" / "moveit2.log" ).string();
-   ASSERT_EQ( run( { "merge", "-q", "-d", uri, a, b } ).code, 0 );
+   ASSERT_EQ( run( { "merge", "-q", "-d", uri, a, b } ).status, 0 );
    const auto info = run( { "info", uri } );
-   EXPECT_EQ( info.code, 0 ) << info.err;
+   EXPECT_EQ( info.status, 0 ) << info.err;
    EXPECT_NE( info.out.find( "benchlog layout 1" ), std::string::npos ) << info.out;
    EXPECT_NE( info.out.find( "experiments: 2" ), std::string::npos ) << info.out;
    const auto json = run( { "info", "--format", "json", uri } );
-   EXPECT_EQ( json.code, 0 );
+   EXPECT_EQ( json.status, 0 );
    EXPECT_NE( json.out.find( "\"kind\":\"postgresql\"" ), std::string::npos ) << json.out;
 
-   ASSERT_EQ( run( { "merge", "-q", "-d", ( dir / "a.db" ).string(), a } ).code, 0 );
+   ASSERT_EQ( run( { "merge", "-q", "-d", ( dir / "a.db" ).string(), a } ).status, 0 );
    const auto name = sqlite_file( dir / "a.db" ).rows( "SELECT name FROM experiments" ).at( 0 ).at( 0 ).substr( 5 );
    const auto e = run( { "export", uri, "--to", "sqlite", "--experiment", name, "-o", ( dir / "only-a.db" ).string() } );
-   ASSERT_EQ( e.code, 0 ) << e.err;
+   ASSERT_EQ( e.status, 0 ) << e.err;
    expect_same_database( dir / "a.db", dir / "only-a.db" );
    const auto none = run( { "export", uri, "--to", "sqlite", "--experiment", "no such experiment", "-o", ( dir / "none.db" ).string() } );
-   EXPECT_EQ( none.code, 1 ) << none.err;
-   EXPECT_EQ( run( { "export", ( dir / "a.db" ).string(), "--to", "sqlite", "-o", ( dir / "x.db" ).string() } ).code, 2 );
+   EXPECT_EQ( none.status, 1 ) << none.err;
+   EXPECT_EQ( run( { "export", ( dir / "a.db" ).string(), "--to", "sqlite", "-o", ( dir / "x.db" ).string() } ).status, 2 );
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include "planners.hpp"
 #include "problems.hpp"
 #include "spec.hpp"
+#include "process.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -20,8 +22,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -39,63 +39,24 @@ std::string read_file( const fs::path& path )
    return out.str();
 }
 
-std::string quote( const std::string& s )
-{
-   std::string out = "'";
-   for( const char c : s ) {
-      out += c == '\'' ? std::string( "'\\''" ) : std::string( 1, c );
-   }
-   return out + "'";
-}
-
 // A scratch folder per test, removed afterwards.
-class scratch
-{
-public:
-   scratch()
-   {
-      const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-      dir_ = fs::temp_directory_path() / ( "benchlog-produce-" + std::string( info->name() ) + "-" + std::to_string( getpid() ) );
-      fs::remove_all( dir_ );
-      fs::create_directories( dir_ );
-   }
-   ~scratch()
-   {
-      std::error_code ignored;
-      fs::remove_all( dir_, ignored );
-   }
-   scratch( const scratch& ) = delete;
-   scratch& operator=( const scratch& ) = delete;
+using scratch = benchlog::test::temp_dir;
 
-   const fs::path& dir() const { return dir_; }
-   fs::path operator/( const std::string& name ) const { return dir_ / name; }
-
-private:
-   fs::path dir_;
-};
-
-struct result {
-   int status = -1;
-   std::string out;
-   std::string err;
+struct result : benchlog::test::process_result {
    double seconds = 0;
 };
 
 // Runs a program in dir with stdout and stderr captured.
 result run_in( const fs::path& dir, const std::string& program, const std::vector< std::string >& args )
 {
-   std::string command = "cd " + quote( dir.string() ) + " && " + quote( program );
-   for( const auto& a : args ) {
-      command += " " + quote( a );
-   }
-   command += " >" + quote( ( dir / ".stdout" ).string() ) + " 2>" + quote( ( dir / ".stderr" ).string() ) + " </dev/null";
+   std::vector< std::string > argv{ program };
+   argv.insert( argv.end(), args.begin(), args.end() );
+   benchlog::test::process_options o;
+   o.directory = dir;
    const auto start = std::chrono::steady_clock::now();
-   const int raw = std::system( command.c_str() );
    result r;
+   static_cast< benchlog::test::process_result& >( r ) = benchlog::test::run( argv, o );
    r.seconds = std::chrono::duration< double >( std::chrono::steady_clock::now() - start ).count();
-   r.status = WIFEXITED( raw ) ? WEXITSTATUS( raw ) : 128 + WTERMSIG( raw );
-   r.out = read_file( dir / ".stdout" );
-   r.err = read_file( dir / ".stderr" );
    return r;
 }
 
@@ -149,7 +110,7 @@ std::string scalar( const fs::path& db, const std::string& sql )
 fs::path import( const scratch& s, const std::string& log )
 {
    const auto db = s / ( log + ".db" );
-   const auto r = run_in( s.dir(), BENCHLOG_OMPL_BENCHMARK_STATISTICS, { log, "-d", db.string() } );
+   const auto r = run_in( s.path(), BENCHLOG_OMPL_BENCHMARK_STATISTICS, { log, "-d", db.string() } );
    EXPECT_EQ( r.status, 0 ) << r.out << r.err;
    return db;
 }
@@ -330,14 +291,14 @@ TEST( produce_program, default_production_is_read_by_the_reference_reader )
       GTEST_SKIP() << "ompl_benchmark_statistics not installed";
    }
    scratch s;
-   const auto r = produce( s.dir(), {} );
+   const auto r = produce( s.path(), {} );
    ASSERT_EQ( r.status, 0 ) << r.err;
    EXPECT_LT( r.seconds, 60.0 );
    EXPECT_TRUE( r.out.empty() ) << r.out;
    EXPECT_NE( r.err.find( "benchlog-default.log" ), std::string::npos ) << r.err;
    ASSERT_TRUE( fs::exists( s / "benchlog-default.log" ) );
    // Only the log is left behind: no .console file, no temporary.
-   EXPECT_EQ( std::distance( fs::directory_iterator( s.dir() ), fs::directory_iterator() ), 3 );  // log, .stdout, .stderr
+   EXPECT_EQ( std::distance( fs::directory_iterator( s.path() ), fs::directory_iterator() ), 1 );  // the log
 
    const auto db = import( s, "benchlog-default.log" );
    EXPECT_EQ( scalar( db, "SELECT COUNT(*) FROM experiments" ), "1" );
@@ -364,7 +325,7 @@ TEST( produce_program, every_problem_runs_with_a_tiny_time_limit )
    for( const auto& info : problem_catalog() ) {
       SCOPED_TRACE( info.name );
       const auto log = info.name + ".log";
-      const auto r = produce( s.dir(), { "--problem", info.name, "-t", "0.05", "-n", "2", "-o", log } );
+      const auto r = produce( s.path(), { "--problem", info.name, "-t", "0.05", "-n", "2", "-o", log } );
       ASSERT_EQ( r.status, 0 ) << r.err;
       const auto db = import( s, log );
       const auto runs = runs_per_planner( db );
@@ -383,9 +344,9 @@ TEST( produce_program, every_problem_runs_with_a_tiny_time_limit )
 TEST( produce_program, projection_based_planners_do_not_abort )
 {
    scratch s;
-   auto r = produce( s.dir(), { "--problem", "maze", "-t", "0.05", "-n", "1", "-p", "KPIECE1", "-p", "BKPIECE1", "-p", "LBKPIECE1", "-p", "SBL", "-p", "pSBL", "-p", "ProjEST", "-p", "STRIDE", "-p", "PDST", "-o", "maze.log" } );
+   auto r = produce( s.path(), { "--problem", "maze", "-t", "0.05", "-n", "1", "-p", "KPIECE1", "-p", "BKPIECE1", "-p", "LBKPIECE1", "-p", "SBL", "-p", "pSBL", "-p", "ProjEST", "-p", "STRIDE", "-p", "PDST", "-o", "maze.log" } );
    EXPECT_EQ( r.status, 0 ) << r.err;
-   r = produce( s.dir(), { "--problem", "car", "-t", "0.05", "-n", "1", "-p", "RRT", "-p", "KPIECE1", "-p", "EST", "-p", "SST", "-p", "PDST", "-p", "SyclopRRT", "-p", "SyclopEST", "-o", "car.log" } );
+   r = produce( s.path(), { "--problem", "car", "-t", "0.05", "-n", "1", "-p", "RRT", "-p", "KPIECE1", "-p", "EST", "-p", "SST", "-p", "PDST", "-p", "SyclopRRT", "-p", "SyclopEST", "-o", "car.log" } );
    EXPECT_EQ( r.status, 0 ) << r.err;
    const auto log = read_file( s / "car.log" );
    EXPECT_NE( log.find( "\n7 planners\ncontrol_RRT\n" ), std::string::npos );
@@ -398,7 +359,7 @@ TEST( produce_program, sweep_yields_distinct_planner_configurations )
       GTEST_SKIP() << "ompl_benchmark_statistics not installed";
    }
    scratch s;
-   const auto r = produce( s.dir(), { "-t", "0.05", "-n", "2", "-p", "RRT", "-p", "RRT:range=0.1|0.3", "-p", "RRT:range=0.3@custom", "-o", "sweep.log" } );
+   const auto r = produce( s.path(), { "-t", "0.05", "-n", "2", "-p", "RRT", "-p", "RRT:range=0.1|0.3", "-p", "RRT:range=0.3@custom", "-o", "sweep.log" } );
    ASSERT_EQ( r.status, 0 ) << r.err;
    const auto db = import( s, "sweep.log" );
    EXPECT_EQ( runs_per_planner( db ), ( std::map< std::string, int >{ { "geometric_RRT", 2 }, { "geometric_RRT[range=0.1]", 2 }, { "geometric_RRT[range=0.3]", 2 }, { "geometric_custom", 2 } } ) );
@@ -412,7 +373,7 @@ TEST( produce_program, properties_seed_and_experiment_name )
       GTEST_SKIP() << "ompl_benchmark_statistics not installed";
    }
    scratch s;
-   const auto r = produce( s.dir(), { "--problem", "chain:links=4", "-p", "RRTConnect", "-t", "0.05", "-n", "1", "-s", "42", "-e", "folding", "--property", "robot TEXT=planar arm", "--property", "obstacle count INTEGER=1", "--property", "tuned BOOLEAN=true", "-o", "p.log" } );
+   const auto r = produce( s.path(), { "--problem", "chain:links=4", "-p", "RRTConnect", "-t", "0.05", "-n", "1", "-s", "42", "-e", "folding", "--property", "robot TEXT=planar arm", "--property", "obstacle count INTEGER=1", "--property", "tuned BOOLEAN=true", "-o", "p.log" } );
    ASSERT_EQ( r.status, 0 ) << r.err;
    const auto log = read_file( s / "p.log" );
    EXPECT_NE( log.find( "\nExperiment folding\n4 experiment properties\nlinks INTEGER = 4\nobstacle count INTEGER = 1\nrobot TEXT = planar arm\ntuned BOOLEAN = 1\n" ), std::string::npos ) << log.substr( 0, 300 );
@@ -424,7 +385,7 @@ TEST( produce_program, properties_seed_and_experiment_name )
 TEST( produce_program, log_to_stdout )
 {
    scratch s;
-   const auto r = produce( s.dir(), { "-p", "RRTConnect", "-t", "0.05", "-n", "1", "-o", "-" } );
+   const auto r = produce( s.path(), { "-p", "RRTConnect", "-t", "0.05", "-n", "1", "-o", "-" } );
    ASSERT_EQ( r.status, 0 ) << r.err;
    EXPECT_EQ( r.out.rfind( "OMPL version \nExperiment maze\n", 0 ), 0u ) << r.out.substr( 0, 100 );
    EXPECT_EQ( r.out.substr( r.out.size() - 3 ), "\n.\n" );
@@ -452,12 +413,12 @@ TEST( produce_program, usage_errors_exit_2_and_write_nothing )
       { "--no-such-option" },
    };
    for( const auto& args : cases ) {
-      const auto r = produce( s.dir(), args );
+      const auto r = produce( s.path(), args );
       EXPECT_EQ( r.status, 2 ) << args[ 0 ] << ' ' << ( args.size() > 1 ? args[ 1 ] : "" ) << '\n' << r.err;
       EXPECT_NE( r.err.find( "error" ), std::string::npos ) << r.err;
       EXPECT_TRUE( r.out.empty() );
    }
-   const auto unknown = produce( s.dir(), { "-p", "RRTstr" } );
+   const auto unknown = produce( s.path(), { "-p", "RRTstr" } );
    EXPECT_NE( unknown.err.find( "unknown planner 'RRTstr'" ), std::string::npos ) << unknown.err;
    EXPECT_FALSE( fs::exists( s / "benchlog-default.log" ) );
 }
@@ -465,29 +426,29 @@ TEST( produce_program, usage_errors_exit_2_and_write_nothing )
 TEST( produce_program, unwritable_output_fails_before_planning )
 {
    scratch s;
-   const auto r = produce( s.dir(), { "-o", ( s / "missing" / "x.log" ).string() } );
+   const auto r = produce( s.path(), { "-o", ( s / "missing" / "x.log" ).string() } );
    EXPECT_EQ( r.status, 3 ) << r.err;
    EXPECT_LT( r.seconds, 5.0 );
-   EXPECT_EQ( produce( s.dir(), { "-o", s.dir().string() } ).status, 3 );
-   EXPECT_EQ( std::distance( fs::directory_iterator( s.dir() ), fs::directory_iterator() ), 2 );  // .stdout, .stderr
+   EXPECT_EQ( produce( s.path(), { "-o", s.path().string() } ).status, 3 );
+   EXPECT_EQ( std::distance( fs::directory_iterator( s.path() ), fs::directory_iterator() ), 0 );
 }
 
 TEST( produce_program, listings )
 {
    scratch s;
-   auto r = produce( s.dir(), { "--list-problems" } );
+   auto r = produce( s.path(), { "--list-problems" } );
    ASSERT_EQ( r.status, 0 );
    for( const auto& info : problem_catalog() ) {
       EXPECT_NE( r.out.find( info.name + " (" ), std::string::npos ) << info.name;
    }
-   r = produce( s.dir(), { "--list-planners" } );
+   r = produce( s.path(), { "--list-planners" } );
    ASSERT_EQ( r.status, 0 );
    EXPECT_NE( r.out.find( "geometric  RRTstar" ), std::string::npos ) << r.out;
    EXPECT_NE( r.out.find( "control    SST" ), std::string::npos ) << r.out;
-   r = produce( s.dir(), { "--list-params", "RRTstar" } );
+   r = produce( s.path(), { "--list-params", "RRTstar" } );
    ASSERT_EQ( r.status, 0 );
    EXPECT_NE( r.out.find( "  range = " ), std::string::npos ) << r.out;
-   r = produce( s.dir(), { "--help" } );
+   r = produce( s.path(), { "--help" } );
    ASSERT_EQ( r.status, 0 );
    EXPECT_NE( r.out.find( "--planner" ), std::string::npos );
    EXPECT_TRUE( r.err.empty() );
