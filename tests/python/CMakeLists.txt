@@ -1,6 +1,7 @@
 # pytest suites of the Python module (python/), label `python`: each file is one
 # ctest test run by the interpreter the module was built for, against the module
-# in the build tree.
+# in the build tree. Their tmp_path folders are in the build tree (--basetemp, emptied
+# by the next run), not in $TMPDIR, where pytest would keep the last three runs'.
 if(NOT BENCHLOG_PYTHON)
   return()
 endif()
@@ -25,7 +26,7 @@ endif()
 
 foreach(suite IN ITEMS validate read writer merge merge_parity conventions postgres threads example deb)
   add_test(NAME python_${suite}
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${suite} ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_${suite} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${python_test_env}")
 endforeach()
