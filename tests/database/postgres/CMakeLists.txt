@@ -32,7 +32,7 @@ gtest_discover_tests(postgres_test DISCOVERY_TIMEOUT 60
 # Servers that never answer, stall or send garbage (sockets of the test itself):
 # no cluster needed, each command ends within seconds (spec/database.md, "Timeouts").
 add_executable(postgres_unresponsive_test unresponsive_test.cpp)
-target_link_libraries(postgres_unresponsive_test PRIVATE GTest::gtest GTest::gtest_main Threads::Threads benchlog_warnings PostgreSQL::PostgreSQL SQLite::SQLite3)
+target_link_libraries(postgres_unresponsive_test PRIVATE GTest::gtest GTest::gtest_main benchlog_tmp_guard Threads::Threads benchlog_warnings PostgreSQL::PostgreSQL SQLite::SQLite3)
 target_include_directories(postgres_unresponsive_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(postgres_unresponsive_test PRIVATE
   BENCHLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -390,9 +390,9 @@ TEST( Postgres, TablesHaveTheColumnsOfTheSqliteOnes )
 {
    BENCHLOG_NEED_POSTGRES();
    namespace rs = benchlog::reference_schema;
-   const auto dir = scratch( "columns" );
+   const temp_dir dir( "benchlog-pgtest-columns" );
    const std::string uri = cluster::shared().create_database( "columns" );
-   ASSERT_EQ( run( { "migrate", uri } ).code, 0 );
+   ASSERT_EQ( run( { "migrate", uri } ).status, 0 );
    const std::pair< benchlog::storage::table, const rs::table* > tables[] = {
       { benchlog::storage::table::experiments, &rs::experiments }, { benchlog::storage::table::planner_configs, &rs::planner_configs },
       { benchlog::storage::table::enums, &rs::enums },             { benchlog::storage::table::runs, &rs::runs },
@@ -414,8 +414,8 @@ TEST( Postgres, TablesHaveTheColumnsOfTheSqliteOnes )
       EXPECT_EQ( pg_columns( t ), expected ) << reference->name;
    }
    const std::string log = ( fixtures_dir() / "valid" / "ompl-1.6-two-planners.log" ).string();
-   ASSERT_EQ( run( { "merge", "-q", "-d", uri, log } ).code, 0 );
-   ASSERT_EQ( run( { "merge", "-q", "-d", ( dir / "a.db" ).string(), log } ).code, 0 );
+   ASSERT_EQ( run( { "merge", "-q", "-d", uri, log } ).status, 0 );
+   ASSERT_EQ( run( { "merge", "-q", "-d", ( dir / "a.db" ).string(), log } ).status, 0 );
    const sqlite_file db( dir / "a.db" );
    for( const auto& [ t, reference ] : tables ) {
       EXPECT_EQ( pg_columns( t, "text:" ), db.rows( std::string( "SELECT name, type FROM pragma_table_info('" ) + reference->name + "') ORDER BY cid" ) ) << reference->name;
@@ -446,7 +446,7 @@ TEST( Postgres, StoppedServerEndsAMergeInTime )
    std::string why;
    auto own = cluster::start_private( why );
    ASSERT_TRUE( own ) << why;
-   const auto dir = scratch( "stopped" );
+   const temp_dir dir( "benchlog-pgtest-stopped" );
    const fs::path log = dir / "big.log";
    write_progress_log( log, "stopped", 30000, 10 );
    const std::string uri = own->create_database( "stopped" );
@@ -473,7 +473,7 @@ TEST( Postgres, StoppedServerEndsAMergeInTime )
    EXPECT_NE( read_file( dir / "err" ).find( "no answer from the server" ), std::string::npos ) << read_file( dir / "err" );
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM runs" ), 0 );
    const auto again = run( { "merge", "-q", "-d", uri, log.string() } );
-   EXPECT_EQ( again.code, 0 ) << again.err;
+   EXPECT_EQ( again.status, 0 ) << again.err;
    EXPECT_EQ( scalar( uri, "SELECT count(*) FROM runs" ), 30000 );
 }
 
@@ -484,7 +484,7 @@ TEST( Postgres, LockHeldElsewhereEndsAMergeAfterLockTimeout )
    BENCHLOG_NEED_POSTGRES();
    const std::string uri = cluster::shared().create_database( "locked" );
    const auto log = ( fixtures_dir() / "valid" / "ompl-1.0.log" ).string();
-   ASSERT_EQ( run( { "migrate", uri } ).code, 0 );
+   ASSERT_EQ( run( { "migrate", uri } ).status, 0 );
    PGconn* holder = PQconnectdb( uri.c_str() );
    ASSERT_EQ( PQstatus( holder ), CONNECTION_OK ) << PQerrorMessage( holder );
    PQclear( PQexec( holder, "BEGIN; LOCK TABLE runs IN ACCESS EXCLUSIVE MODE" ) );
@@ -498,11 +498,11 @@ TEST( Postgres, LockHeldElsewhereEndsAMergeAfterLockTimeout )
    PQclear( r );
    PQclear( PQexec( holder, "ROLLBACK" ) );
    PQfinish( holder );
-   EXPECT_EQ( m.code, 3 ) << m.err;
+   EXPECT_EQ( m.status, 3 ) << m.err;
    EXPECT_NE( m.err.find( "lock timeout" ), std::string::npos ) << m.err;
    EXPECT_LT( seconds, 10 );
    EXPECT_EQ( fallback, "2min" );
-   EXPECT_EQ( run( { "merge", "-q", "-d", uri, log } ).code, 0 );
+   EXPECT_EQ( run( { "merge", "-q", "-d", uri, log } ).status, 0 );
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ namespace {
 
 using namespace benchlog::test;
 using namespace benchlog::test::pg;
+using benchlog::test::pg::spawn;   // benchlog ARGS..., not any program (process.hpp)
 
 enum class behaviour {
    silent,    // accepts the connection, reads, never writes
@@ -179,23 +180,23 @@ private:
 };
 
 struct timed {
-   outcome result;
+   process_result result;
    double seconds = 0;
 };
 
 // Runs every command at once (the limits are the same for each); each outcome and
 // the time all of them took.
-std::vector< outcome > run_all( const std::vector< std::vector< std::string > >& commands, const std::vector< std::string >& env, double& seconds )
+std::vector< process_result > run_all( const std::vector< std::vector< std::string > >& commands, const std::vector< std::string >& env, double& seconds )
 {
    const auto start = std::chrono::steady_clock::now();
-   const fs::path dir = scratch( "outputs" );
+   const temp_dir dir( "benchlog-pgtest-outputs" );
    std::vector< pid_t > pids;
    for( std::size_t i = 0; i < commands.size(); ++i ) {
       pids.push_back( spawn( commands[ i ], dir / ( "out" + std::to_string( i ) ), dir / ( "err" + std::to_string( i ) ), env ) );
    }
-   std::vector< outcome > out( commands.size() );
+   std::vector< process_result > out( commands.size() );
    for( std::size_t i = 0; i < commands.size(); ++i ) {
-      out[ i ].code = wait_for( pids[ i ] );
+      out[ i ].status = wait_for( pids[ i ] );
       out[ i ].out = read_file( dir / ( "out" + std::to_string( i ) ) );
       out[ i ].err = read_file( dir / ( "err" + std::to_string( i ) ) );
    }
@@ -215,7 +216,7 @@ timed run_timed( const std::vector< std::string >& args, const std::vector< std:
 // seconds, and leaves no output file.
 void expect_every_command_fails( const fake_server& server, const std::string& name, double limit, const std::vector< std::string >& expected )
 {
-   const fs::path dir = scratch( name );
+   const temp_dir dir( "benchlog-pgtest-" + name );
    const auto log = ( fixtures_dir() / "valid" / "ompl-1.0.log" ).string();
    const std::string uri = server.uri();
    const std::vector< std::vector< std::string > > all = { { "merge", "-d", uri, log },
@@ -231,7 +232,7 @@ void expect_every_command_fails( const fake_server& server, const std::string& n
    const auto outcomes = run_all( all, env, seconds );
    EXPECT_LT( seconds, limit );
    for( std::size_t i = 0; i < all.size(); ++i ) {
-      EXPECT_EQ( outcomes[ i ].code, 3 ) << all[ i ][ 0 ] << ": " << outcomes[ i ].err;
+      EXPECT_EQ( outcomes[ i ].status, 3 ) << all[ i ][ 0 ] << ": " << outcomes[ i ].err;
       for( const auto& e : expected ) {
          EXPECT_NE( outcomes[ i ].err.find( e ), std::string::npos ) << all[ i ][ 0 ] << ": " << outcomes[ i ].err;
       }
@@ -254,7 +255,7 @@ TEST( PostgresUnresponsive, UriConnectTimeoutOverridesTheDefault )
 {
    fake_server server( behaviour::silent );
    const timed t = run_timed( { "info", server.uri() + "?connect_timeout=2" }, { "PGSSLMODE=disable", "PGGSSENCMODE=disable" } );
-   EXPECT_EQ( t.result.code, 3 ) << t.result.err;
+   EXPECT_EQ( t.result.status, 3 ) << t.result.err;
    EXPECT_LT( t.seconds, 8 );
    EXPECT_NE( t.result.err.find( "(connect_timeout 2 s" ), std::string::npos ) << t.result.err;
 }
