@@ -135,7 +135,8 @@ inline void decode( int status, process_result& r )
 }  // namespace detail
 
 // Starts argv (a path, or a name looked up in PATH) with its output in files and
-// returns at once, for tests that race or signal processes; -1 when it cannot start.
+// returns once it runs, for tests that race or signal processes; -1 when it cannot
+// start. posix_spawn returns after the child's exec: a FIFO as input needs a writer first.
 inline pid_t spawn( const std::vector< std::string >& argv, const std::filesystem::path& out, const std::filesystem::path& err, const process_options& o = {} )
 {
    posix_spawn_file_actions_t actions;
