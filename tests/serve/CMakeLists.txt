@@ -17,7 +17,7 @@ if(TARGET benchlog::postgres)
     SOURCES serve_postgres_test.cpp
     LIBRARIES benchlog::serve PostgreSQL::PostgreSQL SQLite::SQLite3
     LABELS "serve;postgres" TIMEOUT 180)
-  target_include_directories(serve_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/serve/src ${PROJECT_SOURCE_DIR}/tests/database/postgres)
+  target_include_directories(serve_postgres_test PRIVATE ${PROJECT_SOURCE_DIR}/serve/src ${PROJECT_SOURCE_DIR}/analysis/report/src ${PROJECT_SOURCE_DIR}/tests/database/postgres)
 endif()
 
 add_subdirectory(hostile)
