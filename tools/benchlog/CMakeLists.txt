@@ -2,6 +2,8 @@
 # registers itself, so the object library keeps them all (a static library would
 # let the linker drop them).
 file(GLOB benchlog_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+# serve is a program of its own, benchlog-serve (below); `benchlog serve` runs it (serve_program.cpp).
+list(REMOVE_ITEM benchlog_command_sources ${CMAKE_CURRENT_SOURCE_DIR}/commands/serve.cpp)
 # What benchlog-produce shares with benchlog: temporary files removed on SIGINT
 # (output.cpp) and the words of errors (cli_text.cpp).
 add_library(benchlog_cli_base STATIC output.cpp cli_text.cpp)
@@ -16,8 +18,9 @@ set_target_properties(benchlog_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_S
 target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(benchlog_cli PUBLIC benchlog_cli_base benchlog::format CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
   PRIVATE benchlog_warnings)
-# Libraries of formats/, database/, analysis/ and serve/ that exist are linked in; a command uses only what it needs.
-foreach(lib IN ITEMS benchlog::storage benchlog::sqlite benchlog::backends benchlog::postgres benchlog::json benchlog::csv benchlog::convert benchlog::migrate benchlog::report benchlog::compare benchlog::serve)
+# Libraries of formats/, database/ and analysis/ that exist are linked in; a command uses only what it needs.
+set(benchlog_cli_libraries benchlog::storage benchlog::sqlite benchlog::backends benchlog::postgres benchlog::json benchlog::csv benchlog::convert benchlog::migrate benchlog::report benchlog::compare)
+foreach(lib IN LISTS benchlog_cli_libraries)
   if(TARGET ${lib})
     target_link_libraries(benchlog_cli PUBLIC ${lib})
   endif()
@@ -35,3 +38,20 @@ if(NOT BENCHLOG_SANITIZE)
   target_link_options(benchlog PRIVATE -static-libstdc++ -static-libgcc -no-pie)
 endif()
 install(TARGETS benchlog EXPORT benchlog-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# benchlog-serve: the `serve` command with the server (serve/) linked in, run by `benchlog serve`
+# from the folder of benchlog itself (commands/serve_program.cpp), so that no other command
+# loads the server's 50 shared libraries (cpp-httplib, OpenSSL, librsvg, cairo, glib).
+if(TARGET benchlog::serve)
+  add_executable(benchlog-serve main.cpp command.cpp progress_bar.cpp commands/serve.cpp)
+  target_compile_definitions(benchlog-serve PRIVATE BENCHLOG_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(benchlog-serve PRIVATE benchlog_cli_base benchlog::serve CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads benchlog_warnings)
+  foreach(lib IN LISTS benchlog_cli_libraries)
+    if(TARGET ${lib})
+      target_link_libraries(benchlog-serve PRIVATE ${lib})
+    endif()
+  endforeach()
+  target_compile_definitions(benchlog_cli PRIVATE BENCHLOG_SERVE_PROGRAM="benchlog-serve")
+  add_dependencies(benchlog benchlog-serve)
+  install(TARGETS benchlog-serve RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
